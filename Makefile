@@ -1,0 +1,29 @@
+# The two commands a new user needs on a fresh Debian 12 machine:
+#   make demo   installs, builds, runs the main job and writes its results
+#   make test   installs, builds, runs every test
+BUILD_DIR ?= build
+JOBS      ?= 2
+TRISPACE  := $(BUILD_DIR)/apps/trispace/trispace
+
+.PHONY: all deps build demo test bench clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+demo: build
+	$(TRISPACE) inspect models/bmarm.yaml
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+bench: build
+	@for b in $(BUILD_DIR)/bench/bench_*; do echo "== $$b"; $$b; done
+
+clean:
+	rm -rf $(BUILD_DIR)

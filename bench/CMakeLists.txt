@@ -1,0 +1,13 @@
+# Google Benchmark programs: bench/bench_<name>.cpp -> bench_<name>.
+find_package(benchmark REQUIRED)
+find_package(ALGLIB QUIET)
+file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE trispace::trispace benchmark::benchmark)
+  if(name STREQUAL "bench_qp")
+    target_include_directories(${name} PRIVATE ${ALGLIB_INCLUDE_DIRS})
+    target_link_libraries(${name} PRIVATE ${ALGLIB_LIB})
+  endif()
+endforeach()

@@ -1,0 +1,44 @@
+#pragma once
+// Rigid-body dynamics of the link tree, in world-frame spatial algebra:
+//   M(q) qdd + C(q, qdot) + G(q) = B(q) a,   B = [-L^T  A]      eqs (3), (11), (12)
+// Pure functions of (Model, Data, ...); none allocates.
+
+#include "trispace/kinematics/kinematics.hpp"
+
+namespace trispace {
+
+// Spatial inertias of the links and the composite inertias of their subtrees. Requires linkPoses.
+void compositeInertias(const Model& model, Data& data);
+
+// M(q) by the composite-rigid-body algorithm. Requires compositeInertias.
+void massMatrix(const Model& model, Data& data);
+
+// G(q): generalized gravity forces. Requires compositeInertias.
+void gravityTerms(const Model& model, Data& data);
+
+// C(q, qdot): Coriolis and centrifugal forces by recursive Newton-Euler with qdd = 0 and no
+// gravity. Requires compositeInertias and linkVelocities.
+void coriolisTerms(const Model& model, Data& data);
+
+// A (n x p active-dof selection) and B = [-L^T  A], eq (12). Requires cableJacobian.
+void actuationMatrix(const Model& model, Data& data);
+
+// Every term at (q, qdot): poses, velocities, l, L, x, J, Jdot qdot, M, C, G, A, B, and the
+// Cholesky factor of M. This is "one full model update".
+void updateModel(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot);
+
+// Only what forward kinematics from cable lengths needs: poses, l, L.
+void updateCableKinematics(const Model& model, Data& data, ConstVecRef q);
+
+// qdd = M^-1 (B a - C - G). Requires updateModel at the current state; writes qdd.
+void forwardDynamics(const Model& model, Data& data, ConstVecRef a, Eigen::Ref<VecX> qdd);
+
+// Generalized forces tau = M qdd + C + G by recursive Newton-Euler at the state of the last
+// linkPoses/linkVelocities. Result in data.tau.
+void inverseDynamics(const Model& model, Data& data, ConstVecRef qdd);
+
+// Kinetic energy 1/2 qdot^T M qdot and potential energy -sum m_k g . c_k, at the last update.
+double kineticEnergy(const Model& model, const Data& data);
+double potentialEnergy(const Model& model, const Data& data);
+
+}  // namespace trispace

@@ -1,0 +1,139 @@
+#include "trispace/dynamics/dynamics.hpp"
+
+#include "trispace/model/spatial.hpp"
+
+namespace trispace {
+
+void compositeInertias(const Model& model, Data& data) {
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Link& link = model.links[k];
+    const Mat3& rot = data.R[k];
+    const Vec3 c = data.o[k] + rot * link.com;
+    const Mat3 cx = skew(c);
+    Mat6& I = data.Iworld[k];
+    // Spatial inertia at the world origin: [Ic + m cx cx^T, m cx; m cx^T, m 1].
+    I.topLeftCorner<3, 3>() = rot * link.inertia * rot.transpose() - link.mass * cx * cx;
+    I.topRightCorner<3, 3>() = link.mass * cx;
+    I.bottomLeftCorner<3, 3>() = -link.mass * cx;
+    I.bottomRightCorner<3, 3>() = link.mass * Mat3::Identity();
+    data.Icomp[k] = I;
+  }
+  // Children come after their parents, so one backward sweep accumulates the subtrees.
+  for (int k = model.numLinks() - 1; k >= 0; --k) {
+    const int parent = model.links[k].parent;
+    if (parent != 0) data.Icomp[parent - 1] += data.Icomp[k];
+  }
+}
+
+void massMatrix(const Model& model, Data& data) {
+  // M_ij = S_i^T Ic(subtree of j) S_j for every dof i that supports dof j (i <= j).
+  for (int j = 0; j < model.n; ++j) {
+    const int k = model.dofLink[j];
+    const Vec6 F = data.Icomp[k] * data.S.col(j);
+    for (int i : model.linkSupport[k]) {
+      if (i > j) break;
+      const double mij = data.S.col(i).dot(F);
+      data.M(i, j) = mij;
+      data.M(j, i) = mij;
+    }
+  }
+  // Entries of dofs on different branches stay at the zero they were constructed with.
+}
+
+void gravityTerms(const Model& model, Data& data) {
+  // A uniform field g is the base accelerating by -g: G_i = S_i^T Ic(subtree of i) [0; -g].
+  Vec6 a0;
+  a0 << Vec3::Zero(), -model.gravity;
+  for (int i = 0; i < model.n; ++i) data.G[i] = data.S.col(i).dot(data.Icomp[model.dofLink[i]] * a0);
+}
+
+namespace {
+
+// Backward pass of recursive Newton-Euler: from per-link accelerations in data.accel, the
+// generalized forces into out.
+void newtonEulerForces(const Model& model, Data& data, Eigen::Ref<VecX> out) {
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Vec6 h = data.Iworld[k] * data.V[k];
+    data.force[k] = data.Iworld[k] * data.accel[k] + crossForce(data.V[k], h);
+  }
+  for (int k = model.numLinks() - 1; k >= 0; --k) {
+    const int first = model.linkFirstDof[k];
+    for (int i = first; i < first + model.linkNumDofs[k]; ++i) out[i] = data.S.col(i).dot(data.force[k]);
+    const int parent = model.links[k].parent;
+    if (parent != 0) data.force[parent - 1] += data.force[k];
+  }
+}
+
+}  // namespace
+
+void coriolisTerms(const Model& model, Data& data) {
+  for (int k = 0; k < model.numLinks(); ++k) data.accel[k] = data.Abias[k];
+  newtonEulerForces(model, data, data.C);
+}
+
+void inverseDynamics(const Model& model, Data& data, ConstVecRef qdd) {
+  Vec6 a0;
+  a0 << Vec3::Zero(), -model.gravity;
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const int parent = model.links[k].parent;
+    // The bias accelerations hold the velocity-product terms of every joint up to this link;
+    // add this link's own share of them, S qdd, and (through the base) gravity.
+    const Vec6 parentAccel = parent == 0 ? a0 : data.accel[parent - 1];
+    const Vec6 parentBias = parent == 0 ? Vec6::Zero() : data.Abias[parent - 1];
+    Vec6 a = parentAccel + data.Abias[k] - parentBias;
+    const int first = model.linkFirstDof[k];
+    for (int i = first; i < first + model.linkNumDofs[k]; ++i) a += data.S.col(i) * qdd[i];
+    data.accel[k] = a;
+  }
+  newtonEulerForces(model, data, data.tau);
+}
+
+void actuationMatrix(const Model& model, Data& data) {
+  data.B.leftCols(model.m) = -data.L.transpose();
+  data.B.rightCols(model.p) = data.A;
+}
+
+void updateCableKinematics(const Model& model, Data& data, ConstVecRef q) {
+  linkPoses(model, data, q);
+  cableLengths(model, data);
+  cableJacobian(model, data);
+}
+
+void updateModel(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot) {
+  updateCableKinematics(model, data, q);
+  linkVelocities(model, data, qdot);
+  operationalPose(model, data);
+  operationalJacobian(model, data);
+  operationalBias(model, data);
+  compositeInertias(model, data);
+  massMatrix(model, data);
+  gravityTerms(model, data);
+  coriolisTerms(model, data);
+  actuationMatrix(model, data);
+  data.Mllt.compute(data.M);
+}
+
+void forwardDynamics(const Model& model, Data& data, ConstVecRef a, Eigen::Ref<VecX> qdd) {
+  (void)model;
+  data.rhs.noalias() = data.B * a;
+  data.rhs -= data.C;
+  data.rhs -= data.G;
+  qdd = data.Mllt.solve(data.rhs);
+}
+
+double kineticEnergy(const Model& model, const Data& data) {
+  double e = 0.0;
+  for (int k = 0; k < model.numLinks(); ++k) e += 0.5 * data.V[k].dot(data.Iworld[k] * data.V[k]);
+  return e;
+}
+
+double potentialEnergy(const Model& model, const Data& data) {
+  double e = 0.0;
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Vec3 c = data.o[k] + data.R[k] * model.links[k].com;
+    e -= model.links[k].mass * model.gravity.dot(c);
+  }
+  return e;
+}
+
+}  // namespace trispace

@@ -1,0 +1,183 @@
+#include "trispace/kinematics/kinematics.hpp"
+
+#include "trispace/model/spatial.hpp"
+
+namespace trispace {
+
+void linkPoses(const Model& model, Data& data, ConstVecRef q) {
+  data.q = q;
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Link& link = model.links[k];
+    Mat3 rot = Mat3::Identity();
+    Vec3 pos = link.joint.location;
+    if (link.parent != 0) {
+      rot = data.R[link.parent - 1];
+      pos = data.o[link.parent - 1] + rot * link.joint.location;
+    }
+    // Each dof moves the frame left by the previous ones (as MuJoCo composes joints in a body).
+    const int first = model.linkFirstDof[k];
+    for (int i = first; i < first + model.linkNumDofs[k]; ++i) {
+      const DofPrimitive prim = model.dofPrimitive[i];
+      const Vec3 axis = rot.col(prim.axis);
+      if (prim.revolute) {
+        data.S.col(i) << axis, pos.cross(axis);
+        rot = rot * axisRotation(prim.axis, q[i]);
+      } else {
+        data.S.col(i) << Vec3::Zero(), axis;
+        pos += axis * q[i];
+      }
+    }
+    data.R[k] = rot;
+    data.o[k] = pos;
+  }
+}
+
+void linkVelocities(const Model& model, Data& data, ConstVecRef qdot) {
+  data.qdot = qdot;
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const int parent = model.links[k].parent;
+    Vec6 v = parent == 0 ? Vec6::Zero() : data.V[parent - 1];
+    Vec6 a = parent == 0 ? Vec6::Zero() : data.Abias[parent - 1];
+    const int first = model.linkFirstDof[k];
+    for (int i = first; i < first + model.linkNumDofs[k]; ++i) {
+      const Vec6 s = data.S.col(i);
+      a += crossMotion(v, s) * qdot[i];  // d/dt S_i = V_predecessor x S_i
+      v += s * qdot[i];
+    }
+    data.V[k] = v;
+    data.Abias[k] = a;
+  }
+}
+
+Vec3 pointWorld(const Data& data, int link, const Vec3& local) {
+  if (link == 0) return local;
+  return data.o[link - 1] + data.R[link - 1] * local;
+}
+
+void pointJacobian(const Model& model, const Data& data, int link, const Vec3& p, Eigen::Ref<MatX> out) {
+  out.setZero();
+  if (link == 0) return;
+  for (int i : model.linkSupport[link - 1]) {
+    out.col(i) = data.S.col(i).tail<3>() + data.S.col(i).head<3>().cross(p);
+  }
+}
+
+void cableLengths(const Model& model, Data& data) {
+  for (int c = 0; c < model.m; ++c) {
+    const auto& points = model.cables[c].attachments;
+    const int first = data.cableFirstAttachment[c];
+    double length = 0.0;
+    for (size_t s = 0; s < points.size(); ++s) {
+      data.attachmentWorld[first + s] = pointWorld(data, points[s].link, points[s].location);
+      if (s > 0) length += (data.attachmentWorld[first + s] - data.attachmentWorld[first + s - 1]).norm();
+    }
+    data.l[c] = length;
+  }
+}
+
+void cableJacobian(const Model& model, Data& data) {
+  data.L.setZero();
+  for (int c = 0; c < model.m; ++c) {
+    const auto& points = model.cables[c].attachments;
+    const int first = data.cableFirstAttachment[c];
+    const int count = static_cast<int>(points.size());
+    for (int s = 0; s < count; ++s) {
+      if (points[s].link == 0) continue;
+      // dl/dq through this point: (u_in - u_out) . dP/dq, u the unit direction of each segment.
+      const Vec3& p = data.attachmentWorld[first + s];
+      Vec3 pull = Vec3::Zero();
+      if (s > 0) {
+        const Vec3 d = p - data.attachmentWorld[first + s - 1];
+        const double len = d.norm();
+        if (len > 0.0) pull += d / len;
+      }
+      if (s + 1 < count) {
+        const Vec3 d = data.attachmentWorld[first + s + 1] - p;
+        const double len = d.norm();
+        if (len > 0.0) pull -= d / len;
+      }
+      // u . (v_i + w_i x p) = S_i . [p x u; u]
+      Vec6 w;
+      w << p.cross(pull), pull;
+      for (int i : model.linkSupport[points[s].link - 1]) data.L(c, i) += data.S.col(i).dot(w);
+    }
+  }
+}
+
+void operationalPose(const Model& model, Data& data) {
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    int row = model.opRowStart[s];
+    const int k = op.link - 1;
+    if (op.kind != OpSpaceKind::Orientation) {
+      const Vec3 p = data.o[k] + data.R[k] * op.offset;
+      for (int a = 0; a < 3; ++a)
+        if (op.axes[a]) data.x[row++] = p[a];
+    }
+    if (op.kind != OpSpaceKind::Position) data.x.segment<3>(row) = rotationToEulerXYZ(data.R[k]);
+  }
+}
+
+void operationalJacobian(const Model& model, Data& data) {
+  data.J.setZero();
+  data.Jtask.setZero();
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    int row = model.opRowStart[s];
+    const int k = op.link - 1;
+    const auto& support = model.linkSupport[k];
+    if (op.kind != OpSpaceKind::Orientation) {
+      const Vec3 p = data.o[k] + data.R[k] * op.offset;
+      for (int a = 0; a < 3; ++a) {
+        if (!op.axes[a]) continue;
+        for (int i : support) {
+          const Vec3 v = data.S.col(i).tail<3>() + data.S.col(i).head<3>().cross(p);
+          data.J(row, i) = v[a];
+        }
+        data.Jtask.row(row) = data.J.row(row);
+        ++row;
+      }
+    }
+    if (op.kind != OpSpaceKind::Position) {
+      // Euler rates = E^-1 omega; E is singular only at b = +-pi/2 (gimbal lock).
+      const Mat3 Einv = eulerXYZRateMatrix(data.x.segment<3>(row)).inverse();
+      for (int i : support) {
+        const Vec3 w = data.S.col(i).head<3>();
+        data.Jtask.block<3, 1>(row, i) = w;
+        data.J.block<3, 1>(row, i) = Einv * w;
+      }
+    }
+  }
+}
+
+void operationalBias(const Model& model, Data& data) {
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    int row = model.opRowStart[s];
+    const int k = op.link - 1;
+    const Vec3 w = data.V[k].head<3>();
+    const Vec3 alpha = data.Abias[k].head<3>();
+    if (op.kind != OpSpaceKind::Orientation) {
+      const Vec3 p = data.o[k] + data.R[k] * op.offset;
+      const Vec3 vp = data.V[k].tail<3>() + w.cross(p);
+      // Classical acceleration of the point from the spatial bias acceleration.
+      const Vec3 ap = data.Abias[k].tail<3>() + alpha.cross(p) + w.cross(vp);
+      for (int a = 0; a < 3; ++a) {
+        if (!op.axes[a]) continue;
+        data.Jdot_qdot[row] = ap[a];
+        data.Jtaskdot_qdot[row] = ap[a];
+        ++row;
+      }
+    }
+    if (op.kind != OpSpaceKind::Position) {
+      const Vec3 euler = data.x.segment<3>(row);
+      const Mat3 E = eulerXYZRateMatrix(euler);
+      const Mat3 Einv = E.inverse();
+      const Vec3 eulerRate = Einv * w;
+      data.Jtaskdot_qdot.segment<3>(row) = alpha;
+      data.Jdot_qdot.segment<3>(row) = Einv * (alpha - eulerXYZRateMatrixDot(euler, eulerRate) * eulerRate);
+    }
+  }
+}
+
+}  // namespace trispace
