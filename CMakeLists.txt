@@ -26,8 +26,8 @@ add_library(trispace::trispace ALIAS trispace)
 target_include_directories(trispace PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(trispace
-  PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp tinyxml2::tinyxml2)
 target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(trispace PUBLIC TRISPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

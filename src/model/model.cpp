@@ -123,8 +123,8 @@ void Model::finalize() {
     if (j.qInitial.size() != nd || j.qMin.size() != nd || j.qMax.size() != nd)
       throw ModelError(item + ": joint " + jointTypeName(j.type) + " needs " + std::to_string(nd) +
                        " values in q_initial, q_min and q_max");
-    if (!allFinite(j.qInitial) || !allFinite(j.qMin) || !allFinite(j.qMax))
-      throw ModelError(item + ": joint values must be finite");
+    if (!allFinite(j.qInitial) || j.qMin.hasNaN() || j.qMax.hasNaN())
+      throw ModelError(item + ": q_initial must be finite and the limits must be numbers");
     if ((j.qMin.array() > j.qMax.array()).any()) throw ModelError(item + ": q_min > q_max");
     if (j.actuated) {
       if (j.effortMin.size() != nd || j.effortMax.size() != nd)

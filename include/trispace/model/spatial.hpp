@@ -4,6 +4,8 @@
 // (Featherstone's Plücker coordinates in a fixed frame).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <cmath>
 
 namespace trispace {

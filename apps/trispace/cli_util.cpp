@@ -1,0 +1,32 @@
+#include "cli_util.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace trispace::cli {
+
+Eigen::VectorXd parseVectorOption(const std::string& text, const std::string& option, int expectedSize) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (item.empty() || used != item.size() || !std::isfinite(v))
+      throw ConfigError(option + ": '" + item + "' is not a finite number (expected comma-separated numbers)");
+    values.push_back(v);
+  }
+  if (static_cast<int>(values.size()) != expectedSize)
+    throw ConfigError(option + ": expected " + std::to_string(expectedSize) + " comma-separated numbers, got " +
+                      std::to_string(values.size()));
+  return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+}  // namespace trispace::cli

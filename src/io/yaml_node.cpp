@@ -1,0 +1,180 @@
+#include "yaml_node.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace trispace::io {
+
+namespace {
+
+[[noreturn]] void raise(ErrorKind kind, const SourceLocation& where, const std::string& message) {
+  if (kind == ErrorKind::Model) throw ModelError(where, message);
+  throw ConfigError(where, message);
+}
+
+std::string joinKey(const std::string& parent, const std::string& child) {
+  if (parent.empty()) return child;
+  return parent + "." + child;
+}
+
+}  // namespace
+
+YamlNode::YamlNode(YAML::Node node, std::string file, std::string key, ErrorKind kind, YAML::Mark parentMark)
+    : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), kind_(kind), parentMark_(parentMark) {}
+
+YamlNode YamlNode::loadFile(const std::string& path, ErrorKind kind) {
+  std::ifstream in(path);
+  if (!in) raise(kind, SourceLocation{path, 0, 0, ""}, "cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return loadString(text.str(), path, kind);
+}
+
+YamlNode YamlNode::loadString(const std::string& text, const std::string& sourceName, ErrorKind kind) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull())
+      raise(kind, SourceLocation{sourceName, 0, 0, ""}, "the document is empty");
+    return YamlNode(root, sourceName, "", kind);
+  } catch (const YAML::Exception& e) {
+    raise(kind, SourceLocation{sourceName, e.mark.line + 1, e.mark.column + 1, ""},
+          "YAML syntax error: " + e.msg);
+  }
+}
+
+SourceLocation YamlNode::location() const {
+  YAML::Mark mark = node_.IsDefined() ? node_.Mark() : parentMark_;
+  if (mark.line < 0) mark = parentMark_;
+  return SourceLocation{file_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
+                        key_.empty() ? "(top level)" : key_};
+}
+
+void YamlNode::fail(const std::string& message) const { raise(kind_, location(), message); }
+
+std::string YamlNode::describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsSequence()) return "a list";
+  return "a mapping";
+}
+
+bool YamlNode::has(const std::string& name) const { return node_.IsMap() && node_[name].IsDefined(); }
+
+YamlNode YamlNode::operator[](const std::string& name) const {
+  if (!node_.IsMap()) fail("expected a mapping with key '" + name + "', got " + describe());
+  YAML::Node child = node_[name];
+  if (!child.IsDefined()) raise(kind_, location(), "missing required key '" + name + "'");
+  return YamlNode(child, file_, joinKey(key_, name), kind_, node_.Mark());
+}
+
+std::optional<YamlNode> YamlNode::optional(const std::string& name) const {
+  if (!has(name)) return std::nullopt;
+  return (*this)[name];
+}
+
+size_t YamlNode::size() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  return node_.size();
+}
+
+YamlNode YamlNode::at(size_t index) const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  return YamlNode(node_[index], file_, key_ + "[" + std::to_string(index) + "]", kind_, node_.Mark());
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("expected a mapping, got " + describe());
+  std::vector<std::string> out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void YamlNode::allowKeys(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a mapping, got " + describe());
+  for (const auto& kv : node_) {
+    const std::string name = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || name == a;
+    if (!ok) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      const YAML::Mark mark = kv.first.Mark();
+      raise(kind_, SourceLocation{file_, mark.line + 1, mark.column + 1, joinKey(key_, name)},
+            "unknown key '" + name + "' (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::string YamlNode::asString() const {
+  if (!node_.IsScalar()) fail("expected a text value, got " + describe());
+  return node_.Scalar();
+}
+
+bool YamlNode::asBool() const {
+  if (node_.IsScalar()) {
+    bool value = false;
+    if (YAML::convert<bool>::decode(node_, value)) return value;
+  }
+  fail("expected true or false, got " + describe());
+}
+
+double YamlNode::scalarNumber(bool allowInfinite) const {
+  if (!node_.IsScalar()) fail("expected a number, got " + describe());
+  const std::string& s = node_.Scalar();
+  double value = 0.0;
+  if (!YAML::convert<double>::decode(node_, value)) fail("expected a number, got '" + s + "'");
+  if (std::isnan(value) || (!allowInfinite && std::isinf(value)))
+    fail("expected a finite number, got '" + s + "'");
+  return value;
+}
+
+int YamlNode::asInt() const {
+  const double v = scalarNumber();
+  if (v != std::floor(v) || std::fabs(v) > 1e9) fail("expected an integer, got " + describe());
+  return static_cast<int>(v);
+}
+
+double YamlNode::asDouble() const { return scalarNumber(); }
+
+double YamlNode::asPositive() const {
+  const double v = scalarNumber();
+  if (!(v > 0.0)) fail("expected a positive number, got " + describe());
+  return v;
+}
+
+double YamlNode::asNonNegative() const {
+  const double v = scalarNumber();
+  if (v < 0.0) fail("expected a number >= 0, got " + describe());
+  return v;
+}
+
+Eigen::Vector3d YamlNode::asVec3() const { return asVector(3); }
+
+Eigen::VectorXd YamlNode::asVector(int expectedSize, bool allowInfinite) const {
+  if (node_.IsScalar() && expectedSize == 1) return Eigen::VectorXd::Constant(1, scalarNumber(allowInfinite));
+  if (!node_.IsSequence())
+    fail(expectedSize >= 0 ? "expected a list of " + std::to_string(expectedSize) + " numbers, got " + describe()
+                           : "expected a list of numbers, got " + describe());
+  if (expectedSize >= 0 && static_cast<int>(node_.size()) != expectedSize)
+    fail("expected a list of " + std::to_string(expectedSize) + " numbers, got " + std::to_string(node_.size()));
+  Eigen::VectorXd v(node_.size());
+  for (size_t i = 0; i < node_.size(); ++i) v[static_cast<Eigen::Index>(i)] = at(i).scalarNumber(allowInfinite);
+  return v;
+}
+
+Eigen::MatrixXd YamlNode::asMatrix(int expectedRows, int expectedCols) const {
+  const size_t rows = size();
+  if (expectedRows >= 0 && static_cast<int>(rows) != expectedRows)
+    fail("expected " + std::to_string(expectedRows) + " rows, got " + std::to_string(rows));
+  Eigen::MatrixXd out;
+  for (size_t i = 0; i < rows; ++i) {
+    const Eigen::VectorXd row = at(i).asVector(expectedCols);
+    if (i == 0) out.resize(static_cast<Eigen::Index>(rows), row.size());
+    if (row.size() != out.cols()) at(i).fail("expected " + std::to_string(out.cols()) + " numbers in every row");
+    out.row(static_cast<Eigen::Index>(i)) = row.transpose();
+  }
+  return out;
+}
+
+}  // namespace trispace::io

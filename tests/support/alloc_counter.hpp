@@ -1,0 +1,21 @@
+#pragma once
+// Counting heap allocations in a test binary. Exactly one .cpp of the binary includes
+// "support/alloc_counter_impl.hpp", which replaces the global operator new.
+#include <atomic>
+#include <cstddef>
+
+namespace trispace::test {
+
+std::size_t allocationCount();
+
+// Counts the allocations made while it is alive.
+class AllocationScope {
+ public:
+  AllocationScope() : start_(allocationCount()) {}
+  std::size_t count() const { return allocationCount() - start_; }
+
+ private:
+  std::size_t start_;
+};
+
+}  // namespace trispace::test

@@ -1,0 +1,52 @@
+#pragma once
+// The allocation counter of alloc_counter.hpp. Include in exactly one .cpp of a test binary.
+//
+// It interposes the C allocator (malloc and friends, forwarding to glibc's own __libc_*
+// functions), so it sees every heap allocation: operator new (which calls malloc) as well as
+// Eigen's aligned allocations, which bypass operator new.
+#include <cerrno>
+#include <cstddef>
+
+#include "support/alloc_counter.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void __libc_free(void*);
+}
+
+namespace trispace::test {
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+}
+std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+}  // namespace trispace::test
+
+extern "C" {
+void* malloc(std::size_t size) {
+  trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) { return memalign(alignment, size); }
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  void* p = memalign(alignment, size);
+  if (!p) return ENOMEM;
+  *out = p;
+  return 0;
+}
+void free(void* p) { __libc_free(p); }
+}
