@@ -99,18 +99,22 @@ void updateCableKinematics(const Model& model, Data& data, ConstVecRef q) {
   cableJacobian(model, data);
 }
 
-void updateModel(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot) {
+void updateDynamics(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot) {
   updateCableKinematics(model, data, q);
   linkVelocities(model, data, qdot);
-  operationalPose(model, data);
-  operationalJacobian(model, data);
-  operationalBias(model, data);
   compositeInertias(model, data);
   massMatrix(model, data);
   gravityTerms(model, data);
   coriolisTerms(model, data);
   actuationMatrix(model, data);
   data.Mllt.compute(data.M);
+}
+
+void updateModel(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot) {
+  updateDynamics(model, data, q, qdot);
+  operationalPose(model, data);
+  operationalJacobian(model, data);
+  operationalBias(model, data);
 }
 
 void forwardDynamics(const Model& model, Data& data, ConstVecRef a, Eigen::Ref<VecX> qdd) {

@@ -27,6 +27,10 @@ void actuationMatrix(const Model& model, Data& data);
 // Cholesky factor of M. This is "one full model update".
 void updateModel(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot);
 
+// What forward dynamics needs, without the operational-space terms: poses, velocities, l, L, M,
+// C, G, B and the Cholesky factor of M (what a simulator integrates with).
+void updateDynamics(const Model& model, Data& data, ConstVecRef q, ConstVecRef qdot);
+
 // Only what forward kinematics from cable lengths needs: poses, l, L.
 void updateCableKinematics(const Model& model, Data& data, ConstVecRef q);
 

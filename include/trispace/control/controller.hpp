@@ -1,0 +1,132 @@
+#pragma once
+// The reactive tri-space controller (paper Sections IV-V): one convex QP per control step over
+// z = [qdd; a] that resolves the kinematic and the actuation redundancy at once,
+//
+//   min  ||qdd - qdd_T||^2 + alpha a^T W_a a + beta ||qdd - qdd_A||^2          eqs (21) (26) (27) (31)
+//   s.t. M qdd + C + G = B a,   a_min <= a <= a_max,   Phi [qdd; a] <= rho      eq (25)
+//
+// with the tracking target qdd_T = J_W+ b + (I - J_W+ J) D J_W+ b (eq 23) from the PD law b
+// (eq 18). step() allocates nothing and never throws; its actuation is always within bounds and
+// never NaN. The maths, including the orientation error on SO(3), is in docs/controller.md.
+
+#include <chrono>
+#include <memory>
+#include <vector>
+
+#include "trispace/control/avoidance.hpp"
+#include "trispace/qp/qp.hpp"
+
+namespace trispace {
+
+// The rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix.
+Vec3 rotationLog(const Mat3& r);
+// Orientation error on SO(3): the rotation vector of R_d R^T, world frame, with R_d from XYZ
+// Euler angles. Zero whenever the rotations are equal, whatever Euler triple describes R_d.
+Vec3 orientationError(const Vec3& eulerDesired, const Mat3& actual);
+
+// e = x_d - x for every operational row at the pose held in `data` (after operationalPose):
+// position rows subtract, orientation rows take orientationError. Allocation-free.
+void operationalError(const Model& model, const Data& data, const VecX& xDesired, Eigen::Ref<VecX> e);
+
+struct ControllerSettings {
+  VecX kp, kd;  // r: diagonal PD gains (empty: 200 and 28 on every row, the paper's BMArm gains)
+  VecX wq;      // n: diagonal of W_q (empty: ones)
+  VecX wa;      // m + p: diagonal of W_a (empty: ones)
+  // Damped weighted pseudo-inverse: lambda^2 = pinvDamping^2 (1 - (sigma_min / pinvEpsilon)^2)
+  // when the smallest singular value of J W_q^-1/2 falls below pinvEpsilon, else 0.
+  double pinvEpsilon = 1e-3;
+  double pinvDamping = 1e-2;
+  ManipulabilitySettings manipulability;
+  InterferenceSettings interference;
+  JointLimitSettings jointLimits;
+  qp::Settings qp;
+};
+
+enum class StepStatus {
+  Ok,               // the QP was solved
+  QpInfeasible,     // no actuation satisfies the constraints: last feasible actuation returned
+  QpMaxIterations,  // the QP hit its iteration limit: last feasible actuation returned
+  QpFailed,         // any other QP failure: last feasible actuation returned
+  InvalidInput,     // NaN/inf in the state, reference or parameters: last feasible actuation
+};
+const char* stepStatusName(StepStatus status);
+
+// The operational reference at t_k: x_d, xdot_d, xddot_d (r each; for orientation rows XYZ
+// Euler angles and their first and second derivatives).
+struct Reference {
+  explicit Reference(int r = 0) : x(VecX::Zero(r)), xd(VecX::Zero(r)), xdd(VecX::Zero(r)) {}
+  VecX x, xd, xdd;
+};
+
+struct StepOutput {
+  StepOutput() = default;
+  explicit StepOutput(const Model& model);
+  StepStatus status = StepStatus::Ok;
+  VecX qdd;   // n
+  VecX a;     // m + p: [f; tau]
+  VecX e;     // r: tracking error (orientation rows: rotation vector of R_d R^T)
+  VecX edot;  // r
+  VecX x;     // r: operational pose at q
+  double gt = 0.0, gf = 0.0, ga = 0.0;  // cost terms at the returned (qdd, a)
+  double manipulability = 0.0;           // K(q)
+  double minDistance = 0.0;              // smallest interference distance (NaN without the term)
+  int activeBounds = 0;                  // actuation bounds at their limit
+  int hardRows = 0;                      // hard rows in this QP
+  unsigned hardRowMask = 0;              // bit i: avoidance term i added a hard row
+  int qpIterations = 0;
+  double stepTimeUs = 0.0;               // wall time of step()
+};
+
+class ReactiveController {
+ public:
+  // The Model must outlive the controller. Throws ConfigError for inconsistent settings.
+  ReactiveController(const Model& model, const ControllerSettings& settings);
+
+  // theta = [d_1..d_n, ln alpha, ln beta] (eq 24); ln beta = -inf switches avoidance off.
+  // One step: q, qdot (estimated), the reference at t_k and the control period Ts.
+  StepStatus step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta, double Ts,
+                  StepOutput& out) noexcept;
+
+  // Forget the warm start and the last feasible actuation (a new run).
+  void reset();
+
+  const Model& model() const { return model_; }
+  const Data& data() const { return data_; }
+  const ControllerSettings& settings() const { return settings_; }
+  const std::vector<std::unique_ptr<AvoidanceTerm>>& avoidance() const { return terms_; }
+  const InterferenceTerm* interference() const { return interference_; }
+  // Intermediate quantities of the last step, for diagnostics and tests: the PD law b (eq 18),
+  // the tracking target qdd_T (eq 23) and the avoiding acceleration qdd_A (eq 36).
+  const VecX& pdLaw() const { return b_; }
+  const VecX& trackingAcceleration() const { return qddT_; }
+  const VecX& avoidingAcceleration() const { return qddA_; }
+  // The default parameter vector: d = 0, ln alpha, ln beta.
+  static VecX defaultTheta(const Model& model, double alpha, double beta);
+
+ private:
+  void trackingTarget(const Reference& ref, const VecX& theta, StepOutput& out) noexcept;
+  void fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept;
+
+  const Model& model_;
+  ControllerSettings settings_;
+  Data data_;
+  Manipulability manipulability_;
+  std::vector<std::unique_ptr<AvoidanceTerm>> terms_;
+  InterferenceTerm* interference_ = nullptr;
+  bool manipulabilityIsTerm_ = false;
+
+  qp::Problem problem_;
+  qp::Solver solver_;
+  qp::Result result_;
+  bool warm_ = false;
+  double lastAlpha_ = -1.0, lastBeta_ = -1.0;
+  VecX lastFeasible_;
+
+  // Scratch (sized once).
+  VecX wqInv_, b_, y_, dy_, qddT_, qddA_, tmpR_, tmpN_;
+  MatX Jw_, JWJ_;
+  Eigen::LLT<MatX> jwjLlt_;
+  Eigen::SelfAdjointEigenSolver<MatX> jwjEig_;
+};
+
+}  // namespace trispace

@@ -1,0 +1,43 @@
+#pragma once
+// Unilateral dexterity K(q) of the cable actuation (paper eqs 33-34, after Kurtz and Hayward):
+//
+//   K = sigma_min(L_M) / sigma_max(L_M) * sqrt(m + 1) eta / sqrt(eta^2 + 1)
+//
+// where L_M holds the columns of L for the dofs the cables must drive (the passive dofs; all
+// dofs of an MCDR), and eta is the smallest element of the unit vector along the projection of
+// [1 ... 1] onto the null space of L_M^T (the cable forces that produce no joint wrench). K is 1
+// at unilateral isotropy, 0 when the cables lose the ability to produce an arbitrary wrench, and
+// negative when no strictly positive internal force exists. Its gradient is analytic (from the
+// cable-length Hessians), so the avoidance term needs no finite differences.
+
+#include <Eigen/Eigenvalues>
+
+#include "trispace/kinematics/cable_hessian.hpp"
+
+namespace trispace {
+
+class Manipulability {
+ public:
+  explicit Manipulability(const Model& model);
+
+  // K(q) and, when withGradient, dK/dq (n). Requires cableJacobian at q. Allocation-free.
+  double evaluate(const Model& model, const Data& data, bool withGradient) noexcept;
+
+  double value() const { return value_; }
+  const VecX& gradient() const { return gradient_; }
+  // The dofs whose columns form L_M.
+  const std::vector<int>& cableDofs() const { return dofs_; }
+
+ private:
+  std::vector<int> dofs_;
+  int m_ = 0, nm_ = 0;
+  double value_ = 0.0;
+  VecX gradient_;
+  CableHessianWorkspace hessian_;
+  MatX LM_, dLM_, gram_;
+  Eigen::SelfAdjointEigenSolver<MatX> eig_;
+  Eigen::LLT<MatX> gramLlt_;
+  VecX ones_, w_, nullVec_, nhat_, uMin_, uMax_, vMin_, vMax_, tmpM_, tmpN_, dn_;
+};
+
+}  // namespace trispace

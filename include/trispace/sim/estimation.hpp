@@ -1,0 +1,80 @@
+#pragma once
+// Sensing and state estimation (paper Section IV-D, Fig. 2): cable-length feedback with additive
+// white Gaussian noise, active-joint encoders, forward kinematics from the cable lengths, and a
+// velocity estimate. All allocation-free after construction.
+
+#include <Eigen/Cholesky>
+#include <cstdint>
+#include <random>
+
+#include "trispace/model/data.hpp"
+
+namespace trispace {
+
+struct ForwardKinematicsSettings {
+  int maxIterations = 30;
+  double tolerance = 1e-13;      // m: done when ||s1(q) - l|| falls below it (exact lengths)
+  double stepTolerance = 1e-11;  // done when the step falls below it (noisy, inconsistent lengths)
+  double damping = 1e-9;         // initial Levenberg-Marquardt damping (relative to max diag J^T J)
+};
+
+struct FkResult {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;  // ||s1(q) - l|| at the returned q
+};
+
+// q from cable lengths: minimises ||s1(q) - l||^2 over the passive dofs (the active ones are
+// fixed to given values) by Levenberg-Marquardt, warm-started at the q passed in.
+class ForwardKinematicsSolver {
+ public:
+  ForwardKinematicsSolver(const Model& model, const ForwardKinematicsSettings& settings = {});
+  FkResult solve(const VecX& lengths, const VecX& activeValues, VecX& q) noexcept;
+  const std::vector<int>& passiveDofs() const { return passive_; }
+
+ private:
+  const Model& model_;
+  ForwardKinematicsSettings settings_;
+  Data data_;
+  std::vector<int> passive_;
+  MatX Jp_, JtJ_;
+  VecX residual_, step_, grad_, qTrial_, lTrial_;
+  Eigen::LLT<MatX> llt_;
+};
+
+struct SensingSettings {
+  bool perfect = false;          // estimate = the true state (no sensing, no FK)
+  double lengthNoiseStd = 0.0;   // m, additive white Gaussian noise on each cable length
+  double encoderNoiseStd = 0.0;  // rad or m, on each active joint
+  // Velocity: backward difference of the estimated q, low-pass filtered with this cut-off
+  // (first order; 0 = no filter).
+  double velocityCutoffHz = 0.0;
+  ForwardKinematicsSettings fk;
+};
+
+class StateEstimator {
+ public:
+  StateEstimator(const Model& model, const SensingSettings& settings);
+  // Starts a run at the known initial state, with the noise stream `seed`.
+  void reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed);
+  // Measures the true state (cable lengths with noise, encoders) and estimates q and qdot.
+  // Returns false when forward kinematics did not converge (the estimate is then kept finite).
+  bool update(const VecX& qTrue, const VecX& qdotTrue, double Ts) noexcept;
+
+  const VecX& q() const { return q_; }
+  const VecX& qdot() const { return qdot_; }
+  const VecX& measuredLengths() const { return lengths_; }
+  const FkResult& lastFk() const { return fkResult_; }
+
+ private:
+  const Model& model_;
+  SensingSettings settings_;
+  Data data_;
+  ForwardKinematicsSolver fk_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  VecX q_, qdot_, qPrev_, lengths_, active_;
+  FkResult fkResult_;
+};
+
+}  // namespace trispace

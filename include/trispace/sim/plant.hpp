@@ -1,0 +1,79 @@
+#pragma once
+// The simulated robot (paper Section IV-D): forward dynamics integrated with RK4, the actuation
+// held over each control period (zero-order hold, eq 44), in one of two actuation modes:
+//   force   a* is applied to the plant's own (possibly perturbed) dynamics;
+//   length  the paper's mode: the controller's model integrates its forward dynamics over one
+//           period from a* and the estimated state; the predicted pose becomes cable-length
+//           commands l = s1(q_pred) (and position commands for the active joints); the plant,
+//           whose cables are ideal and position controlled, goes where the lengths put it
+//           (forward kinematics of the commanded lengths).
+
+#include <cstdint>
+#include <memory>
+
+#include "trispace/model/data.hpp"
+
+namespace trispace {
+
+enum class ActuationMode { Force, Length };
+
+struct PlantSettings {
+  ActuationMode mode = ActuationMode::Length;
+  int substeps = 5;  // RK4 steps per control period
+  // The plant's inertial parameters against the controller's model: every mass and inertia is
+  // multiplied by scale * (1 + U(-randomRelative, randomRelative)), drawn once per link.
+  double massScale = 1.0;
+  double inertiaScale = 1.0;
+  double randomRelative = 0.0;
+  std::uint64_t seed = 1;
+};
+
+// A copy of the model with the plant's inertial parameters (identical when nothing is perturbed).
+Model perturbedModel(const Model& model, const PlantSettings& settings);
+
+// Integrates qdd = FD(q, qdot, a) over `duration` with `substeps` RK4 steps, in place.
+// Allocation-free given the scratch buffers of an Integrator.
+class Integrator {
+ public:
+  explicit Integrator(const Model& model);
+  // Returns false if the state became non-finite.
+  bool integrate(const Model& model, Data& data, VecX& q, VecX& qdot, const VecX& a, double duration,
+                 int substeps) noexcept;
+
+ private:
+  VecX k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, qs_, vs_;
+  void derivative(const Model& model, Data& data, const VecX& q, const VecX& v, const VecX& a, VecX& dq,
+                  VecX& dv) noexcept;
+};
+
+class ForwardKinematicsSolver;
+
+class Plant {
+ public:
+  // controllerModel: the model the controller uses (and, in length mode, predicts with).
+  Plant(const Model& controllerModel, const PlantSettings& settings);
+  ~Plant();
+
+  void reset(const VecX& q0, const VecX& qdot0);
+  // Applies a over Ts. qEst, qdotEst: the controller's state estimate (length mode predicts from
+  // it). Returns false when the state became non-finite or the commanded lengths could not be
+  // reached.
+  bool step(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst) noexcept;
+
+  const VecX& q() const { return q_; }
+  const VecX& qdot() const { return qdot_; }
+  const Model& truth() const { return *truth_; }
+  const VecX& lengthCommand() const { return lengthCommand_; }
+  const PlantSettings& settings() const { return settings_; }
+
+ private:
+  const Model& controllerModel_;
+  PlantSettings settings_;
+  std::unique_ptr<Model> truth_;
+  Data truthData_, predictData_;
+  Integrator integrator_;
+  std::unique_ptr<ForwardKinematicsSolver> fk_;
+  VecX q_, qdot_, qPred_, qdotPred_, lengthCommand_, activeCommand_;
+};
+
+}  // namespace trispace

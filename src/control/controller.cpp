@@ -1,0 +1,304 @@
+#include "trispace/control/controller.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/model/spatial.hpp"
+
+namespace trispace {
+
+const char* stepStatusName(StepStatus status) {
+  switch (status) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::QpInfeasible: return "qp_infeasible";
+    case StepStatus::QpMaxIterations: return "qp_max_iterations";
+    case StepStatus::QpFailed: return "qp_failed";
+    case StepStatus::InvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+StepOutput::StepOutput(const Model& model)
+    : qdd(VecX::Zero(model.n)),
+      a(VecX::Zero(model.m + model.p)),
+      e(VecX::Zero(model.r)),
+      edot(VecX::Zero(model.r)),
+      x(VecX::Zero(model.r)) {}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+VecX orDefault(const VecX& v, int size, double value, const char* name) {
+  if (v.size() == 0) return VecX::Constant(size, value);
+  if (v.size() != size)
+    throw ConfigError(std::string("controller.") + name + ": expected " + std::to_string(size) + " values, got " +
+                      std::to_string(v.size()));
+  if (!v.allFinite() || (v.array() <= 0.0).any())
+    throw ConfigError(std::string("controller.") + name + ": every value must be positive and finite");
+  return v;
+}
+
+// A feasible starting actuation: the smallest cable forces, zero efforts where the bounds allow.
+VecX restingActuation(const Model& model) {
+  VecX a(model.m + model.p);
+  for (int i = 0; i < a.size(); ++i) a[i] = std::min(model.aMax[i], std::max(model.aMin[i], 0.0));
+  return a;
+}
+
+// Rows of operational space s: [first, first + position rows) are positions, then 3 orientation
+// rows unless it is a position space.
+int positionRows(const OperationalSpace& op) {
+  if (op.kind == OpSpaceKind::Orientation) return 0;
+  return op.dim() - (op.kind == OpSpaceKind::Pose ? 3 : 0);
+}
+
+}  // namespace
+
+Vec3 rotationLog(const Mat3& r) {
+  Eigen::Quaterniond q(r);
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  const double s = q.vec().norm();
+  if (s < 1e-12) return 2.0 * q.vec();  // small angle: log ~ 2 v
+  return (2.0 * std::atan2(s, q.w()) / s) * q.vec();
+}
+
+Vec3 orientationError(const Vec3& eulerDesired, const Mat3& actual) {
+  return rotationLog(eulerXYZToRotation(eulerDesired) * actual.transpose());
+}
+
+void operationalError(const Model& model, const Data& data, const VecX& xDesired, Eigen::Ref<VecX> e) {
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    const int start = model.opRowStart[s];
+    const int pos = positionRows(op);
+    for (int i = start; i < start + pos; ++i) e[i] = xDesired[i] - data.x[i];
+    if (op.kind != OpSpaceKind::Position)
+      e.segment<3>(start + pos) = orientationError(xDesired.segment<3>(start + pos), data.R[op.link - 1]);
+  }
+}
+
+ReactiveController::ReactiveController(const Model& model, const ControllerSettings& settings)
+    : model_(model),
+      settings_(settings),
+      data_(model),
+      manipulability_(model),
+      problem_(model.n + model.m + model.p, model.n, 3),
+      solver_(model.n + model.m + model.p, model.n, 3, settings.qp),
+      result_(model.n + model.m + model.p, model.n, 3),
+      lastFeasible_(restingActuation(model)),
+      wqInv_(VecX::Zero(model.n)),
+      b_(VecX::Zero(model.r)),
+      y_(VecX::Zero(model.n)),
+      dy_(VecX::Zero(model.n)),
+      qddT_(VecX::Zero(model.n)),
+      qddA_(VecX::Zero(model.n)),
+      tmpR_(VecX::Zero(model.r)),
+      tmpN_(VecX::Zero(model.n)),
+      Jw_(MatX::Zero(model.r, model.n)),
+      JWJ_(MatX::Zero(model.r, model.r)),
+      jwjLlt_(model.r),
+      jwjEig_(model.r) {
+  if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
+  settings_.kp = orDefault(settings.kp, model.r, 200.0, "kp");
+  settings_.kd = orDefault(settings.kd, model.r, 28.0, "kd");
+  settings_.wq = orDefault(settings.wq, model.n, 1.0, "wq");
+  settings_.wa = orDefault(settings.wa, model.m + model.p, 1.0, "wa");
+  wqInv_ = settings_.wq.cwiseInverse();
+
+  if (settings.manipulability.common.enabled) {
+    terms_.push_back(std::make_unique<ManipulabilityTerm>(model, settings.manipulability));
+    manipulabilityIsTerm_ = true;
+  }
+  if (settings.interference.common.enabled) {
+    auto term = std::make_unique<InterferenceTerm>(model, settings.interference);
+    interference_ = term.get();
+    terms_.push_back(std::move(term));
+  }
+  if (settings.jointLimits.common.enabled) terms_.push_back(std::make_unique<JointLimitTerm>(model, settings.jointLimits));
+
+  // Constant parts of the QP: qdd is free, a is bounded.
+  const int n = model.n;
+  problem_.lb.head(n).setConstant(-kInf);
+  problem_.ub.head(n).setConstant(kInf);
+  problem_.lb.tail(model.m + model.p) = model.aMin;
+  problem_.ub.tail(model.m + model.p) = model.aMax;
+  problem_.H.setZero();
+  problem_.c.setZero();
+}
+
+VecX ReactiveController::defaultTheta(const Model& model, double alpha, double beta) {
+  VecX theta = VecX::Zero(model.n + 2);
+  theta[model.n] = std::log(alpha);
+  theta[model.n + 1] = beta > 0.0 ? std::log(beta) : -kInf;
+  return theta;
+}
+
+void ReactiveController::reset() {
+  warm_ = false;
+  solver_.resetWarmStart();
+  lastAlpha_ = lastBeta_ = -1.0;
+  lastFeasible_ = restingActuation(model_);
+}
+
+void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta, StepOutput& out) noexcept {
+  const Model& model = model_;
+  Data& d = data_;
+  out.x = d.x;
+  // Errors and the PD law b = xdd_d - Jdot qdot + Kd edot + Kp e (eq 18), row by row; orientation
+  // rows work with rotation vectors and angular velocities (docs/controller.md).
+  operationalError(model, d, ref.x, out.e);
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    const int start = model.opRowStart[s];
+    const int pos = positionRows(op);
+    for (int i = start; i < start + pos; ++i) {
+      out.edot[i] = ref.xd[i] - d.Jtask.row(i).dot(d.qdot);
+      b_[i] = ref.xdd[i] - d.Jtaskdot_qdot[i];
+    }
+    if (op.kind != OpSpaceKind::Position) {
+      const int o = start + pos;
+      const Vec3 eta = ref.x.segment<3>(o), etaDot = ref.xd.segment<3>(o), etaDdot = ref.xdd.segment<3>(o);
+      const Mat3 E = eulerXYZRateMatrix(eta);
+      const Vec3 wd = E * etaDot;
+      const Vec3 wdDot = E * etaDdot + eulerXYZRateMatrixDot(eta, etaDot) * etaDot;
+      out.edot.segment<3>(o) = wd - d.Jtask.middleRows<3>(o) * d.qdot;
+      b_.segment<3>(o) = wdDot - d.Jtaskdot_qdot.segment<3>(o);
+    }
+  }
+  b_ += settings_.kd.cwiseProduct(out.edot) + settings_.kp.cwiseProduct(out.e);
+
+  // Weighted, damped pseudo-inverse: y = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 b (eqs 20, 22).
+  Jw_ = d.Jtask * wqInv_.asDiagonal();
+  JWJ_.noalias() = Jw_ * d.Jtask.transpose();
+  jwjEig_.compute(JWJ_, Eigen::EigenvaluesOnly);
+  const double sigmaMin = std::sqrt(std::max(0.0, jwjEig_.eigenvalues()[0]));
+  if (sigmaMin < settings_.pinvEpsilon) {
+    const double ratio = sigmaMin / settings_.pinvEpsilon;
+    JWJ_.diagonal().array() += settings_.pinvDamping * settings_.pinvDamping * (1.0 - ratio * ratio);
+  }
+  jwjLlt_.compute(JWJ_);
+  tmpR_ = b_;
+  jwjLlt_.solveInPlace(tmpR_);
+  y_.noalias() = Jw_.transpose() * tmpR_;
+  // qdd_T = y + (I - J_W+ J) D y (eq 23).
+  dy_ = theta.head(model.n).cwiseProduct(y_);
+  tmpR_.noalias() = d.Jtask * dy_;
+  jwjLlt_.solveInPlace(tmpR_);
+  qddT_ = y_ + dy_;
+  qddT_.noalias() -= Jw_.transpose() * tmpR_;
+}
+
+void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept {
+  out.status = status;
+  out.a = lastFeasible_.cwiseMax(model_.aMin).cwiseMin(model_.aMax);
+  if (modelValid) {
+    forwardDynamics(model_, data_, out.a, out.qdd);
+    if (!out.qdd.allFinite()) out.qdd.setZero();
+  } else {
+    out.qdd.setZero();
+  }
+}
+
+StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta, double Ts,
+                                    StepOutput& out) noexcept {
+  const auto start = std::chrono::steady_clock::now();
+  const Model& model = model_;
+  const int n = model.n, na = model.m + model.p;
+  out.hardRows = 0;
+  out.hardRowMask = 0;
+  out.qpIterations = 0;
+  out.activeBounds = 0;
+  auto finish = [&](StepStatus status) {
+    out.status = status;
+    out.stepTimeUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    return status;
+  };
+
+  const bool sizesOk = q.size() == n && qdot.size() == n && theta.size() == n + 2 && ref.x.size() == model.r &&
+                       ref.xd.size() == model.r && ref.xdd.size() == model.r;
+  const bool finite = sizesOk && q.allFinite() && qdot.allFinite() && ref.x.allFinite() && ref.xd.allFinite() &&
+                      ref.xdd.allFinite() && theta.head(n + 1).allFinite() && !std::isnan(theta[n + 1]) &&
+                      theta[n + 1] < 700.0 && std::isfinite(Ts) && Ts > 0.0;
+  if (!finite) {
+    fallback(StepStatus::InvalidInput, false, out);
+    return finish(StepStatus::InvalidInput);
+  }
+
+  updateModel(model, data_, q, qdot);
+  if (!data_.M.allFinite() || !data_.x.allFinite() || data_.Mllt.info() != Eigen::Success) {
+    fallback(StepStatus::InvalidInput, false, out);
+    return finish(StepStatus::InvalidInput);
+  }
+  const double alpha = std::exp(theta[n]);
+  const double beta = std::exp(theta[n + 1]);  // 0 when ln beta = -inf
+
+  trackingTarget(ref, theta, out);
+
+  // Avoidance: the avoiding acceleration (eqs 32, 36) and the hard rows (eq 30).
+  qddA_.setZero();
+  problem_.nin = 0;
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    AvoidanceTerm& term = *terms_[t];
+    term.evaluate(model, data_);
+    const AvoidanceState& st = term.state();
+    if (beta > 0.0 && st.weight > 0.0) {
+      tmpN_ = term.common().k1 * st.gradient - data_.qdot;
+      qddA_ += (st.weight / Ts) * tmpN_;
+    }
+    if (st.hardActive && problem_.nin < problem_.Ain.rows()) {
+      const int row = problem_.nin++;
+      problem_.Ain.row(row).head(n) = -Ts * st.gradient.transpose();
+      problem_.Ain.row(row).tail(na).setZero();
+      problem_.bin[row] = st.gradient.dot(data_.qdot) - term.common().hardRate;
+      out.hardRowMask |= 1u << t;
+    }
+  }
+  out.hardRows = problem_.nin;
+  out.manipulability = manipulabilityIsTerm_ ? terms_.front()->state().h : manipulability_.evaluate(model, data_, false);
+  out.minDistance = interference_ ? interference_->state().h : std::numeric_limits<double>::quiet_NaN();
+
+  // The QP over z = [qdd; a]: 1/2 z^T H z + c^T z equals V of eq (21) up to a constant.
+  const bool hChanged = alpha != lastAlpha_ || beta != lastBeta_;
+  if (hChanged) {
+    problem_.H.setZero();
+    problem_.H.diagonal().head(n).setConstant(2.0 * (1.0 + beta));
+    problem_.H.diagonal().tail(na) = 2.0 * alpha * settings_.wa;
+    lastAlpha_ = alpha;
+    lastBeta_ = beta;
+  }
+  problem_.c.head(n) = -2.0 * qddT_;
+  if (beta > 0.0) problem_.c.head(n) -= 2.0 * beta * qddA_;
+  problem_.Aeq.leftCols(n) = data_.M;
+  problem_.Aeq.rightCols(na) = -data_.B;
+  problem_.beq = -data_.C - data_.G;
+
+  // H only changes with theta; the solver then refactorises it, otherwise it reuses the factor.
+  const qp::Status qs = solver_.solve(problem_, result_, warm_);
+  out.qpIterations = result_.iterations;
+  if (qs != qp::Status::Optimal || !result_.z.allFinite()) {
+    warm_ = false;
+    const StepStatus status = qs == qp::Status::Infeasible      ? StepStatus::QpInfeasible
+                              : qs == qp::Status::MaxIterations ? StepStatus::QpMaxIterations
+                                                                : StepStatus::QpFailed;
+    fallback(status, true, out);
+  } else {
+    warm_ = true;
+    out.qdd = result_.z.head(n);
+    // Exactly inside the bounds (the solver meets them to round-off).
+    out.a = result_.z.tail(na).cwiseMax(model.aMin).cwiseMin(model.aMax);
+    lastFeasible_ = out.a;
+    out.status = StepStatus::Ok;
+    for (int i = 0; i < na; ++i)
+      if (out.a[i] <= model.aMin[i] || out.a[i] >= model.aMax[i]) ++out.activeBounds;
+  }
+
+  out.gt = (out.qdd - qddT_).squaredNorm();
+  out.gf = out.a.dot(settings_.wa.cwiseProduct(out.a));
+  out.ga = (out.qdd - qddA_).squaredNorm();
+  return finish(out.status);
+}
+
+}  // namespace trispace

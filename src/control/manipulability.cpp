@@ -1,0 +1,102 @@
+#include "trispace/control/manipulability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trispace {
+
+namespace {
+
+std::vector<int> passiveDofs(const Model& model) {
+  std::vector<int> dofs;
+  for (int i = 0; i < model.n; ++i) {
+    if (std::find(model.activeDofs.begin(), model.activeDofs.end(), i) == model.activeDofs.end()) dofs.push_back(i);
+  }
+  return dofs;
+}
+
+}  // namespace
+
+Manipulability::Manipulability(const Model& model)
+    : dofs_(passiveDofs(model)),
+      m_(model.m),
+      nm_(static_cast<int>(dofs_.size())),
+      gradient_(VecX::Zero(model.n)),
+      hessian_(model),
+      LM_(model.m, nm_),
+      dLM_(model.m, nm_),
+      gram_(nm_, nm_),
+      eig_(nm_),
+      gramLlt_(nm_),
+      ones_(VecX::Ones(model.m)),
+      w_(nm_),
+      nullVec_(model.m),
+      nhat_(model.m),
+      uMin_(model.m),
+      uMax_(model.m),
+      vMin_(nm_),
+      vMax_(nm_),
+      tmpM_(model.m),
+      tmpN_(nm_),
+      dn_(model.m) {}
+
+double Manipulability::evaluate(const Model& model, const Data& data, bool withGradient) noexcept {
+  gradient_.setZero();
+  value_ = 0.0;
+  if (nm_ == 0 || m_ <= nm_) return value_;  // no actuation redundancy: K is not defined
+  for (int j = 0; j < nm_; ++j) LM_.col(j) = data.L.col(dofs_[j]);
+  gram_.noalias() = LM_.transpose() * LM_;
+  eig_.compute(gram_);
+  if (eig_.info() != Eigen::Success) return value_;
+  const double lmin = eig_.eigenvalues()[0], lmax = eig_.eigenvalues()[nm_ - 1];
+  if (!(lmax > 0.0) || !(lmin > 1e-24 * lmax)) return value_;  // rank deficient: K = 0
+  const double smin = std::sqrt(lmin), smax = std::sqrt(lmax);
+  vMin_ = eig_.eigenvectors().col(0);
+  vMax_ = eig_.eigenvectors().col(nm_ - 1);
+  uMin_.noalias() = LM_ * vMin_;
+  uMin_ /= smin;
+  uMax_.noalias() = LM_ * vMax_;
+  uMax_ /= smax;
+
+  // n = (I - L L^+) 1 = 1 - L w with w = (L^T L)^-1 L^T 1.
+  gramLlt_.compute(gram_);
+  w_.noalias() = LM_.transpose() * ones_;
+  gramLlt_.solveInPlace(w_);
+  nullVec_ = ones_;
+  nullVec_.noalias() -= LM_ * w_;
+  const double nnorm = nullVec_.norm();
+  if (!(nnorm > 1e-12 * std::sqrt(static_cast<double>(m_)))) return value_;
+  nhat_ = nullVec_ / nnorm;
+  Eigen::Index jmin = 0;
+  const double eta = nhat_.minCoeff(&jmin);
+  const double root = std::sqrt(static_cast<double>(m_) + 1.0);
+  const double g = root * eta / std::sqrt(eta * eta + 1.0);
+  const double ratio = smin / smax;
+  value_ = ratio * g;
+  if (!withGradient) return value_;
+
+  const double dg = root / std::pow(eta * eta + 1.0, 1.5);
+  cableJacobianDerivatives(model, data, hessian_);
+  for (int k = 0; k < model.n; ++k) {
+    const MatX& dL = hessian_.dL[k];
+    for (int j = 0; j < nm_; ++j) dLM_.col(j) = dL.col(dofs_[j]);
+    if (dLM_.isZero(0.0)) continue;
+    // d sigma = u^T dL v for simple singular values.
+    tmpM_.noalias() = dLM_ * vMin_;
+    const double dsmin = uMin_.dot(tmpM_);
+    tmpM_.noalias() = dLM_ * vMax_;
+    const double dsmax = uMax_.dot(tmpM_);
+    // dn = -(I - P) dL w - L (L^T L)^-1 dL^T n,  P = L (L^T L)^-1 L^T
+    tmpM_.noalias() = dLM_ * w_;
+    dn_ = -tmpM_;
+    tmpN_.noalias() = LM_.transpose() * tmpM_;
+    tmpN_.noalias() -= dLM_.transpose() * nullVec_;
+    gramLlt_.solveInPlace(tmpN_);
+    dn_.noalias() += LM_ * tmpN_;
+    const double deta = (dn_[jmin] - nhat_[jmin] * nhat_.dot(dn_)) / nnorm;
+    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio * dg * deta;
+  }
+  return value_;
+}
+
+}  // namespace trispace

@@ -1,0 +1,135 @@
+#include "trispace/sim/estimation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trispace/dynamics/dynamics.hpp"
+
+namespace trispace {
+
+namespace {
+
+std::vector<int> passiveDofsOf(const Model& model) {
+  std::vector<int> dofs;
+  for (int i = 0; i < model.n; ++i)
+    if (std::find(model.activeDofs.begin(), model.activeDofs.end(), i) == model.activeDofs.end()) dofs.push_back(i);
+  return dofs;
+}
+
+}  // namespace
+
+ForwardKinematicsSolver::ForwardKinematicsSolver(const Model& model, const ForwardKinematicsSettings& settings)
+    : model_(model),
+      settings_(settings),
+      data_(model),
+      passive_(passiveDofsOf(model)),
+      Jp_(model.m, static_cast<int>(passive_.size())),
+      JtJ_(static_cast<int>(passive_.size()), static_cast<int>(passive_.size())),
+      residual_(model.m),
+      step_(static_cast<int>(passive_.size())),
+      grad_(static_cast<int>(passive_.size())),
+      qTrial_(model.n),
+      lTrial_(model.m),
+      llt_(static_cast<int>(passive_.size())) {}
+
+FkResult ForwardKinematicsSolver::solve(const VecX& lengths, const VecX& activeValues, VecX& q) noexcept {
+  FkResult result;
+  for (int j = 0; j < model_.p; ++j) q[model_.activeDofs[j]] = activeValues[j];
+  const int np = static_cast<int>(passive_.size());
+  updateCableKinematics(model_, data_, q);
+  residual_ = data_.l - lengths;
+  double cost = residual_.squaredNorm();
+  double mu = settings_.damping;
+  bool rebuild = true;
+  while (result.iterations < settings_.maxIterations) {
+    if (np == 0 || std::sqrt(cost) <= settings_.tolerance) {
+      result.converged = true;
+      break;
+    }
+    ++result.iterations;
+    if (rebuild) {
+      for (int j = 0; j < np; ++j) Jp_.col(j) = data_.L.col(passive_[j]);
+      JtJ_.noalias() = Jp_.transpose() * Jp_;
+      grad_.noalias() = Jp_.transpose() * residual_;
+    }
+    // Levenberg-Marquardt step (J^T J + mu max(diag) I) dq = -J^T r.
+    const double shift = mu * std::max(JtJ_.diagonal().maxCoeff(), 1e-300);
+    JtJ_.diagonal().array() += shift;
+    llt_.compute(JtJ_);
+    JtJ_.diagonal().array() -= shift;
+    step_ = -grad_;
+    if (llt_.info() == Eigen::Success) llt_.solveInPlace(step_);
+    if (llt_.info() != Eigen::Success || !step_.allFinite()) {
+      mu *= 10.0;
+      rebuild = false;
+      continue;
+    }
+    qTrial_ = q;
+    for (int j = 0; j < np; ++j) qTrial_[passive_[j]] += step_[j];
+    updateCableKinematics(model_, data_, qTrial_);
+    lTrial_ = data_.l - lengths;
+    const double trialCost = lTrial_.squaredNorm();
+    if (trialCost <= cost) {
+      q = qTrial_;
+      residual_ = lTrial_;
+      cost = trialCost;
+      mu = std::max(0.1 * mu, 1e-15);
+      rebuild = true;
+      // Noisy lengths are inconsistent (m > n): at the least-squares solution the step vanishes.
+      if (step_.norm() <= settings_.stepTolerance) {
+        result.converged = true;
+        break;
+      }
+    } else {
+      mu *= 10.0;
+      rebuild = false;  // J^T J and J^T r at the accepted q are still valid
+    }
+  }
+  result.residual = std::sqrt(cost);
+  return result;
+}
+
+StateEstimator::StateEstimator(const Model& model, const SensingSettings& settings)
+    : model_(model),
+      settings_(settings),
+      data_(model),
+      fk_(model, settings.fk),
+      q_(model.qInitial),
+      qdot_(VecX::Zero(model.n)),
+      qPrev_(model.qInitial),
+      lengths_(VecX::Zero(model.m)),
+      active_(VecX::Zero(model.p)) {}
+
+void StateEstimator::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
+  q_ = q0;
+  qPrev_ = q0;
+  qdot_ = qdot0;
+  rng_.seed(seed);
+  normal_.reset();
+}
+
+bool StateEstimator::update(const VecX& qTrue, const VecX& qdotTrue, double Ts) noexcept {
+  if (settings_.perfect) {
+    q_ = qTrue;
+    qdot_ = qdotTrue;
+    return true;
+  }
+  updateCableKinematics(model_, data_, qTrue);
+  lengths_ = data_.l;
+  for (int c = 0; c < model_.m; ++c) lengths_[c] += settings_.lengthNoiseStd * normal_(rng_);
+  for (int j = 0; j < model_.p; ++j)
+    active_[j] = qTrue[model_.activeDofs[j]] + settings_.encoderNoiseStd * normal_(rng_);
+  qPrev_ = q_;
+  fkResult_ = fk_.solve(lengths_, active_, q_);
+  if (!q_.allFinite()) {
+    q_ = qPrev_;
+    return false;
+  }
+  // Velocity: backward difference, first-order low-pass filtered.
+  const double gain =
+      settings_.velocityCutoffHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * settings_.velocityCutoffHz * Ts) : 1.0;
+  qdot_ += gain * ((q_ - qPrev_) / Ts - qdot_);
+  return fkResult_.converged || fkResult_.residual < 1e-6;
+}
+
+}  // namespace trispace

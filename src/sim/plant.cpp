@@ -1,0 +1,97 @@
+#include "trispace/sim/plant.hpp"
+
+#include <random>
+
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/sim/estimation.hpp"
+
+namespace trispace {
+
+Model perturbedModel(const Model& model, const PlantSettings& settings) {
+  Model truth = model;
+  std::mt19937_64 rng(settings.seed);
+  std::uniform_real_distribution<double> u(-settings.randomRelative, settings.randomRelative);
+  for (Link& link : truth.links) {
+    const double massFactor = settings.massScale * (1.0 + (settings.randomRelative > 0 ? u(rng) : 0.0));
+    const double inertiaFactor = settings.inertiaScale * (1.0 + (settings.randomRelative > 0 ? u(rng) : 0.0));
+    link.mass *= massFactor;
+    link.inertia *= inertiaFactor;
+  }
+  // A finalized copy keeps its tables; the scaled masses and inertias remain valid (positive).
+  return truth;
+}
+
+Integrator::Integrator(const Model& model)
+    : k1q_(model.n), k1v_(model.n), k2q_(model.n), k2v_(model.n), k3q_(model.n), k3v_(model.n), k4q_(model.n),
+      k4v_(model.n), qs_(model.n), vs_(model.n) {}
+
+void Integrator::derivative(const Model& model, Data& data, const VecX& q, const VecX& v, const VecX& a, VecX& dq,
+                            VecX& dv) noexcept {
+  updateDynamics(model, data, q, v);
+  dq = v;
+  forwardDynamics(model, data, a, dv);
+}
+
+bool Integrator::integrate(const Model& model, Data& data, VecX& q, VecX& qdot, const VecX& a, double duration,
+                           int substeps) noexcept {
+  const double h = duration / substeps;
+  for (int s = 0; s < substeps; ++s) {
+    derivative(model, data, q, qdot, a, k1q_, k1v_);
+    qs_ = q + 0.5 * h * k1q_;
+    vs_ = qdot + 0.5 * h * k1v_;
+    derivative(model, data, qs_, vs_, a, k2q_, k2v_);
+    qs_ = q + 0.5 * h * k2q_;
+    vs_ = qdot + 0.5 * h * k2v_;
+    derivative(model, data, qs_, vs_, a, k3q_, k3v_);
+    qs_ = q + h * k3q_;
+    vs_ = qdot + h * k3v_;
+    derivative(model, data, qs_, vs_, a, k4q_, k4v_);
+    q += (h / 6.0) * (k1q_ + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
+    qdot += (h / 6.0) * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
+    if (!q.allFinite() || !qdot.allFinite()) return false;
+  }
+  return true;
+}
+
+Plant::Plant(const Model& controllerModel, const PlantSettings& settings)
+    : controllerModel_(controllerModel),
+      settings_(settings),
+      truth_(std::make_unique<Model>(perturbedModel(controllerModel, settings))),
+      truthData_(*truth_),
+      predictData_(controllerModel),
+      integrator_(controllerModel),
+      fk_(std::make_unique<ForwardKinematicsSolver>(*truth_)),
+      q_(controllerModel.qInitial),
+      qdot_(VecX::Zero(controllerModel.n)),
+      qPred_(VecX::Zero(controllerModel.n)),
+      qdotPred_(VecX::Zero(controllerModel.n)),
+      lengthCommand_(VecX::Zero(controllerModel.m)),
+      activeCommand_(VecX::Zero(controllerModel.p)) {}
+
+Plant::~Plant() = default;
+
+void Plant::reset(const VecX& q0, const VecX& qdot0) {
+  q_ = q0;
+  qdot_ = qdot0;
+}
+
+bool Plant::step(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst) noexcept {
+  if (settings_.mode == ActuationMode::Force) {
+    return integrator_.integrate(*truth_, truthData_, q_, qdot_, a, Ts, settings_.substeps);
+  }
+  // Length mode: predict with the controller's model from the estimate, command the lengths.
+  qPred_ = qEst;
+  qdotPred_ = qdotEst;
+  if (!integrator_.integrate(controllerModel_, predictData_, qPred_, qdotPred_, a, Ts, settings_.substeps)) return false;
+  updateCableKinematics(controllerModel_, predictData_, qPred_);
+  lengthCommand_ = predictData_.l;
+  for (int j = 0; j < controllerModel_.p; ++j) activeCommand_[j] = qPred_[controllerModel_.activeDofs[j]];
+  // The plant's pose: forward kinematics of the commanded lengths, from its current pose.
+  VecX& q = q_;
+  q = qPred_;  // the prediction is the natural starting guess (exact when the kinematics agree)
+  const FkResult fk = fk_->solve(lengthCommand_, activeCommand_, q);
+  qdot_ = qdotPred_;
+  return fk.converged && q_.allFinite() && qdot_.allFinite();
+}
+
+}  // namespace trispace

@@ -1,0 +1,43 @@
+// dL/dq_k (the cable-length Hessians) against central finite differences of L.
+#include <gtest/gtest.h>
+
+#include "support/random_models.hpp"
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/kinematics/cable_hessian.hpp"
+
+namespace trispace {
+namespace {
+
+void checkHessians(const Model& model, std::mt19937& rng, const std::string& label) {
+  Data data(model), plus(model), minus(model);
+  CableHessianWorkspace ws(model);
+  const double h = 1e-6;
+  for (int s = 0; s < 20; ++s) {
+    const VecX q = test::randomState(rng, model);
+    updateCableKinematics(model, data, q);
+    cableJacobianDerivatives(model, data, ws);
+    for (int k = 0; k < model.n; ++k) {
+      VecX qp = q, qm = q;
+      qp[k] += h;
+      qm[k] -= h;
+      updateCableKinematics(model, plus, qp);
+      updateCableKinematics(model, minus, qm);
+      const MatX fd = (plus.L - minus.L) / (2 * h);
+      EXPECT_LT((ws.dL[k] - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << label << " dof " << k;
+    }
+  }
+}
+
+TEST(CableHessian, EveryJointType) {
+  std::mt19937 rng(31);
+  for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type)
+    checkHessians(test::randomModel(rng, 3, type), rng, jointTypeName(static_cast<JointType>(type)));
+}
+
+TEST(CableHessian, ShippedRobots) {
+  std::mt19937 rng(32);
+  for (const auto& name : test::shippedModels()) checkHessians(loadModelYaml(test::shippedModelPath(name)), rng, name);
+}
+
+}  // namespace
+}  // namespace trispace
