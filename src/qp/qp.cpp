@@ -1,0 +1,574 @@
+// Goldfarb-Idnani dual active-set method (D. Goldfarb, A. Idnani, "A numerically stable dual
+// method for solving strictly convex quadratic programs", Math. Programming 27, 1983), with the
+// factorisation kept as J = L^-T Q (H = L L^T, L^-1 N_A = Q [R; 0]) and updated by one Householder
+// reflection when a constraint is added and by Givens rotations when one is dropped.
+// Notation follows the paper: every constraint is n_j^T z >= b_j (or = b_j), multipliers u >= 0.
+
+#include "trispace/qp/qp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+namespace trispace::qp {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Symmetry is checked relative to the largest entry of H: H built as A^T A or Q D Q^T in floating
+// point is symmetric only to rounding.
+constexpr double kSymmetryTol = 1e-10;
+
+// Times the iterations may resume after the final recomputation of z finds a violation.
+constexpr int kPolishRounds = 3;
+
+}  // namespace
+
+const char* statusName(Status status) noexcept {
+  switch (status) {
+    case Status::Optimal: return "Optimal";
+    case Status::Infeasible: return "Infeasible";
+    case Status::MaxIterations: return "MaxIterations";
+    case Status::InvalidInput: return "InvalidInput";
+  }
+  return "Unknown";
+}
+
+Problem::Problem(int nv, int neq, int ninCapacity)
+    : H(Eigen::MatrixXd::Zero(nv, nv)),
+      c(Eigen::VectorXd::Zero(nv)),
+      Aeq(Eigen::MatrixXd::Zero(neq, nv)),
+      beq(Eigen::VectorXd::Zero(neq)),
+      lb(Eigen::VectorXd::Constant(nv, -kInf)),
+      ub(Eigen::VectorXd::Constant(nv, kInf)),
+      Ain(Eigen::MatrixXd::Zero(ninCapacity, nv)),
+      bin(Eigen::VectorXd::Zero(ninCapacity)) {}
+
+Result::Result(int nv, int neq, int ninCapacity)
+    : z(Eigen::VectorXd::Zero(nv)),
+      yEq(Eigen::VectorXd::Zero(neq)),
+      yBound(Eigen::VectorXd::Zero(nv)),
+      yIn(Eigen::VectorXd::Zero(ninCapacity)) {}
+
+Solver::Solver(int nv, int neq, int ninCapacity, Settings settings)
+    : nv_(nv), neq_(neq), ninCap_(ninCapacity), ncon_(0), settings_(settings) {
+  if (nv < 1 || neq < 0 || ninCapacity < 0)
+    throw std::invalid_argument("qp::Solver: need nv >= 1, neq >= 0, ninCapacity >= 0");
+  ncon_ = neq + 2 * nv + ninCapacity;
+  Hcopy_.setZero(nv, nv);
+  L_.setZero(nv, nv);
+  J0_.setZero(nv, nv);
+  J_.setZero(nv, nv);
+  R_.setZero(nv, nv);
+  active_.setZero(nv);
+  u_.setZero(nv);
+  isActive_.setConstant(ncon_, false);
+  redundant_.setConstant(neq + nv, false);
+  warm_.setZero(nv);
+  for (Eigen::VectorXd* v : {&z_, &d_, &v_, &w_, &step_, &r_, &y_, &t0_, &t1_, &bA_})
+    v->setZero(nv);
+  rowNorm1_.setZero(ninCapacity);
+  rowNorm2_.setZero(ninCapacity);
+}
+
+Result Solver::makeResult() const { return Result(nv_, neq_, ninCap_); }
+Problem Solver::makeProblem() const { return Problem(nv_, neq_, ninCap_); }
+
+void Solver::resetWarmStart() noexcept { nWarm_ = 0; }
+
+const char* Solver::validate(const Problem& p) const noexcept {
+  if (p.H.rows() != nv_ || p.H.cols() != nv_) return "H has the wrong size";
+  if (p.c.size() != nv_) return "c has the wrong size";
+  if (p.Aeq.rows() != neq_ || (neq_ > 0 && p.Aeq.cols() != nv_)) return "Aeq has the wrong size";
+  if (p.beq.size() != neq_) return "beq has the wrong size";
+  if (p.lb.size() != nv_ || p.ub.size() != nv_) return "lb or ub has the wrong size";
+  if (p.nin < 0 || p.nin > ninCap_) return "nin is negative or above the solver's capacity";
+  if (p.Ain.rows() < p.nin || (p.nin > 0 && p.Ain.cols() != nv_)) return "Ain has the wrong size";
+  if (p.bin.size() < p.nin) return "bin has the wrong size";
+  if (!p.c.allFinite()) return "c has a NaN or infinite entry";
+  if (!p.Aeq.allFinite() || !p.beq.allFinite()) return "Aeq or beq has a NaN or infinite entry";
+  if (!p.Ain.topRows(p.nin).allFinite() || !p.bin.head(p.nin).allFinite())
+    return "Ain or bin has a NaN or infinite entry in its first nin rows";
+  for (int k = 0; k < nv_; ++k) {
+    if (std::isnan(p.lb[k]) || std::isnan(p.ub[k])) return "lb or ub has a NaN entry";
+    if (p.lb[k] == kInf || p.ub[k] == -kInf) return "lb has a +inf or ub a -inf entry";
+  }
+  return nullptr;
+}
+
+// Factorises H = L L^T and forms J0 = L^-T, unless H is bitwise the H already factorised.
+// Returns false (with haveFactor_ cleared) when H is not finite, symmetric and positive definite.
+bool Solver::factorizeHessian(const Problem& p) noexcept {
+  if (haveFactor_ && (p.H.array() == Hcopy_.array()).all()) return true;
+  haveFactor_ = false;
+  if (!p.H.allFinite()) return false;
+  const double maxAbs = p.H.cwiseAbs().maxCoeff();
+  double maxDiag = 0;
+  for (int j = 0; j < nv_; ++j) {
+    maxDiag = std::max(maxDiag, p.H(j, j));
+    for (int i = j + 1; i < nv_; ++i)
+      if (std::abs(p.H(i, j) - p.H(j, i)) > kSymmetryTol * maxAbs) return false;
+  }
+  if (!(maxDiag > 0)) return false;
+  Hcopy_ = p.H;
+  // Cholesky from the lower triangle, with a relative pivot test.
+  for (int j = 0; j < nv_; ++j) {
+    double s = Hcopy_(j, j);
+    for (int k = 0; k < j; ++k) s -= L_(j, k) * L_(j, k);
+    if (!(s > settings_.pdTol * maxDiag)) return false;
+    const double ljj = std::sqrt(s);
+    L_(j, j) = ljj;
+    for (int i = j + 1; i < nv_; ++i) {
+      double t = Hcopy_(i, j);
+      for (int k = 0; k < j; ++k) t -= L_(i, k) * L_(j, k);
+      L_(i, j) = t / ljj;
+    }
+  }
+  // J0 = L^-T, upper triangular: column j of L^-1 by forward substitution, stored as row j.
+  J0_.setZero();
+  for (int j = 0; j < nv_; ++j) {
+    J0_(j, j) = 1.0 / L_(j, j);
+    for (int i = j + 1; i < nv_; ++i) {
+      double t = 0;
+      for (int k = j; k < i; ++k) t -= L_(i, k) * J0_(j, k);
+      J0_(j, i) = t / L_(i, i);
+    }
+  }
+  haveFactor_ = true;
+  return true;
+}
+
+bool Solver::isEqualityLike(const Problem& p, int id) const noexcept {
+  if (id < neq_) return true;
+  if (id < neq_ + nv_) return p.lb[id - neq_] == p.ub[id - neq_];
+  return false;
+}
+
+// b_j of n_j^T z >= b_j.
+double Solver::rhs(const Problem& p, int id) const noexcept {
+  if (id < neq_) return p.beq[id];
+  if (id < neq_ + nv_) return p.lb[id - neq_];
+  if (id < neq_ + 2 * nv_) return -p.ub[id - neq_ - nv_];
+  return -p.bin[id - neq_ - 2 * nv_];
+}
+
+// n_j^T z - b_j at the current z_.
+double Solver::slack(const Problem& p, int id) const noexcept {
+  if (id < neq_) return p.Aeq.row(id).dot(z_) - p.beq[id];
+  if (id < neq_ + nv_) return z_[id - neq_] - p.lb[id - neq_];
+  if (id < neq_ + 2 * nv_) return p.ub[id - neq_ - nv_] - z_[id - neq_ - nv_];
+  const int i = id - neq_ - 2 * nv_;
+  return p.bin[i] - p.Ain.row(i).dot(z_);
+}
+
+// d_ = J^T n_j.
+void Solver::computeD(const Problem& p, int id) noexcept {
+  if (id < neq_) {
+    t1_ = p.Aeq.row(id).transpose();
+    d_.noalias() = J_.transpose() * t1_;
+  } else if (id < neq_ + nv_) {
+    d_ = J_.row(id - neq_).transpose();
+  } else if (id < neq_ + 2 * nv_) {
+    d_ = -J_.row(id - neq_ - nv_).transpose();
+  } else {
+    t1_ = -p.Ain.row(id - neq_ - 2 * nv_).transpose();
+    d_.noalias() = J_.transpose() * t1_;
+  }
+}
+
+// Appends constraint `id` (whose d_ = J^T n_j is current) to the active set: one orthogonal
+// transformation of the last nv - q columns of J maps d_ tail onto its first entry, which becomes
+// the new diagonal entry of R. Returns false, changing nothing, if the constraint is linearly
+// dependent on the active ones.
+bool Solver::addConstraint(int id) noexcept {
+  const int q = q_;
+  const int m = nv_ - q;
+  if (m == 0) return false;
+  const double dNorm = d_.norm();
+  auto d2 = d_.tail(m);
+  const double sigma = d2.norm();
+  if (!(sigma > settings_.dependencyTol * dNorm)) return false;
+
+  int nonzeros = 0, last = 0;
+  for (int i = 0; i < m; ++i)
+    if (d2[i] != 0) ++nonzeros, last = i;
+  double delta;
+  if (nonzeros == 1) {
+    // A single entry (a bound with diagonal H, say): a column swap is the transformation.
+    if (last != 0) {
+      J_.col(q).swap(J_.col(q + last));
+      std::swap(d2[0], d2[last]);
+    }
+    delta = d2[0];
+  } else {
+    // Householder reflection P = I - beta v v^T with P d2 = alpha e1; J2 <- J2 P.
+    const double d0 = d2[0];
+    const double alpha = d0 >= 0 ? -sigma : sigma;
+    const double beta = 1.0 / (sigma * (sigma + std::abs(d0)));
+    auto v = v_.head(m);
+    v = d2;
+    v[0] = d0 - alpha;
+    auto J2 = J_.rightCols(m);
+    w_.noalias() = J2 * v;
+    w_ *= beta;
+    J2.noalias() -= w_ * v.transpose();
+    delta = alpha;
+  }
+  R_.col(q).head(q) = d_.head(q);
+  R_(q, q) = delta;
+  active_[q] = id;
+  isActive_[id] = true;
+  ++q_;
+  return true;
+}
+
+// Removes the active constraint at `position`: its column of R goes, Givens rotations restore the
+// triangle and are applied to the matching columns of J.
+void Solver::dropConstraint(int position) noexcept {
+  const int q = q_;
+  isActive_[active_[position]] = false;
+  for (int j = position; j < q - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    active_[j] = active_[j + 1];
+    u_[j] = u_[j + 1];
+  }
+  for (int i = position; i < q - 1; ++i) {
+    const double a = R_(i, i), b = R_(i + 1, i);
+    if (b == 0) continue;
+    const double h = std::hypot(a, b);
+    const double cs = a / h, sn = b / h;
+    R_(i, i) = h;
+    R_(i + 1, i) = 0;
+    for (int j = i + 1; j < q - 1; ++j) {
+      const double x = R_(i, j), y = R_(i + 1, j);
+      R_(i, j) = cs * x + sn * y;
+      R_(i + 1, j) = -sn * x + cs * y;
+    }
+    double* ci = J_.col(i).data();
+    double* cj = J_.col(i + 1).data();
+    for (int r = 0; r < nv_; ++r) {
+      const double x = ci[r], y = cj[r];
+      ci[r] = cs * x + sn * y;
+      cj[r] = -sn * x + cs * y;
+    }
+  }
+  --q_;
+}
+
+// With the current factorisation, solves H x - N_A mu = -g, N_A^T x = bA_ (first q_ entries) for
+// (x, mu). In the coordinates y = J^-1 x the problem reads min 1/2 y^T y + (J^T g)^T y subject to
+// [R^T 0] y = b, so y1 = R^-T b, y2 = -(J^T g)_2 and mu = R^-1 (y1 + (J^T g)_1).
+void Solver::kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept {
+  const int q = q_;
+  const int m = nv_ - q;
+  t0_.noalias() = J_.transpose() * g;
+  auto y1 = y_.head(q);
+  y1 = bA_.head(q);
+  R_.topLeftCorner(q, q).transpose().triangularView<Eigen::Lower>().solveInPlace(y1);
+  y_.tail(m) = -t0_.tail(m);
+  x.noalias() = J_ * y_;
+  auto muq = mu.head(q);
+  muq = y1 + t0_.head(q);
+  R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(muq);
+}
+
+void Solver::solveOnActiveSet(const Problem& p) noexcept {
+  for (int i = 0; i < q_; ++i) bA_[i] = rhs(p, active_[i]);
+  kktSolve(p.c, z_, u_);
+}
+
+// One step of iterative refinement of the KKT system on the active set: the residuals of
+// stationarity and of the active constraints are solved for a correction with the same factors.
+void Solver::refine(const Problem& p) noexcept {
+  w_.noalias() = Hcopy_ * z_;
+  w_ += p.c;
+  for (int i = 0; i < q_; ++i) {
+    const int id = active_[i];
+    const double ui = u_[i];
+    if (id < neq_) w_.noalias() -= ui * p.Aeq.row(id).transpose();
+    else if (id < neq_ + nv_) w_[id - neq_] -= ui;
+    else if (id < neq_ + 2 * nv_) w_[id - neq_ - nv_] += ui;
+    else w_.noalias() += ui * p.Ain.row(id - neq_ - 2 * nv_).transpose();
+    bA_[i] = -slack(p, id);
+  }
+  kktSolve(w_, step_, r_);
+  z_ += step_;
+  u_.head(q_) += r_.head(q_);
+}
+
+double Solver::scaleOf(const Problem& p, int id, double zMax) const noexcept {
+  if (id < neq_)
+    return std::max({1.0, std::abs(p.beq[id]), p.Aeq.row(id).lpNorm<1>() * zMax});
+  if (id < neq_ + 2 * nv_) return std::max(1.0, std::abs(rhs(p, id)));
+  const int i = id - neq_ - 2 * nv_;
+  return std::max({1.0, std::abs(p.bin[i]), rowNorm1_[i] * zMax});
+}
+
+// The inactive inequality-like constraint with the most negative slack per unit ||n_j||, among
+// those violated beyond the feasibility tolerance; -1 if there is none.
+int Solver::findMostViolated(const Problem& p) const noexcept {
+  const double tol = settings_.feasibilityTol;
+  const double zMax = z_.lpNorm<Eigen::Infinity>();
+  int best = -1;
+  double bestScore = 0;
+  for (int k = 0; k < nv_; ++k) {
+    const double lo = p.lb[k], hi = p.ub[k], zk = z_[k];
+    if (lo == hi) continue;  // a fixed variable is an equality, handled with them
+    if (lo > -kInf && !isActive_[lowerId(k)]) {
+      const double s = zk - lo;
+      if (s < -tol * std::max(1.0, std::abs(lo)) && s < bestScore) bestScore = s, best = lowerId(k);
+    }
+    if (hi < kInf && !isActive_[upperId(k)]) {
+      const double s = hi - zk;
+      if (s < -tol * std::max(1.0, std::abs(hi)) && s < bestScore) bestScore = s, best = upperId(k);
+    }
+  }
+  for (int i = 0; i < p.nin; ++i) {
+    const int id = inequalityId(i);
+    if (isActive_[id]) continue;
+    const double s = p.bin[i] - p.Ain.row(i).dot(z_);
+    if (s < -tol * std::max({1.0, std::abs(p.bin[i]), rowNorm1_[i] * zMax})) {
+      const double score = rowNorm2_[i] > 0 ? s / rowNorm2_[i] : -kInf;
+      if (score < bestScore) bestScore = score, best = id;
+    }
+  }
+  return best;
+}
+
+// The starting point of the dual iterations: the minimiser subject to the equalities (and the
+// warm set, cut down to a dual-feasible part). Returns Optimal when the iterations may go on.
+Status Solver::start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept {
+  iterations = 0;
+  q_ = 0;
+  J_ = J0_;
+  isActive_.setConstant(false);
+  redundant_.setConstant(false);
+  for (int i = 0; i < p.nin; ++i) {
+    rowNorm1_[i] = p.Ain.row(i).lpNorm<1>();
+    rowNorm2_[i] = p.Ain.row(i).norm();
+  }
+
+  // Equalities first (fixed variables, cheap when H is diagonal, then rows of Aeq); a dependent
+  // one is skipped and must then be consistent with the others.
+  bool anyRedundant = false;
+  for (int k = 0; k < nv_; ++k) {
+    if (p.lb[k] != p.ub[k]) continue;
+    computeD(p, lowerId(k));
+    if (!addConstraint(lowerId(k))) redundant_[neq_ + k] = anyRedundant = true;
+  }
+  for (int i = 0; i < neq_; ++i) {
+    computeD(p, i);
+    if (!addConstraint(i)) redundant_[i] = anyRedundant = true;
+  }
+  qEq_ = q_;
+  if (anyRedundant) {
+    solveOnActiveSet(p);
+    const double zMax = z_.lpNorm<Eigen::Infinity>();
+    const double tol = settings_.feasibilityTol;
+    for (int i = 0; i < neq_; ++i)
+      if (redundant_[i] && std::abs(slack(p, i)) > tol * scaleOf(p, i, zMax)) {
+        detail = "the equality constraints contradict each other";
+        return Status::Infeasible;
+      }
+    for (int k = 0; k < nv_; ++k)
+      if (redundant_[neq_ + k] && std::abs(slack(p, lowerId(k))) > tol * scaleOf(p, lowerId(k), zMax)) {
+        detail = "a fixed variable (lb = ub) contradicts the equality constraints";
+        return Status::Infeasible;
+      }
+  }
+  for (int k = 0; k < nv_; ++k)
+    if (p.lb[k] > p.ub[k]) {
+      detail = "a lower bound is above its upper bound";
+      return Status::Infeasible;
+    }
+
+  // Warm start: re-add the previous active set, as long as each constraint still exists and is
+  // independent of those already in.
+  if (warmStart) {
+    for (int i = 0; i < nWarm_; ++i) {
+      const int id = warm_[i];
+      if (id < neq_ + nv_) {
+        const int k = id - neq_;
+        if (!(p.lb[k] > -kInf) || p.lb[k] == p.ub[k]) continue;
+      } else if (id < neq_ + 2 * nv_) {
+        const int k = id - neq_ - nv_;
+        if (!(p.ub[k] < kInf) || p.lb[k] == p.ub[k]) continue;
+      } else if (id - neq_ - 2 * nv_ >= p.nin) {
+        continue;
+      }
+      computeD(p, id);
+      addConstraint(id);
+    }
+  }
+  solveOnActiveSet(p);
+
+  // A warm set whose multipliers are not all >= 0 is not a dual-feasible start: drop the most
+  // negative until it is (the equalities alone always are).
+  const int maxIt = settings_.maxIterations;
+  for (;;) {
+    int worst = -1;
+    double worstU = 0;
+    for (int j = qEq_; j < q_; ++j)
+      if (u_[j] < worstU) worstU = u_[j], worst = j;
+    if (worst < 0) break;
+    if (iterations >= maxIt) {
+      detail = "iteration limit reached while dropping the warm start's constraints";
+      return Status::MaxIterations;
+    }
+    dropConstraint(worst);
+    ++iterations;
+    solveOnActiveSet(p);
+  }
+  return Status::Optimal;
+}
+
+// The dual active-set iterations (Goldfarb-Idnani steps 1 to 3) from the current dual-feasible
+// pair (z_, u_) until no constraint is violated.
+Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) noexcept {
+  const int maxIt = settings_.maxIterations;
+  for (;;) {
+    const int np = findMostViolated(p);
+    if (np < 0) return Status::Optimal;
+    double uNew = 0;  // multiplier of np while it is being added
+    for (;;) {
+      if (iterations >= maxIt) {
+        detail = "iteration limit reached";
+        return Status::MaxIterations;
+      }
+      computeD(p, np);
+      const int q = q_;
+      const int m = nv_ - q;
+      const double sigma2 = d_.tail(m).squaredNorm();
+      const double depTol = settings_.dependencyTol * d_.norm();
+      const bool dependent = !(sigma2 > depTol * depTol);
+      // Dual direction r = R^-1 d1; the partial step t1 keeps the active multipliers >= 0.
+      auto r = r_.head(q);
+      r = d_.head(q);
+      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
+      double t1 = kInf;
+      int drop = -1;
+      for (int j = qEq_; j < q; ++j)
+        if (r[j] > 0) {
+          const double t = std::max(0.0, u_[j]) / r[j];
+          if (t < t1) t1 = t, drop = j;
+        }
+      double t2 = kInf;
+      if (!dependent) {
+        step_.noalias() = J_.rightCols(m) * d_.tail(m);
+        t2 = std::max(0.0, -slack(p, np) / sigma2);
+      } else if (drop < 0) {
+        detail = "a violated constraint depends linearly on active ones that cannot be dropped";
+        return Status::Infeasible;
+      }
+      ++iterations;
+      const double t = std::min(t1, t2);
+      if (!dependent) z_.noalias() += t * step_;
+      u_.head(q).noalias() -= t * r;
+      uNew += t;
+      if (!dependent && t2 <= t1) {
+        if (addConstraint(np)) {
+          u_[q_ - 1] = uNew;
+          break;
+        }
+        detail = "numerical breakdown while adding a constraint";
+        return Status::MaxIterations;
+      }
+      dropConstraint(drop);
+    }
+  }
+}
+
+void Solver::writeInvalid(Result& r, const char* detail) noexcept {
+  r.status = Status::InvalidInput;
+  r.detail = detail;
+  r.iterations = 0;
+  r.objective = 0;
+  r.z.setZero();
+  r.yEq.setZero();
+  r.yBound.setZero();
+  r.yIn.setZero();
+  r.activeBounds = r.activeInequalities = 0;
+  nWarm_ = 0;
+}
+
+// Maps z and the multipliers to the user's sign conventions and keeps the active set for the
+// next warm start.
+void Solver::writeResult(const Problem& p, Result& r, Status status, const char* detail) noexcept {
+  r.yEq.setZero();
+  r.yBound.setZero();
+  r.yIn.setZero();
+  r.activeBounds = r.activeInequalities = 0;
+  nWarm_ = 0;
+  for (int i = 0; i < q_; ++i) {
+    const int id = active_[i];
+    const double ui = u_[i];
+    if (id < neq_) {
+      r.yEq[id] = -ui;
+      continue;
+    }
+    if (id < neq_ + nv_) r.yBound[id - neq_] -= ui, ++r.activeBounds;
+    else if (id < neq_ + 2 * nv_) r.yBound[id - neq_ - nv_] += ui, ++r.activeBounds;
+    else r.yIn[id - neq_ - 2 * nv_] = ui, ++r.activeInequalities;
+    if (!isEqualityLike(p, id)) warm_[nWarm_++] = id;
+  }
+  r.z = z_;
+  w_.noalias() = Hcopy_ * z_;
+  r.objective = 0.5 * z_.dot(w_) + p.c.dot(z_);
+  if (status == Status::Infeasible) nWarm_ = 0;
+  if (!r.z.allFinite() || !std::isfinite(r.objective) || !r.yEq.allFinite() ||
+      !r.yBound.allFinite() || !r.yIn.allFinite()) {
+    const int it = r.iterations;
+    writeInvalid(r, "numerical breakdown: non-finite values");
+    r.status = Status::MaxIterations;
+    r.iterations = it;
+    return;
+  }
+  r.status = status;
+  r.detail = detail;
+}
+
+Status Solver::solve(const Problem& p, Result& r, bool warmStart) noexcept {
+  if (r.z.size() != nv_ || r.yEq.size() != neq_ || r.yBound.size() != nv_ ||
+      r.yIn.size() != ninCap_) {
+    r.status = Status::InvalidInput;
+    r.detail = "the Result is not sized for this solver (use Solver::makeResult)";
+    r.iterations = 0;
+    r.objective = 0;
+    nWarm_ = 0;
+    return r.status;
+  }
+  if (const char* msg = validate(p)) {
+    writeInvalid(r, msg);
+    return r.status;
+  }
+  if (!factorizeHessian(p)) {
+    writeInvalid(r, "H is not finite, symmetric and positive definite");
+    return r.status;
+  }
+  int iterations = 0;
+  const char* detail = "";
+  Status status = start(p, warmStart && nWarm_ > 0, iterations, detail);
+  if (status == Status::Optimal) status = iterate(p, iterations, detail);
+  // The iterates carry the rounding of many updates: recompute z and u from the final
+  // factorisation. On an ill-conditioned problem that may move z past the tolerance of a
+  // degenerate inactive constraint; the iterations then go on from the recomputed pair.
+  for (int round = 0;; ++round) {
+    solveOnActiveSet(p);
+    for (int s = 0; s < settings_.refinementSteps; ++s) refine(p);
+    if (status != Status::Optimal || findMostViolated(p) < 0) break;
+    if (round == kPolishRounds) {
+      status = Status::MaxIterations;
+      detail = "the recomputed solution keeps violating a constraint (ill-conditioned problem)";
+      break;
+    }
+    status = iterate(p, iterations, detail);
+  }
+  r.iterations = iterations;
+  writeResult(p, r, status, detail);
+  return r.status;
+}
+
+}  // namespace trispace::qp
