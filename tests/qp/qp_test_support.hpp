@@ -191,6 +191,87 @@ inline Kkt kktResiduals(const Problem& p, const Result& r) {
   return k;
 }
 
+// Problems shaped like the reactive controller's (paper, eq. (25)): z = [qdd (n); a (m + p)],
+// H = blockdiag(2 (1 + beta) I, 2 alpha W_a), equalities [M  -B] z = -(C + G) with M SPD, bounds
+// f_min <= f <= f_max on the cable forces and |tau| <= tau_max on the joint efforts, qdd free,
+// and up to ninMax hard rows h^T qdd <= b_h that come and go. Everything varies smoothly with
+// the step k (1 kHz), so consecutive problems are close, as in the control loop.
+struct ControllerShape {
+  const char* name;
+  int n, m, p, ninMax;
+  int nv() const { return n + m + p; }
+};
+inline constexpr ControllerShape kBMArm{"BMArm", 4, 6, 0, 0};
+inline constexpr ControllerShape kSpiderArm{"SpiderArm", 12, 8, 6, 3};
+
+class ControllerSequence {
+ public:
+  ControllerSequence(const ControllerShape& shape, uint64_t seed, double alpha = 1e-6, double beta = 0.01)
+      : s_(shape), rng_(seed), alpha_(alpha), beta_(beta) {
+    const int n = s_.n, na = s_.m + s_.p;
+    const MatrixXd A = rng_.normalMatrix(n, n);
+    M0_ = A * A.transpose() * 0.1 + MatrixXd::Identity(n, n);
+    M1_ = rng_.normalMatrix(n, n) * 0.05;
+    M1_ = 0.5 * (M1_ + M1_.transpose());
+    B0_ = rng_.normalMatrix(n, na) * 0.2;
+    B1_ = rng_.normalMatrix(n, na) * 0.02;
+    w0_ = rng_.normalVector(n) * 5;
+    w1_ = rng_.normalVector(n) * 2;
+    ref0_ = rng_.normalVector(n) * 2;
+    ref1_ = rng_.normalVector(n) * 2;
+    h_ = rng_.normalMatrix(std::max(1, s_.ninMax), n);
+    Wa_ = VectorXd::Ones(na) + rng_.normalVector(na).cwiseAbs() * 0.5;
+    phase_ = rng_.uniform(0, 6.28);
+  }
+  const ControllerShape& shape() const { return s_; }
+
+  // Fills p (sized nv, n equalities, ninMax capacity) with the problem of step k.
+  void fill(int k, Problem& p) const {
+    const int n = s_.n, m = s_.m, na = s_.m + s_.p;
+    const double t = 1e-3 * k + phase_;
+    const double sn = std::sin(t), cs = std::cos(0.7 * t);
+    p.H.setZero();
+    p.H.diagonal().head(n).setConstant(2 * (1 + beta_));
+    p.H.diagonal().tail(na) = 2 * alpha_ * Wa_;
+    const MatrixXd M = M0_ + sn * M1_;
+    const MatrixXd B = B0_ + cs * B1_;
+    p.Aeq.leftCols(n) = M;
+    p.Aeq.rightCols(na) = -B;
+    p.beq = -(w0_ + sn * w1_);
+    const VectorXd qddRef = ref0_ * std::sin(2 * t) + ref1_ * cs;
+    p.c.setZero();
+    p.c.head(n) = -2 * (1 + beta_) * qddRef;
+    for (int j = 0; j < na; ++j) {
+      if (j < m) p.lb[n + j] = 1.0, p.ub[n + j] = 60.0;
+      else p.lb[n + j] = -20.0, p.ub[n + j] = 20.0;
+    }
+    // Hard rows: active near the reference, feasible at z0 = [qdd0; a0] with a0 mid-box.
+    p.nin = s_.ninMax == 0 ? 0 : int(std::floor((s_.ninMax + 1) * 0.5 * (1 + std::sin(0.9 * t)) - 1e-9));
+    if (p.nin > 0) {
+      VectorXd a0(na);
+      for (int j = 0; j < na; ++j) a0[j] = 0.5 * (p.lb[n + j] + p.ub[n + j]);
+      const VectorXd qdd0 = M.ldlt().solve(B * a0 + p.beq);
+      for (int i = 0; i < p.nin; ++i) {
+        p.Ain.row(i).setZero();
+        p.Ain.row(i).head(n) = h_.row(i);
+        p.bin[i] = std::max(h_.row(i).dot(qdd0), h_.row(i).dot(qddRef) - 0.5);
+      }
+    }
+  }
+
+ private:
+  ControllerShape s_;
+  Rng rng_;
+  double alpha_, beta_;
+  MatrixXd M0_, M1_, B0_, B1_, h_;
+  VectorXd w0_, w1_, ref0_, ref1_, Wa_;
+  double phase_;
+};
+
+inline Problem makeControllerProblem(const ControllerShape& s) {
+  return Problem(s.nv(), s.n, s.ninMax);
+}
+
 inline double objectiveOf(const Problem& p, const VectorXd& z) { return 0.5 * z.dot(p.H * z) + p.c.dot(z); }
 
 }  // namespace trispace::qp::test

@@ -1,0 +1,127 @@
+// Warm start: on sequences of slowly changing problems, a warm solve gives the cold solve's
+// solution, in fewer active-set changes.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "qp_test_support.hpp"
+
+namespace trispace::qp::test {
+namespace {
+
+void expectSameSolution(const Problem& p, const Result& warm, const Result& cold, int step) {
+  ASSERT_EQ(warm.status, Status::Optimal) << "step " << step << ": " << warm.detail;
+  ASSERT_EQ(cold.status, Status::Optimal) << "step " << step << ": " << cold.detail;
+  const double zScale = std::max(1.0, cold.z.lpNorm<Eigen::Infinity>());
+  EXPECT_LE((warm.z - cold.z).lpNorm<Eigen::Infinity>(), 1e-8 * zScale) << "step " << step;
+  EXPECT_LE(std::abs(warm.objective - cold.objective), 1e-10 * std::max(1.0, std::abs(cold.objective)))
+      << "step " << step;
+  EXPECT_LE(kktResiduals(p, warm).worst(), 1e-8) << "step " << step;
+}
+
+TEST(QpWarm, ControllerSequencesMatchColdSolves) {
+  for (const ControllerShape& shape : {kBMArm, kSpiderArm}) {
+    for (double alpha : {1e-7, 1e-4}) {
+      ControllerSequence seq(shape, 11, alpha);
+      Problem p = makeControllerProblem(shape);
+      Solver warmSolver(shape.nv(), shape.n, shape.ninMax), coldSolver(shape.nv(), shape.n, shape.ninMax);
+      Result warm = warmSolver.makeResult(), cold = coldSolver.makeResult();
+      long warmIt = 0, coldIt = 0;
+      int ninChanges = 0, lastNin = -1;
+      // 4000 steps at 1 kHz, the hard rows appearing and disappearing.
+      for (int k = 0; k < 4000; ++k) {
+        seq.fill(k, p);
+        ninChanges += p.nin != lastNin;
+        lastNin = p.nin;
+        warmSolver.solve(p, warm, true);
+        coldSolver.solve(p, cold, false);
+        expectSameSolution(p, warm, cold, k);
+        if (::testing::Test::HasFailure()) return;
+        warmIt += warm.iterations;
+        coldIt += cold.iterations;
+      }
+      std::printf("[ warm ] %s alpha %.0e: 4000 steps, %d changes of nin, active-set changes warm %ld, cold %ld\n",
+                  shape.name, alpha, ninChanges, warmIt, coldIt);
+      EXPECT_LT(warmIt, coldIt);
+    }
+  }
+}
+
+// Generic random problems drifting slowly: c, right-hand sides and matrices move a little each
+// step, with H changing or not.
+TEST(QpWarm, RandomDriftingSequencesMatchColdSolves) {
+  Rng rng(99);
+  long warmIt = 0, coldIt = 0, steps = 0;
+  for (int seqIndex = 0; seqIndex < 40; ++seqIndex) {
+    GeneratorOptions o;
+    o.nv = rng.integer(2, 30);
+    o.neq = rng.integer(0, o.nv / 2);
+    o.nin = rng.integer(0, o.nv);
+    o.ninCapacity = o.nin;
+    o.cond = std::pow(10.0, rng.integer(0, 6));
+    o.diagonalH = rng.chance(0.5);
+    Generated g = generateProblem(rng, o);
+    Problem p = g.problem;
+    const bool changeH = rng.chance(0.3);
+    const MatrixXd dA = rng.normalMatrix(o.neq, o.nv) * 1e-3, dAin = rng.normalMatrix(o.nin, o.nv) * 1e-3;
+    const VectorXd dc = rng.normalVector(o.nv) * 1e-2 * (1 + p.c.norm());
+    Solver warmSolver(o.nv, o.neq, o.nin), coldSolver(o.nv, o.neq, o.nin);
+    Result warm = warmSolver.makeResult(), cold = coldSolver.makeResult();
+    for (int k = 0; k < 50; ++k, ++steps) {
+      const double s = std::sin(0.05 * k);
+      p.c = g.problem.c + s * dc;
+      p.Aeq = g.problem.Aeq + s * dA;
+      p.beq = p.Aeq * g.z0;  // keeps z0 feasible
+      p.Ain = g.problem.Ain + s * dAin;
+      p.bin = g.problem.bin - g.problem.Ain * g.z0 + p.Ain * g.z0;
+      if (changeH) p.H = g.problem.H * (1 + 0.01 * s);
+      warmSolver.solve(p, warm, true);
+      coldSolver.solve(p, cold, false);
+      expectSameSolution(p, warm, cold, k);
+      if (::testing::Test::HasFailure()) return;
+      warmIt += warm.iterations;
+      coldIt += cold.iterations;
+    }
+  }
+  std::printf("[ warm ] random drifting: %ld steps, active-set changes warm %ld, cold %ld\n", steps, warmIt, coldIt);
+  EXPECT_LT(warmIt, coldIt);
+}
+
+// A warm start from an unrelated problem (other active set, fewer rows) still gives the optimum.
+TEST(QpWarm, WarmStartFromAnUnrelatedProblemIsSafe) {
+  Rng rng(3);
+  for (int t = 0; t < 200; ++t) {
+    GeneratorOptions o;
+    o.nv = rng.integer(1, 25);
+    o.neq = rng.integer(0, o.nv / 2);
+    o.nin = rng.integer(0, 2 * o.nv);
+    o.ninCapacity = 2 * o.nv;
+    Generated a = generateProblem(rng, o);
+    o.nin = rng.integer(0, 2 * o.nv);
+    Generated b = generateProblem(rng, o);
+    Solver solver(o.nv, o.neq, o.ninCapacity), cold(o.nv, o.neq, o.ninCapacity);
+    Result r = solver.makeResult(), rc = cold.makeResult();
+    ASSERT_EQ(solver.solve(a.problem, r), Status::Optimal);
+    solver.solve(b.problem, r, true);
+    cold.solve(b.problem, rc, false);
+    expectSameSolution(b.problem, r, rc, t);
+    if (::testing::Test::HasFailure()) return;
+  }
+}
+
+TEST(QpWarm, SameProblemTwiceNeedsNoChange) {
+  ControllerSequence seq(kSpiderArm, 5);
+  Problem p = makeControllerProblem(kSpiderArm);
+  seq.fill(100, p);
+  Solver solver(kSpiderArm.nv(), kSpiderArm.n, kSpiderArm.ninMax);
+  Result r = solver.makeResult();
+  ASSERT_EQ(solver.solve(p, r), Status::Optimal);
+  const VectorXd z = r.z;
+  ASSERT_EQ(solver.solve(p, r, true), Status::Optimal);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_LE((r.z - z).lpNorm<Eigen::Infinity>(), 1e-12 * std::max(1.0, z.lpNorm<Eigen::Infinity>()));
+}
+
+}  // namespace
+}  // namespace trispace::qp::test
