@@ -13,7 +13,7 @@ namespace trispace::detail {
 template <typename... Parts>
 [[noreturn]] void configError(const Parts&... parts) {
   std::ostringstream s;
-  s.precision(17);
+  s.precision(12);  // enough to tell near-equal times apart, without 0.1 printing as 0.10000000000000001
   (s << ... << parts);
   throw ConfigError(s.str());
 }

@@ -10,7 +10,8 @@ namespace trispace {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kAxisTolerance = 1e-6;
+// Loose enough for axes typed with four decimals (0.7071), tight enough to catch a wrong axis.
+constexpr double kAxisTolerance = 1e-3;
 
 // The frame with u, v checked to be orthonormal to kAxisTolerance and then made exactly so.
 ShapeFrame checkedFrame(const ShapeFrame& f, const char* what) {

@@ -302,14 +302,16 @@ TEST(ShapeFrame, FromNormalAndFromRotationGiveOrthonormalAxes) {
 
 TEST(Shapes, AcceptNearlyOrthonormalAxesAndRejectOthers) {
   RoseParams p;
-  p.frame.u = Eigen::Vector3d(1.0, 1e-7, 0.0);
-  p.frame.v = Eigen::Vector3d(0.0, 1.0 + 1e-7, 0.0);
+  p.frame.u = Eigen::Vector3d(0.7071, 0.7071, 0.0);  // as typed in an experiment file
+  p.frame.v = Eigen::Vector3d(-0.7071, 0.7071, 0.0);
   const Rose rose(p);
   const Eigen::Matrix3d a = rose.frame().axes();
   EXPECT_LT((a.transpose() * a - Eigen::Matrix3d::Identity()).norm(), 1e-15);
   EXPECT_EQ(rose.params().frame.u, rose.frame().u);  // params report the frame in use
-  p.frame.v = Eigen::Vector3d(0.1, 1.0, 0.0);
-  test::expectConfigError([&] { Rose{p}; }, {"Rose", "orthonormal", "u.v = 0.1"});
+  EXPECT_LT((rose.frame().w() - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  p.frame.u = Eigen::Vector3d::UnitX();
+  p.frame.v = Eigen::Vector3d(0.01, 1.0, 0.0);
+  test::expectConfigError([&] { Rose{p}; }, {"Rose", "orthonormal", "u.v = 0.01"});
   StarParams s;
   s.frame.u = Eigen::Vector3d(2.0, 0.0, 0.0);
   test::expectConfigError([&] { Star{s}; }, {"Star", "orthonormal", "|u| = 2"});

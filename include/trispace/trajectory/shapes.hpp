@@ -15,8 +15,8 @@ namespace trispace {
 
 // Where a shape lies: its centre and two orthonormal axes u, v (the shape's plane, or the plane
 // normal to its axis), with w = u x v (the plane's normal: torus, sphere or cylinder axis).
-// Shapes accept axes orthonormal to 1e-6 and re-orthonormalise them exactly; otherwise they throw
-// ConfigError.
+// Shapes accept axes orthonormal to 1e-3 (axes typed with four decimals, such as 0.7071) and
+// re-orthonormalise them exactly; otherwise they throw ConfigError.
 struct ShapeFrame {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // m, world frame
   Eigen::Vector3d u = Eigen::Vector3d::UnitX();      // first in-plane axis (unit)
