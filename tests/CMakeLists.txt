@@ -16,7 +16,7 @@ foreach(area ${TEST_AREAS})
       target_compile_definitions(${target} PRIVATE
         TRISPACE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
         TRISPACE_CLI="$<TARGET_FILE:trispace_cli>")
-      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+      gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
     endif()
   endif()
 endforeach()

@@ -28,7 +28,11 @@ TEST(Manipulability, GradientMatchesFiniteDifferences) {
   std::mt19937 rng(41);
   std::vector<Model> models;
   for (const auto& name : test::shippedModels()) models.push_back(loadModelYaml(test::shippedModelPath(name)));
-  for (int i = 0; i < 4; ++i) models.push_back(test::randomModel(rng, 3));
+  // Random trees with more cables than passive dofs (otherwise K is not defined).
+  while (models.size() < 7) {
+    Model candidate = test::randomModel(rng, 2);
+    if (Manipulability(candidate).cableDofs().size() < static_cast<size_t>(candidate.m)) models.push_back(candidate);
+  }
   for (const Model& model : models) {
     Data data(model);
     Manipulability k(model);
@@ -80,8 +84,8 @@ TEST(Manipulability, IsOneAtIsotropyAndBounded) {
   Data data(model);
   Manipulability k(model);
   updateCableKinematics(model, data, VecX::Zero(3));
+  // (A kink, not a smooth maximum: the singular values and the null-vector entries all tie.)
   EXPECT_NEAR(k.evaluate(model, data, true), 1.0, 1e-12);
-  EXPECT_LT(k.gradient().norm(), 1e-10);  // a maximum
   updateCableKinematics(model, data, Vec3(0.3, -0.2, 0.1));
   const double off = k.evaluate(model, data, false);
   EXPECT_LT(off, 1.0);

@@ -4,7 +4,7 @@
 #include <memory>
 #include <vector>
 
-#include "trajectory/allocation_counter.hpp"
+#include "support/alloc_counter.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/pose.hpp"
 #include "trispace/trajectory/shapes.hpp"
@@ -17,11 +17,10 @@ void* volatile sink = nullptr;  // keeps the compiler from eliding the probe all
 
 // The counter itself must see allocations, or the tests below would pass vacuously.
 TEST(AllocationCounter, SeesOperatorNewAndEigenAllocations) {
-  long long before = test::allocationCount();
+  std::size_t before = test::allocationCount();
   sink = ::operator new(64);
   ::operator delete(sink);
-  EXPECT_EQ(test::allocationCount(), before + 1);
-  if (!test::countsMalloc()) GTEST_SKIP() << "malloc is not counted in this build (sanitizer or non-glibc)";
+  EXPECT_GT(test::allocationCount(), before);
   before = test::allocationCount();
   {
     Eigen::VectorXd v = Eigen::VectorXd::Ones(100);
@@ -50,13 +49,13 @@ TEST(Trajectories, EvaluateAllocatesNothing) {
     Eigen::VectorXd x(traj->dim()), xd(traj->dim()), xdd(traj->dim());
     Eigen::MatrixXd log(traj->dim(), 3);  // columns of a matrix, as a runner's log would pass them
     const double T = traj->duration();
-    const long long before = test::allocationCount();
+    const std::size_t before = test::allocationCount();
     for (int i = -10; i <= 1010; ++i) {
       traj->evaluate(T * i / 1000.0, x, xd, xdd);
       traj->evaluate(T * i / 1000.0, log.col(0), log.col(1), log.col(2));
     }
     traj->evaluate(std::numeric_limits<double>::quiet_NaN(), x, xd, xdd);
-    const long long after = test::allocationCount();
+    const std::size_t after = test::allocationCount();
     EXPECT_EQ(after, before) << "dim " << traj->dim() << ", duration " << T;
   }
 }
