@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libmujoco-dev libalglib-dev
+  libmujoco-dev libqhull-dev libalglib-dev
   python3-matplotlib
 )
 
