@@ -1,7 +1,7 @@
 // Our kinematics and dynamics against MuJoCo, an independent engine, through export-mjcf: for the
 // shipped robots and random models with every joint type, the exported MJCF loaded by MuJoCo
 // gives the same M, C + G, cable lengths l, cable Jacobian L, operational points, orientations
-// and Jacobians, B a, and forward dynamics (as the residual of MuJoCo's equations of motion), at
+// and Jacobians, Jtaskdot qdot, B a, and forward dynamics (as the residual of MuJoCo's equations of motion), at
 // 24 random states each. MuJoCo's qpos/qvel hold our
 // q/qdot permuted into its depth-first body order (MjcfLayout::mujocoDof), checked by joint name.
 //
@@ -294,6 +294,27 @@ void compareWithMujoco(const Model& model, const std::string& label, std::mt1993
     if (model.r > 0) {
       cmp.check("x", data.x, x, state);  // positions; orientation rows checked as R(x)
       cmp.check("Jtask", data.Jtask, Jtask, state);
+    }
+
+    // Jtaskdot qdot: the sites' classical accelerations at qdd = 0. MuJoCo's accelerations
+    // (mj_rnePostConstraint) start from the world accelerating by -g, so g is added back.
+    if (model.r > 0) {
+      mju_zero(d->qacc, m->nv);
+      mj_rnePostConstraint(m.get(), d.get());
+      VecX bias(model.r);
+      mjtNum acc[6];
+      for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+        const OperationalSpace& op = model.opSpaces[s];
+        mj_objectAcceleration(m.get(), d.get(), mjOBJ_SITE, mj_name2id(m.get(), mjOBJ_SITE, layout.opSites[s].c_str()),
+                              acc, 0);
+        int row = model.opRowStart[s];
+        if (op.kind != OpSpaceKind::Orientation)
+          for (int axis = 0; axis < 3; ++axis)
+            if (op.axes[axis]) bias[row++] = acc[3 + axis] + model.gravity[axis];
+        if (op.kind != OpSpaceKind::Position)
+          for (int axis = 0; axis < 3; ++axis) bias[row++] = acc[axis];
+      }
+      cmp.check("Jtaskdot qdot", data.Jtaskdot_qdot, bias, state);
     }
   }
   cmp.print();
