@@ -115,7 +115,7 @@ std::string rangeAttributes(const char* prefix, double lo, double hi, bool limit
 
 // The inertia as principal moments and the rotation to their axes, I = R diag(moments) R^T.
 // We diagonalise it rather than write fullinertia: MuJoCo 2.2.2's own diagonalisation of
-// fullinertia is off by up to 1e-8 relative (measured, tests/mujoco), enough to fail a 1e-9 check.
+// fullinertia is off by 2e-8 relative on BMArm's upper arm, enough to fail a 1e-9 check of M.
 struct PrincipalInertia {
   Vec3 moments;
   Eigen::Quaterniond quat;
@@ -152,7 +152,8 @@ MjcfLayout mjcfLayout(const Model& model) {
     layout.attachmentSites.push_back(sites);
   }
   for (size_t s = 0; s < model.opSpaces.size(); ++s)
-    layout.opSites.push_back(names.take("op_" + model.opSpaces[s].name, "op_" + std::to_string(s)));
+    layout.opSites.push_back(
+        names.take("op_" + (model.opSpaces[s].name.empty() ? std::to_string(s) : model.opSpaces[s].name), "op"));
   for (int c = 0; c < model.m; ++c) layout.actuators.push_back(names.take(layout.tendons[c] + "_tension", "f"));
   for (int i : model.activeDofs) layout.actuators.push_back(names.take(layout.joints[i] + "_motor", "tau"));
 
