@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "trispace/dynamics/dynamics.hpp"
+#include "trispace/model/linalg.hpp"
 #include "trispace/model/spatial.hpp"
 
 namespace trispace {
@@ -100,7 +101,9 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
       Jw_(MatX::Zero(model.r, model.n)),
       JWJ_(MatX::Zero(model.r, model.r)),
       jwjLlt_(model.r),
-      jwjEig_(model.r) {
+      jwjWork_(model.r, model.r),
+      jwjVectors_(model.r, model.r),
+      jwjValues_(model.r) {
   if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
   settings_.kp = orDefault(settings.kp, model.r, 200.0, "kp");
   settings_.kd = orDefault(settings.kd, model.r, 28.0, "kd");
@@ -173,8 +176,9 @@ void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta,
   // Weighted, damped pseudo-inverse: y = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 b (eqs 20, 22).
   Jw_ = d.Jtask * wqInv_.asDiagonal();
   JWJ_.noalias() = Jw_ * d.Jtask.transpose();
-  jwjEig_.compute(JWJ_, Eigen::EigenvaluesOnly);
-  const double sigmaMin = std::sqrt(std::max(0.0, jwjEig_.eigenvalues()[0]));
+  jwjWork_ = JWJ_;
+  symmetricEigen(jwjWork_, jwjValues_, jwjVectors_);
+  const double sigmaMin = std::sqrt(std::max(0.0, jwjValues_[0]));
   if (sigmaMin < settings_.pinvEpsilon) {
     const double ratio = sigmaMin / settings_.pinvEpsilon;
     JWJ_.diagonal().array() += settings_.pinvDamping * settings_.pinvDamping * (1.0 - ratio * ratio);

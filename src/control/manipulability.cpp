@@ -1,5 +1,7 @@
 #include "trispace/control/manipulability.hpp"
 
+#include "trispace/model/linalg.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,7 +28,9 @@ Manipulability::Manipulability(const Model& model)
       LM_(model.m, nm_),
       dLM_(model.m, nm_),
       gram_(nm_, nm_),
-      eig_(nm_),
+      eigWork_(nm_, nm_),
+      eigVectors_(nm_, nm_),
+      eigValues_(nm_),
       gramLlt_(nm_),
       ones_(VecX::Ones(model.m)),
       w_(nm_),
@@ -46,13 +50,13 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   if (nm_ == 0 || m_ <= nm_) return value_;  // no actuation redundancy: K is not defined
   for (int j = 0; j < nm_; ++j) LM_.col(j) = data.L.col(dofs_[j]);
   gram_.noalias() = LM_.transpose() * LM_;
-  eig_.compute(gram_);
-  if (eig_.info() != Eigen::Success) return value_;
-  const double lmin = eig_.eigenvalues()[0], lmax = eig_.eigenvalues()[nm_ - 1];
+  eigWork_ = gram_;
+  symmetricEigen(eigWork_, eigValues_, eigVectors_);
+  const double lmin = eigValues_[0], lmax = eigValues_[nm_ - 1];
   if (!(lmax > 0.0) || !(lmin > 1e-24 * lmax)) return value_;  // rank deficient: K = 0
   const double smin = std::sqrt(lmin), smax = std::sqrt(lmax);
-  vMin_ = eig_.eigenvectors().col(0);
-  vMax_ = eig_.eigenvectors().col(nm_ - 1);
+  vMin_ = eigVectors_.col(0);
+  vMax_ = eigVectors_.col(nm_ - 1);
   uMin_.noalias() = LM_ * vMin_;
   uMin_ /= smin;
   uMax_.noalias() = LM_ * vMax_;

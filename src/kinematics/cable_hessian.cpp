@@ -30,7 +30,8 @@ CableHessianWorkspace::CableHessianWorkspace(const Model& model)
       unitJac(maxAttachments(model), MatX::Zero(3, model.n)),
       unit(maxAttachments(model), Vec3::Zero()),
       length(maxAttachments(model), 0.0),
-      pull(maxAttachments(model), Vec3::Zero()) {}
+      pull(maxAttachments(model), Vec3::Zero()),
+      segmentJac(MatX::Zero(3, model.n)) {}
 
 void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws) {
   for (auto& d : ws.dL) d.setZero();
@@ -47,7 +48,8 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
       if (ws.length[s] > 0.0) {
         ws.unit[s] = d / ws.length[s];
         const Mat3 proj = (Mat3::Identity() - ws.unit[s] * ws.unit[s].transpose()) / ws.length[s];
-        ws.unitJac[s].noalias() = proj * (ws.pointJac[s + 1] - ws.pointJac[s]);
+        ws.segmentJac = ws.pointJac[s + 1] - ws.pointJac[s];
+        ws.unitJac[s].noalias() = proj * ws.segmentJac;
       } else {
         ws.unit[s].setZero();
         ws.unitJac[s].setZero();

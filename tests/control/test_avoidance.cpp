@@ -28,10 +28,13 @@ TEST(Manipulability, GradientMatchesFiniteDifferences) {
   std::mt19937 rng(41);
   std::vector<Model> models;
   for (const auto& name : test::shippedModels()) models.push_back(loadModelYaml(test::shippedModelPath(name)));
-  // Random trees with more cables than passive dofs (otherwise K is not defined).
+  // Random trees whose cables can drive every passive dof (otherwise K is 0 everywhere).
   while (models.size() < 7) {
     Model candidate = test::randomModel(rng, 2);
-    if (Manipulability(candidate).cableDofs().size() < static_cast<size_t>(candidate.m)) models.push_back(candidate);
+    Data probe(candidate);
+    Manipulability measure(candidate);
+    updateCableKinematics(candidate, probe, test::randomState(rng, candidate, 0.5));
+    if (measure.evaluate(candidate, probe, false) != 0.0) models.push_back(candidate);
   }
   for (const Model& model : models) {
     Data data(model);

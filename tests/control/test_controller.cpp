@@ -72,19 +72,21 @@ TEST(Controller, AchievesThePdLawWhenNothingCompetes) {
     const Model model = shipped(name);
     ReactiveController controller(model, gainsFor(model));
     StepOutput out(model);
-    const VecX theta = ReactiveController::defaultTheta(model, 1e-10, 0.0);
+    // alpha small enough that the effort term moves qdd by less than 1e-8 (it trades about
+    // alpha |a| |M| of acceleration error for effort).
+    const VecX theta = ReactiveController::defaultTheta(model, 1e-12, 0.0);
     int checked = 0;
     for (int s = 0; s < 20; ++s) {
       const VecX q = model.qInitial + test::randomVector(rng, model.n, 0.02);
       const VecX qd = test::randomVector(rng, model.n, 0.02);
       controller.step(q, qd, nearbyReference(model, q, rng, 0.002), theta, 0.01, out);
-      if (out.status != StepStatus::Ok || out.activeBounds > 0) continue;  // forces must be feasible
+      ASSERT_EQ(out.status, StepStatus::Ok) << name;
+      // The PD law (16): xdd = J qdd + Jdot qdot = xdd_d + Kd edot + Kp e, i.e. J qdd = b (eq 18).
       const Data& d = controller.data();
-      const VecX achieved = d.Jtask * out.qdd + d.Jtaskdot_qdot;
-      EXPECT_LT((achieved - controller.pdLaw()).norm(), 1e-6) << name;
+      EXPECT_LT((d.Jtask * out.qdd - controller.pdLaw()).norm(), 1e-6) << name;
       ++checked;
     }
-    EXPECT_GT(checked, 10) << name;
+    EXPECT_EQ(checked, 20) << name;
   }
 }
 

@@ -126,7 +126,8 @@ class ReactiveController {
   VecX wqInv_, b_, y_, dy_, qddT_, qddA_, tmpR_, tmpN_;
   MatX Jw_, JWJ_;
   Eigen::LLT<MatX> jwjLlt_;
-  Eigen::SelfAdjointEigenSolver<MatX> jwjEig_;
+  MatX jwjWork_, jwjVectors_;
+  VecX jwjValues_;
 };
 
 }  // namespace trispace

@@ -10,8 +10,6 @@
 // negative when no strictly positive internal force exists. Its gradient is analytic (from the
 // cable-length Hessians), so the avoidance term needs no finite differences.
 
-#include <Eigen/Eigenvalues>
-
 #include "trispace/kinematics/cable_hessian.hpp"
 
 namespace trispace {
@@ -35,7 +33,8 @@ class Manipulability {
   VecX gradient_;
   CableHessianWorkspace hessian_;
   MatX LM_, dLM_, gram_;
-  Eigen::SelfAdjointEigenSolver<MatX> eig_;
+  MatX eigWork_, eigVectors_;
+  VecX eigValues_;
   Eigen::LLT<MatX> gramLlt_;
   VecX ones_, w_, nullVec_, nhat_, uMin_, uMax_, vMin_, vMax_, tmpM_, tmpN_, dn_;
 };

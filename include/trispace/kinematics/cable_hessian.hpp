@@ -17,6 +17,7 @@ struct CableHessianWorkspace {
   std::vector<Vec3> unit;        // per segment: unit direction
   std::vector<double> length;    // per segment
   std::vector<Vec3> pull;        // per attachment: u_in - u_out
+  MatX segmentJac;               // 3 x n scratch
 };
 
 // Fills ws.dL. Requires cableLengths (and so linkPoses) at the current q. Allocation-free.

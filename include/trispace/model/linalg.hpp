@@ -1,0 +1,64 @@
+#pragma once
+// Small dense linear algebra that never allocates (for the real-time path, where Eigen's
+// decompositions of dynamic-size matrices may use temporary workspaces).
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace trispace {
+
+// Eigen-decomposition of a small symmetric matrix by the cyclic Jacobi method:
+// a = V diag(values) V^T with the values ascending and the columns of V orthonormal.
+// `a` is overwritten. values and vectors must be sized n and n x n. Accurate to round-off for
+// every symmetric input (Jacobi is the most accurate symmetric eigen-solver for small sizes).
+inline void symmetricEigen(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
+                           Eigen::Ref<Eigen::MatrixXd> vectors) noexcept {
+  const Eigen::Index n = a.rows();
+  vectors.setIdentity();
+  for (int sweep = 0; sweep < 60; ++sweep) {
+    double off = 0.0, diag = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      diag += a(i, i) * a(i, i);
+      for (Eigen::Index j = i + 1; j < n; ++j) off += a(i, j) * a(i, j);
+    }
+    if (off <= 1e-32 * diag || off == 0.0) break;
+    for (Eigen::Index p = 0; p < n; ++p) {
+      for (Eigen::Index q = p + 1; q < n; ++q) {
+        const double apq = a(p, q);
+        if (apq == 0.0) continue;
+        // Rotation that zeroes a(p, q) (Golub and Van Loan, Algorithm 8.4.1).
+        const double tau = (a(q, q) - a(p, p)) / (2.0 * apq);
+        const double t = (tau >= 0.0 ? 1.0 : -1.0) / (std::fabs(tau) + std::sqrt(1.0 + tau * tau));
+        const double c = 1.0 / std::sqrt(1.0 + t * t), s = t * c;
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const double akp = a(k, p), akq = a(k, q);
+          a(k, p) = c * akp - s * akq;
+          a(k, q) = s * akp + c * akq;
+        }
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const double apk = a(p, k), aqk = a(q, k);
+          a(p, k) = c * apk - s * aqk;
+          a(q, k) = s * apk + c * aqk;
+        }
+        for (Eigen::Index k = 0; k < n; ++k) {
+          const double vkp = vectors(k, p), vkq = vectors(k, q);
+          vectors(k, p) = c * vkp - s * vkq;
+          vectors(k, q) = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) values[i] = a(i, i);
+  // Sort ascending (selection sort: n is small).
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::Index best = i;
+    for (Eigen::Index j = i + 1; j < n; ++j)
+      if (values[j] < values[best]) best = j;
+    if (best != i) {
+      std::swap(values[i], values[best]);
+      vectors.col(i).swap(vectors.col(best));
+    }
+  }
+}
+
+}  // namespace trispace
