@@ -1,0 +1,52 @@
+#pragma once
+// An experiment: a model, an initial state, a trajectory, the controller and its parameters, the
+// plant and its sensing, a seed, and optionally how to learn theta. Read from YAML by
+// io/experiment_io.hpp (format: docs/experiment-format.md).
+
+#include <memory>
+#include <string>
+
+#include "trispace/sim/runner.hpp"
+
+namespace trispace {
+
+// How theta is learned (paper Section VI); the learning/ area reads it.
+struct LearningSettings {
+  enum class Method { PatternSearch, ParticleSwarm } method = Method::PatternSearch;
+  int iterations = 15;
+  // Pattern search (Algorithm 1).
+  double step = 1.0;       // delta_theta
+  double minStep = 1e-3;   // stop when delta falls below
+  double rhoIlc = 1.0;     // accept when P_i* <= rho_ILC P*
+  // Particle swarm.
+  int particles = 6;
+  double inertia = 0.73, phiP = 1.5, phiG = 1.5;
+  // The box Theta (n + 2 each; empty: d in [-2, 2], ln alpha and ln beta within +-3 of theta0).
+  VecX thetaMin, thetaMax;
+  // Performance function (eq 43).
+  double rhoE = 1.0, rhoC = 1.0, rhoD = 1.0;
+  enum class Normalisation { RunningBest, Separate, Initial } normalisation = Normalisation::Initial;
+  // Noise: every evaluation its own stream keyed by (seed, evaluation), or all the same stream.
+  bool commonNoise = false;
+};
+
+struct Experiment {
+  std::string name;
+  std::string description;
+  std::string sourcePath;  // the file it was read from
+  std::shared_ptr<const Model> model;
+  std::shared_ptr<const Trajectory> trajectory;
+  ControllerSettings controller;
+  VecX theta0;  // [d; ln alpha; ln beta] (eq 24)
+  PlantSettings plant;
+  SensingSettings sensing;
+  RunSettings run;
+  std::uint64_t seed = 1;
+  bool hasLearning = false;
+  LearningSettings learning;
+
+  // A simulation object for this experiment (one per worker thread).
+  Simulation makeSimulation() const;
+};
+
+}  // namespace trispace
