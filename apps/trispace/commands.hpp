@@ -5,5 +5,6 @@
 namespace trispace::cli {
 
 void registerInspect(CLI::App& app);
+void registerConvert(CLI::App& app);
 
 }  // namespace trispace::cli
