@@ -33,6 +33,13 @@ std::string uniqueName(const std::string& casprName, const std::string& fallback
   return candidate;
 }
 
+// A number as a person writes it (0.8, not 0.800000).
+std::string str(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   if (names.empty()) return "(none)";
   std::string s;
@@ -81,9 +88,8 @@ Joint readJoint(const XmlElement& node, double effortBound) {
   j.qMax = node.vectorAttribute("q_max", nd, true);
   for (int i = 0; i < nd; ++i) {
     if (j.qMin[i] > j.qMax[i]) {
-      std::ostringstream s;
-      s << "q_min entry " << i + 1 << " (" << j.qMin[i] << ") is above q_max (" << j.qMax[i] << ")";
-      node.failAttribute("q_min", s.str());
+      node.failAttribute("q_min", "q_min entry " + std::to_string(i + 1) + " (" + str(j.qMin[i]) + ") is above q_max (" +
+                                      str(j.qMax[i]) + ")");
     }
   }
   j.actuated = node.boolAttribute("actuated", false);
@@ -121,7 +127,7 @@ Model readBodies(const std::string& path, const CasprOptions& options) {
     physical.allowChildren({"mass", "com_location", "end_location", "inertia"});
     const XmlElement massNode = physical.child("mass");
     link.mass = massNode.number();
-    if (!(link.mass > 0.0)) massNode.fail("expected a positive mass, got " + std::to_string(link.mass));
+    if (!(link.mass > 0.0)) massNode.fail("expected a positive mass, got " + str(link.mass));
     link.com = physical.child("com_location").vec3();
     link.end = physical.child("end_location").vec3();
     link.inertia = readInertia(physical.child("inertia"), link.mass, link.com);
@@ -196,8 +202,7 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
   cable.fMax = properties.child("force_max").number();
   if (cable.fMin < 0.0) fMinNode.fail("force_min must be >= 0 (a cable can only pull)");
   if (cable.fMin > cable.fMax)
-    fMinNode.fail("force_min (" + std::to_string(cable.fMin) + ") is above force_max (" + std::to_string(cable.fMax) +
-                  ")");
+    fMinNode.fail("force_min (" + str(cable.fMin) + ") is above force_max (" + str(cable.fMax) + ")");
 
   const XmlElement attachments = node.child("attachments");
   for (const XmlElement& a : attachments.children()) {

@@ -200,9 +200,14 @@ XmlDocument::XmlDocument(const std::string& path)
   text << in.rdbuf();
   const std::string s = text.str();
   if (doc_->Parse(s.data(), s.size()) != tinyxml2::XML_SUCCESS) {
-    const char* detail = doc_->ErrorStr();
-    throw ModelError(SourceLocation{path, doc_->ErrorLineNum(), 0, ""},
-                     std::string("malformed XML: ") + (detail ? detail : doc_->ErrorName()));
+    // tinyxml2 says "Error=NAME ErrorID=.. Line number=N: XMLElement name=links"; keep the
+    // name and the element.
+    std::string message = std::string("malformed XML (") + doc_->ErrorName() + ")";
+    const std::string detail = doc_->ErrorStr() ? doc_->ErrorStr() : "";
+    const std::string elementTag = "XMLElement name=";
+    if (const size_t at = detail.find(elementTag); at != std::string::npos)
+      message += " in element <" + detail.substr(at + elementTag.size()) + ">";
+    throw ModelError(SourceLocation{path, doc_->ErrorLineNum(), 0, ""}, message);
   }
 }
 
