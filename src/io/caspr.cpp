@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -148,6 +147,40 @@ Model readBodies(const std::string& path, const CasprOptions& options) {
   return model;
 }
 
+// ---- sets (cable sets, operational sets) ------------------------------------------------------
+
+struct SetChoice {
+  static constexpr size_t none = static_cast<size_t>(-1);
+  std::vector<XmlElement> sets;
+  std::vector<std::string> ids;
+  size_t chosen = none;  // none: neither the caller nor the file names a set
+};
+
+// The <setTag id="..."> children of root (ids unique), and the one named by `requested`, else by
+// the root's `defaultAttribute`; a name that is not there is an error listing the ids.
+SetChoice chooseSet(const XmlElement& root, const char* setTag, const char* defaultAttribute,
+                    const std::string& requested, const std::string& what) {
+  root.allowChildren({setTag});
+  SetChoice choice;
+  choice.sets = root.children();
+  for (const XmlElement& set : choice.sets) {
+    const std::string id = set.attribute("id");
+    if (std::find(choice.ids.begin(), choice.ids.end(), id) != choice.ids.end())
+      set.failAttribute("id", "duplicate " + what + " id '" + id + "'");
+    choice.ids.push_back(id);
+  }
+  const std::string name = requested.empty() ? root.optionalAttribute(defaultAttribute).value_or("") : requested;
+  if (name.empty()) return choice;
+  const auto it = std::find(choice.ids.begin(), choice.ids.end(), name);
+  if (it == choice.ids.end()) {
+    const std::string msg = "no " + what + " '" + name + "' in the file; it has: " + joinNames(choice.ids);
+    if (requested.empty()) root.failAttribute(defaultAttribute, msg);
+    root.fail(msg);
+  }
+  choice.chosen = static_cast<size_t>(it - choice.ids.begin());
+  return choice;
+}
+
 // ---- cables ---------------------------------------------------------------------------------
 
 // A cable set made only of <cable_ideal> with point <attachment>s: what trispace can read.
@@ -219,32 +252,17 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
 void readCables(const std::string& path, Model& model, const CasprOptions& options) {
   const XmlDocument doc(path);
   const XmlElement root = doc.root("cables");
-  root.allowChildren({"cable_set"});
-  const std::vector<XmlElement> sets = root.children();
-  std::vector<std::string> ids;
-  for (const XmlElement& set : sets) {
-    const std::string id = set.attribute("id");
-    if (std::find(ids.begin(), ids.end(), id) != ids.end()) set.failAttribute("id", "duplicate cable set id '" + id + "'");
-    ids.push_back(id);
-  }
-  if (sets.empty()) root.fail("no <cable_set> in the file");
-
-  std::string chosen = options.cableSet;
-  if (chosen.empty()) chosen = root.optionalAttribute("default_cable_set").value_or("");
-  if (chosen.empty()) {
-    if (sets.size() != 1)
-      root.failAttribute("default_cable_set", "no default cable set; choose one of: " + joinNames(ids) +
+  const SetChoice choice = chooseSet(root, "cable_set", "default_cable_set", options.cableSet, "cable set");
+  if (choice.sets.empty()) root.fail("no <cable_set> in the file");
+  size_t index = choice.chosen;
+  if (index == SetChoice::none) {
+    if (choice.sets.size() != 1)
+      root.failAttribute("default_cable_set", "no default cable set; choose one of: " + joinNames(choice.ids) +
                                                   " (--cable-set or CasprOptions::cableSet)");
-    chosen = ids[0];
+    index = 0;
   }
-  const auto it = std::find(ids.begin(), ids.end(), chosen);
-  if (it == ids.end()) {
-    const std::string msg = "no cable set '" + chosen + "' in the file; it has: " + joinNames(ids);
-    if (options.cableSet.empty()) root.failAttribute("default_cable_set", msg);
-    root.fail(msg);
-  }
-  const XmlElement& set = sets[static_cast<size_t>(it - ids.begin())];
-  const std::string hint = alternativesHint(sets, chosen);
+  const XmlElement& set = choice.sets[index];
+  const std::string hint = alternativesHint(choice.sets, choice.ids[index]);
 
   std::set<std::string> names;
   int k = 0;
@@ -318,25 +336,10 @@ OperationalSpace readOpSpace(const XmlElement& node, const Model& model, const s
 void readOpSpaces(const std::string& path, Model& model, const CasprOptions& options) {
   const XmlDocument doc(path);
   const XmlElement root = doc.root("operational_spaces");
-  root.allowChildren({"operational_set"});
-  const std::vector<XmlElement> sets = root.children();
-  std::vector<std::string> ids;
-  for (const XmlElement& set : sets) {
-    const std::string id = set.attribute("id");
-    if (std::find(ids.begin(), ids.end(), id) != ids.end())
-      set.failAttribute("id", "duplicate operational set id '" + id + "'");
-    ids.push_back(id);
-  }
-  std::string chosen = options.opSet;
-  if (chosen.empty()) chosen = root.optionalAttribute("default_operational_set").value_or("");
-  if (chosen.empty()) return;  // no default: a model without operational spaces
-  const auto it = std::find(ids.begin(), ids.end(), chosen);
-  if (it == ids.end()) {
-    const std::string msg = "no operational set '" + chosen + "' in the file; it has: " + joinNames(ids);
-    if (options.opSet.empty()) root.failAttribute("default_operational_set", msg);
-    root.fail(msg);
-  }
-  const XmlElement& set = sets[static_cast<size_t>(it - ids.begin())];
+  const SetChoice choice =
+      chooseSet(root, "operational_set", "default_operational_set", options.opSet, "operational set");
+  if (choice.chosen == SetChoice::none) return;  // no default: a model without operational spaces
+  const XmlElement& set = choice.sets[choice.chosen];
   std::set<std::string> names;
   int k = 0;
   for (const XmlElement& node : set.children()) {
@@ -348,7 +351,7 @@ void readOpSpaces(const std::string& path, Model& model, const CasprOptions& opt
     const std::string name = uniqueName(node.optionalAttribute("name").value_or(""), "op" + std::to_string(k), names);
     model.opSpaces.push_back(readOpSpace(node, model, name));
   }
-  if (model.opSpaces.empty()) set.fail("operational set '" + chosen + "' is empty");
+  if (model.opSpaces.empty()) set.fail("operational set '" + choice.ids[choice.chosen] + "' is empty");
 }
 
 std::string modelNameFromBodies(const std::string& bodiesXml) {

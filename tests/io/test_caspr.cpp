@@ -10,8 +10,6 @@
 #include <random>
 
 #include "io_test_util.hpp"
-#include "support/random_models.hpp"
-#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 
@@ -211,22 +209,7 @@ TEST(CasprFixture, RoundTripsThroughOurYaml) {
     CasprOptions options;
     options.opSet = set;
     const Model model = loadFixture(options);
-    const Model copy = parseModelYaml(modelToYaml(model), "copy.yaml");
-    Data a(model), b(copy);
-    for (int trial = 0; trial < 5; ++trial) {
-      const VecX q = test::randomState(rng, model), qd = test::randomVector(rng, model.n, 1.0);
-      updateModel(model, a, q, qd);
-      updateModel(copy, b, q, qd);
-      EXPECT_EQ(a.l, b.l);
-      EXPECT_EQ(a.L, b.L);
-      EXPECT_EQ(a.x, b.x);
-      EXPECT_EQ(a.J, b.J);
-      EXPECT_EQ(a.M, b.M);
-      EXPECT_EQ(a.B, b.B);
-      EXPECT_EQ(a.C + a.G, b.C + b.G);
-    }
-    EXPECT_EQ(copy.aMin, model.aMin);
-    EXPECT_EQ(copy.aMax, model.aMax);
+    test::expectSameTerms(model, parseModelYaml(modelToYaml(model), "copy.yaml"), rng, 5);
   }
 }
 

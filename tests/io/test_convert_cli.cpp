@@ -4,8 +4,6 @@
 #include <random>
 
 #include "io_test_util.hpp"
-#include "support/random_models.hpp"
-#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 
@@ -15,20 +13,8 @@ namespace {
 std::string fixture(const std::string& kind) { return test::casprFixtureDir() + "/allkinds_" + kind + ".xml"; }
 
 void expectSameModel(const Model& a, const Model& b) {
-  ASSERT_EQ(a.n, b.n);
-  ASSERT_EQ(a.m, b.m);
-  ASSERT_EQ(a.r, b.r);
-  EXPECT_EQ(a.aMin, b.aMin);
-  EXPECT_EQ(a.aMax, b.aMax);
   std::mt19937 rng(5);
-  Data da(a), db(b);
-  const VecX q = test::randomState(rng, a), qd = test::randomVector(rng, a.n, 1.0);
-  updateModel(a, da, q, qd);
-  updateModel(b, db, q, qd);
-  EXPECT_EQ(da.L, db.L);
-  EXPECT_EQ(da.J, db.J);
-  EXPECT_EQ(da.M, db.M);
-  EXPECT_EQ(da.C + da.G, db.C + db.G);
+  test::expectSameTerms(a, b, rng, 3);
 }
 
 TEST(ConvertCaspr, DirectoryToYamlFile) {
