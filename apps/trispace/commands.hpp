@@ -6,5 +6,6 @@ namespace trispace::cli {
 
 void registerInspect(CLI::App& app);
 void registerExportMjcf(CLI::App& app);
+void registerConvert(CLI::App& app);
 
 }  // namespace trispace::cli
