@@ -1,11 +1,18 @@
 #pragma once
 // Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
 #include <CLI/CLI.hpp>
+#include <ostream>
+
+#include "trispace/sim/experiment.hpp"
 
 namespace trispace::cli {
 
 void registerInspect(CLI::App& app);
+void registerSimulate(CLI::App& app);
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
+
+// The short run summary simulate and learn print.
+void printRunSummary(const Experiment& experiment, const RunResult& result, std::ostream& out);
 
 }  // namespace trispace::cli

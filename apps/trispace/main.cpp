@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"trispace: tri-space operational control of multilink and hybrid cable robots"};
   app.require_subcommand(1);
   trispace::cli::registerInspect(app);
+  trispace::cli::registerSimulate(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
   try {

@@ -19,6 +19,6 @@ ModelError::ModelError(const SourceLocation& where, const std::string& message)
     : Error(where.str() + ": " + message), where_(where) {}
 
 ConfigError::ConfigError(const SourceLocation& where, const std::string& message)
-    : Error(where.str() + ": " + message), where_(where) {}
+    : Error(where.str() + ": " + message), where_(where), message_(message) {}
 
 }  // namespace trispace

@@ -39,11 +39,13 @@ class ModelError : public Error {
 class ConfigError : public Error {
  public:
   ConfigError(const SourceLocation& where, const std::string& message);
-  explicit ConfigError(const std::string& message) : Error(message) {}
+  explicit ConfigError(const std::string& message) : Error(message), message_(message) {}
   const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }  // without the location
 
  private:
   SourceLocation where_;
+  std::string message_;
 };
 
 }  // namespace trispace

@@ -3,6 +3,7 @@
 // X_d(t) = {x_d, xdot_d, xddot_d} that the PD law of the paper's eqs. (16)-(18) tracks.
 
 #include <Eigen/Core>
+#include <memory>
 
 namespace trispace {
 
@@ -37,6 +38,23 @@ class ConstantTrajectory final : public Trajectory {
  private:
   Eigen::VectorXd value_;
   double duration_;
+};
+
+// A closed trajectory run `times` times back to back (repeated tasks, the setting of iterative
+// learning). The inner trajectory must end where it starts, at rest, so the repetition is as
+// smooth as the trajectory itself; otherwise the constructor throws ConfigError.
+class RepeatedTrajectory final : public Trajectory {
+ public:
+  RepeatedTrajectory(std::shared_ptr<const Trajectory> inner, int times);
+
+  int dim() const override { return inner_->dim(); }
+  double duration() const override { return times_ * inner_->duration(); }
+  void evaluate(double t, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
+                Eigen::Ref<Eigen::VectorXd> xdd) const noexcept override;
+
+ private:
+  std::shared_ptr<const Trajectory> inner_;
+  int times_;
 };
 
 // The quintic (minimum-jerk) time scaling s(t) = 10 tau^3 - 15 tau^4 + 6 tau^5, tau = t / T,

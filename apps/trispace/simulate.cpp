@@ -1,0 +1,61 @@
+// trispace simulate EXPERIMENT [-o DIR] [--set key.path=value ...]: one run of an experiment.
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/io/run_io.hpp"
+
+namespace trispace::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string experiment;
+  std::string output;
+  std::vector<std::string> overrides;
+  bool quiet = false;
+};
+
+}  // namespace
+
+void printRunSummary(const Experiment& ex, const RunResult& result, std::ostream& out) {
+  const RunMetrics& m = result.metrics;
+  const auto labels = operationalLabels(*ex.model);
+  out << std::setprecision(4);
+  out << ex.name << ": " << (result.success ? "success" : "FAILURE") << " after " << m.steps << " steps";
+  if (!result.success) out << " at t = " << result.failureTime << " s: " << result.failureReason;
+  out << "\n  RMSE";
+  for (size_t i = 0; i < labels.size(); ++i) out << "  " << labels[i] << " " << m.rmse[static_cast<Eigen::Index>(i)];
+  out << "\n  average cable force norm " << m.avgCableForceNorm << " N";
+  if (ex.model->p > 0) out << ", average direct actuation norm " << m.avgDirectNorm;
+  out << "\n  min K(q) " << m.minManipulability;
+  if (std::isfinite(m.minDistance)) out << ", min interference distance " << m.minDistance << " m";
+  out << "\n  controller step: median " << m.stepP50Us << " us, 99th percentile " << m.stepP99Us << " us, max "
+      << m.stepMaxUs << " us; QP failures " << m.qpFailures << "; wall time " << result.wallTimeS << " s\n";
+}
+
+void registerSimulate(CLI::App& app) {
+  auto opts = std::make_shared<SimulateOptions>();
+  auto* cmd = app.add_subcommand("simulate", "Run an experiment's trajectory on the simulated robot");
+  cmd->add_option("experiment", opts->experiment, "Experiment file (YAML)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>)");
+  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  cmd->callback([opts] {
+    const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
+    const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
+    Simulation sim = ex.makeSimulation();
+    ProgressBar bar("simulate " + ex.name, !opts->quiet && sim.steps() >= 1000);
+    const RunResult result =
+        sim.run(ex.theta0, ex.seed, true, [&](int done, int total) { bar.update(done, total); });
+    bar.finish();
+    writeRunOutputs(dir, ex, ex.theta0, result);
+    printRunSummary(ex, result, std::cout);
+    std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
+  });
+}
+
+}  // namespace trispace::cli

@@ -1,0 +1,26 @@
+#pragma once
+// What a run writes: log.csv (one row per control step) and summary.json (the paper's Table II
+// columns and the run's outcome). Formats: docs/experiment-format.md.
+
+#include <string>
+#include <vector>
+
+#include "trispace/io/json.hpp"
+#include "trispace/sim/experiment.hpp"
+
+namespace trispace {
+
+// Labels of the operational rows: x, y, z, a, b, g (prefixed "space." when a model has several).
+std::vector<std::string> operationalLabels(const Model& model);
+
+// summary.json of one run.
+nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const RunResult& result);
+
+void writeLogCsv(const std::string& path, const Experiment& experiment, const RunResult& result);
+void writeJson(const std::string& path, const nlohmann::json& value);
+
+// Writes DIR/log.csv and DIR/summary.json (creating DIR).
+void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
+                     const RunResult& result);
+
+}  // namespace trispace

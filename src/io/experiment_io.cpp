@@ -1,0 +1,563 @@
+#include "trispace/io/experiment_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "trispace/io/caspr.hpp"
+#include "trispace/io/model_io.hpp"
+#include "trispace/model/spatial.hpp"
+#include "trispace/trajectory/paper.hpp"
+#include "trispace/trajectory/pose.hpp"
+#include "trispace/trajectory/shapes.hpp"
+#include "trispace/trajectory/spline.hpp"
+#include "yaml_node.hpp"
+
+namespace trispace {
+
+namespace {
+
+namespace fs = std::filesystem;
+using io::ErrorKind;
+using io::YamlNode;
+
+std::string resolvePath(const std::string& base, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(base) / path).lexically_normal().string();
+}
+
+// A scalar or a list: a gain on every row, or one per row.
+VecX readPerRow(const YamlNode& node, int size) {
+  if (node.isScalar()) return VecX::Constant(size, node.asPositive());
+  VecX v = node.asVector(size);
+  if ((v.array() <= 0.0).any()) node.fail("every value must be positive");
+  return v;
+}
+
+// --- Trajectories ---------------------------------------------------------------------------
+
+ShapeFrame readFrame(const YamlNode& node) {
+  const Vec3 centre = node["centre"].asVec3();
+  try {
+    if (node.has("u") || node.has("v")) return ShapeFrame{centre, node["u"].asVec3(), node["v"].asVec3()};
+    if (node.has("orientation")) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(node["orientation"].asVec3()));
+    const Vec3 normal = node.has("normal") ? node["normal"].asVec3() : Vec3::UnitZ();
+    const Vec3 hint = node.has("u_hint") ? node["u_hint"].asVec3() : Vec3::UnitX();
+    return ShapeFrame::fromNormal(centre, normal, hint);
+  } catch (const ConfigError& e) {
+    node.fail(e.message());
+  }
+}
+
+std::vector<double> readTimes(const YamlNode& node, int points) {
+  // Either absolute times (first 0) or segment durations (one fewer than the points).
+  if (node.has("times") == node.has("durations")) node.fail("give either 'times' or 'durations'");
+  if (node.has("times")) {
+    const VecX t = node["times"].asVector(points);
+    return std::vector<double>(t.data(), t.data() + t.size());
+  }
+  const VecX d = node["durations"].asVector(points - 1);
+  std::vector<double> t(1, 0.0);
+  for (Eigen::Index i = 0; i < d.size(); ++i) t.push_back(t.back() + d[i]);
+  return t;
+}
+
+std::shared_ptr<const Trajectory> readSpline(const YamlNode& node, int dim) {
+  const MatX points = node["points"].asMatrix(-1, dim);
+  const int count = static_cast<int>(points.rows());
+  if (count < 2) node["points"].fail("a spline needs at least two points");
+  const std::vector<double> times = readTimes(node, count);
+  const MatX v = node.has("velocities") ? node["velocities"].asMatrix(count, dim) : MatX::Zero(count, dim);
+  const MatX a = node.has("accelerations") ? node["accelerations"].asMatrix(count, dim) : MatX::Zero(count, dim);
+  try {
+    return std::make_shared<QuinticSpline>(times, points.transpose(), v.transpose(), a.transpose());
+  } catch (const ConfigError& e) {
+    node.fail(e.message());
+  }
+}
+
+template <typename Shape, typename Params>
+std::shared_ptr<const Trajectory> makeShape(const YamlNode& node, const Params& params) {
+  try {
+    return std::make_shared<Shape>(params);
+  } catch (const ConfigError& e) {
+    node.fail(e.message());
+  }
+}
+
+std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, const std::string& baseDir, int dim) {
+  const std::string type = node["type"].asString();
+  auto num = [&](const char* key, double fallback) { return node.has(key) ? node[key].asDouble() : fallback; };
+  auto integer = [&](const char* key, int fallback) { return node.has(key) ? node[key].asInt() : fallback; };
+  static const std::initializer_list<const char*> frameKeys = {"centre", "normal", "u_hint", "u", "v", "orientation"};
+  auto allow = [&](std::initializer_list<const char*> own) {
+    std::vector<const char*> keys = {"type", "orientation_euler", "orientation_spline", "duration", "laps", "repeat"};
+    keys.insert(keys.end(), frameKeys.begin(), frameKeys.end());
+    keys.insert(keys.end(), own.begin(), own.end());
+    for (const auto& key : node.keys()) {
+      if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) == keys.end()) {
+        std::string list;
+        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+        node[key].fail("unknown key '" + key + "' for a " + type + " trajectory (expected one of: " + list + ")");
+      }
+    }
+  };
+  if (type == "spline") {
+    allow({"points", "times", "durations", "velocities", "accelerations"});
+    return readSpline(node, dim);
+  }
+  if (type == "bmarm_star") {
+    allow({});
+    if (dim != 3) node.fail("the BMArm star is a position trajectory (r = 3)");
+    return std::make_shared<QuinticSpline>(bmarmStar());
+  }
+  if (type == "caspr") {
+    allow({"file", "id"});
+    const std::string file = resolvePath(baseDir, node["file"].asString());
+    const CasprTrajectory t = loadCasprOperationalTrajectory(file, node["id"].asString(), dim);
+    return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
+  }
+  if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
+  if (type == "star") {
+    allow({"radius", "first_vertex_angle"});
+    StarParams p;
+    p.frame = readFrame(node);
+    p.radius = num("radius", p.radius);
+    p.firstVertexAngle = num("first_vertex_angle", p.firstVertexAngle);
+    p.duration = num("duration", p.duration);
+    p.laps = integer("laps", p.laps);
+    return makeShape<Star>(node, p);
+  }
+  if (type == "rectangle") {
+    allow({"width", "height"});
+    RectangleParams p;
+    p.frame = readFrame(node);
+    p.width = num("width", p.width);
+    p.height = num("height", p.height);
+    p.duration = num("duration", p.duration);
+    p.laps = integer("laps", p.laps);
+    return makeShape<Rectangle>(node, p);
+  }
+  if (type == "toroidal") {
+    allow({"major_radius", "minor_radius", "turns"});
+    ToroidalParams p;
+    p.frame = readFrame(node);
+    p.majorRadius = num("major_radius", p.majorRadius);
+    p.minorRadius = num("minor_radius", p.minorRadius);
+    p.turns = integer("turns", p.turns);
+    p.laps = integer("laps", p.laps);
+    p.duration = num("duration", p.duration);
+    return makeShape<Toroidal>(node, p);
+  }
+  if (type == "spherical_helix") {
+    allow({"radius", "turns", "polar_start", "polar_end"});
+    SphericalHelixParams p;
+    p.frame = readFrame(node);
+    p.radius = num("radius", p.radius);
+    p.turns = num("turns", p.turns);
+    p.polarStart = num("polar_start", p.polarStart);
+    p.polarEnd = num("polar_end", p.polarEnd);
+    p.duration = num("duration", p.duration);
+    return makeShape<SphericalHelix>(node, p);
+  }
+  if (type == "rose") {
+    allow({"amplitude", "k"});
+    RoseParams p;
+    p.frame = readFrame(node);
+    p.amplitude = num("amplitude", p.amplitude);
+    p.k = integer("k", p.k);
+    p.laps = integer("laps", p.laps);
+    p.duration = num("duration", p.duration);
+    return makeShape<Rose>(node, p);
+  }
+  if (type == "cylindrical_sine") {
+    allow({"radius", "amplitude", "waves"});
+    CylindricalSineParams p;
+    p.frame = readFrame(node);
+    p.radius = num("radius", p.radius);
+    p.amplitude = num("amplitude", p.amplitude);
+    p.waves = integer("waves", p.waves);
+    p.laps = integer("laps", p.laps);
+    p.duration = num("duration", p.duration);
+    return makeShape<CylindricalSine>(node, p);
+  }
+  node["type"].fail("unknown trajectory type '" + type +
+                    "' (expected spline, bmarm_star, caspr, star, rectangle, toroidal, spherical_helix, rose or "
+                    "cylindrical_sine)");
+}
+
+std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, const std::string& baseDir,
+                                                       const Model& model);
+
+// Any trajectory, optionally run `repeat` times back to back.
+std::shared_ptr<const Trajectory> readTrajectory(const YamlNode& node, const std::string& baseDir, const Model& model) {
+  auto single = readSingleTrajectory(node, baseDir, model);
+  if (!node.has("repeat")) return single;
+  const YamlNode repeat = node["repeat"];
+  try {
+    return std::make_shared<RepeatedTrajectory>(single, repeat.asInt());
+  } catch (const ConfigError& e) {
+    repeat.fail(e.message());
+  }
+}
+
+std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, const std::string& baseDir,
+                                                       const Model& model) {
+  // A pose space (r = 6): a position part plus a constant or spline orientation.
+  const bool pose = model.r == 6 && model.opSpaces.size() == 1 && model.opSpaces[0].kind == OpSpaceKind::Pose;
+  const bool hasOrientation = node.has("orientation_euler") || node.has("orientation_spline");
+  const std::string type = node["type"].asString();
+  if (pose && hasOrientation) {
+    auto position = readPositionTrajectory(node, baseDir, 3);
+    if (node.has("orientation_euler") && node.has("orientation_spline"))
+      node.fail("give either orientation_euler or orientation_spline");
+    try {
+      if (node.has("orientation_euler"))
+        return std::make_shared<PoseTrajectory>(position, node["orientation_euler"].asVec3());
+      const YamlNode spline = node["orientation_spline"];
+      spline.allowKeys({"points", "times", "durations", "velocities", "accelerations"});
+      return std::make_shared<PoseTrajectory>(position, readSpline(spline, 3));
+    } catch (const ConfigError& e) {
+      if (!e.where().file.empty()) throw;
+      node.fail(e.message());
+    }
+  }
+  if (hasOrientation) node.fail("orientation_euler and orientation_spline need a model with one pose space (r = 6)");
+  if (type != "spline" && type != "caspr" && model.r != 3)
+    node.fail("a " + type + " trajectory has 3 dimensions but the model's operational space has r = " +
+              std::to_string(model.r));
+  return readPositionTrajectory(node, baseDir, model.r);
+}
+
+// --- Controller ------------------------------------------------------------------------------
+
+void readCommon(const YamlNode& node, AvoidanceCommon& c) {
+  c.enabled = node.has("enabled") ? node["enabled"].asBool() : true;
+  if (node.has("k1")) c.k1 = node["k1"].asPositive();
+  if (node.has("hard")) c.hard = node["hard"].asBool();
+  if (node.has("hard_rate")) c.hardRate = node["hard_rate"].asNonNegative();
+}
+
+SegmentOwner linkOwner(const YamlNode& node, const Model& model) {
+  const int link = model.linkNumber(node.asString());
+  if (link <= 0) node.fail("'" + node.asString() + "' is not a link of the model");
+  return {SegmentOwner::Kind::Link, link};
+}
+
+void readInterference(const YamlNode& node, const Model& model, InterferenceSettings& s) {
+  node.allowKeys({"enabled", "k1", "hard", "hard_rate", "buffer", "lambda_w", "hard_limit", "hard_margin", "cables",
+                  "links", "link_pairs"});
+  readCommon(node, s.common);
+  if (node.has("buffer")) s.buffer = node["buffer"].asPositive();
+  if (node.has("lambda_w")) s.lambdaW = node["lambda_w"].asPositive();
+  if (node.has("hard_limit")) s.hardLimit = node["hard_limit"].asNonNegative();
+  if (node.has("hard_margin")) s.hardMargin = node["hard_margin"].asNonNegative();
+  std::vector<int> cables;
+  if (!node.has("cables") || (node["cables"].isScalar() && node["cables"].asString() == "all")) {
+    for (int c = 0; c < model.m; ++c) cables.push_back(c);
+  } else {
+    const YamlNode list = node["cables"];
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string name = list.at(i).asString();
+      int found = -1;
+      for (int c = 0; c < model.m; ++c)
+        if (model.cables[c].name == name) found = c;
+      if (found < 0) list.at(i).fail("'" + name + "' is not a cable of the model");
+      cables.push_back(found);
+    }
+  }
+  s.pairs.clear();
+  if (node.has("links")) {
+    const YamlNode links = node["links"];
+    for (size_t i = 0; i < links.size(); ++i) {
+      const SegmentOwner link = linkOwner(links.at(i), model);
+      for (int c : cables) s.pairs.push_back({{SegmentOwner::Kind::Cable, c}, link});
+    }
+  }
+  if (node.has("link_pairs")) {
+    const YamlNode pairs = node["link_pairs"];
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const YamlNode pair = pairs.at(i);
+      if (pair.size() != 2) pair.fail("a link pair is a list of two link names");
+      s.pairs.push_back({linkOwner(pair.at(0), model), linkOwner(pair.at(1), model)});
+    }
+  }
+  if (s.common.enabled && s.pairs.empty()) node.fail("interference needs 'links' (cable-link pairs) or 'link_pairs'");
+}
+
+void readController(const YamlNode& node, const Model& model, Experiment& ex) {
+  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "manipulability",
+                  "interference", "joint_limits", "qp"});
+  ControllerSettings& c = ex.controller;
+  if (node.has("frequency")) ex.run.frequency = node["frequency"].asPositive();
+  if (node.has("kp")) c.kp = readPerRow(node["kp"], model.r);
+  if (node.has("kd")) c.kd = readPerRow(node["kd"], model.r);
+  if (node.has("wq")) c.wq = readPerRow(node["wq"], model.n);
+  if (node.has("wa")) c.wa = readPerRow(node["wa"], model.m + model.p);
+  const double alpha = node.has("alpha") ? node["alpha"].asPositive() : 1e-6;
+  const double beta = node.has("beta") ? node["beta"].asNonNegative() : 0.0;
+  ex.theta0 = ReactiveController::defaultTheta(model, alpha, beta);
+  if (node.has("d")) ex.theta0.head(model.n) = node["d"].asVector(model.n);
+  if (node.has("pinv")) {
+    const YamlNode p = node["pinv"];
+    p.allowKeys({"epsilon", "damping"});
+    if (p.has("epsilon")) c.pinvEpsilon = p["epsilon"].asPositive();
+    if (p.has("damping")) c.pinvDamping = p["damping"].asNonNegative();
+  }
+  if (node.has("manipulability")) {
+    const YamlNode m = node["manipulability"];
+    m.allowKeys({"enabled", "k1", "hard", "hard_rate", "weight", "hard_min", "hard_margin"});
+    readCommon(m, c.manipulability.common);
+    if (m.has("weight")) c.manipulability.weight = m["weight"].asNonNegative();
+    if (m.has("hard_min")) c.manipulability.hardMin = m["hard_min"].asDouble();
+    if (m.has("hard_margin")) c.manipulability.hardMargin = m["hard_margin"].asNonNegative();
+  }
+  if (node.has("interference")) readInterference(node["interference"], model, c.interference);
+  if (node.has("joint_limits")) {
+    const YamlNode j = node["joint_limits"];
+    j.allowKeys({"enabled", "k1", "hard", "hard_rate", "buffer_fraction", "weight", "hard_margin"});
+    readCommon(j, c.jointLimits.common);
+    if (j.has("buffer_fraction")) c.jointLimits.bufferFraction = j["buffer_fraction"].asNonNegative();
+    if (j.has("weight")) c.jointLimits.weight = j["weight"].asNonNegative();
+    if (j.has("hard_margin")) c.jointLimits.hardMargin = j["hard_margin"].asNonNegative();
+  }
+  if (node.has("qp")) {
+    const YamlNode q = node["qp"];
+    q.allowKeys({"max_iterations", "feasibility_tol", "dependency_tol"});
+    if (q.has("max_iterations")) c.qp.maxIterations = q["max_iterations"].asInt();
+    if (q.has("feasibility_tol")) c.qp.feasibilityTol = q["feasibility_tol"].asPositive();
+    if (q.has("dependency_tol")) c.qp.dependencyTol = q["dependency_tol"].asPositive();
+  }
+}
+
+void readPlant(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"mode", "substeps", "mass_scale", "inertia_scale", "random_relative", "seed"});
+  PlantSettings& p = ex.plant;
+  if (node.has("mode")) {
+    const std::string mode = node["mode"].asString();
+    if (mode == "length") p.mode = ActuationMode::Length;
+    else if (mode == "force") p.mode = ActuationMode::Force;
+    else node["mode"].fail("unknown plant mode '" + mode + "' (expected length or force)");
+  }
+  if (node.has("substeps")) {
+    p.substeps = node["substeps"].asInt();
+    if (p.substeps < 1) node["substeps"].fail("substeps must be at least 1");
+  }
+  if (node.has("mass_scale")) p.massScale = node["mass_scale"].asPositive();
+  if (node.has("inertia_scale")) p.inertiaScale = node["inertia_scale"].asPositive();
+  if (node.has("random_relative")) {
+    p.randomRelative = node["random_relative"].asNonNegative();
+    if (p.randomRelative >= 1.0) node["random_relative"].fail("random_relative must be below 1");
+  }
+  if (node.has("seed")) p.seed = static_cast<std::uint64_t>(node["seed"].asInt());
+}
+
+void readSensing(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"perfect", "length_noise_std", "encoder_noise_std", "velocity_cutoff_hz", "fk"});
+  SensingSettings& s = ex.sensing;
+  if (node.has("perfect")) s.perfect = node["perfect"].asBool();
+  if (node.has("length_noise_std")) s.lengthNoiseStd = node["length_noise_std"].asNonNegative();
+  if (node.has("encoder_noise_std")) s.encoderNoiseStd = node["encoder_noise_std"].asNonNegative();
+  if (node.has("velocity_cutoff_hz")) s.velocityCutoffHz = node["velocity_cutoff_hz"].asNonNegative();
+  if (node.has("fk")) {
+    const YamlNode f = node["fk"];
+    f.allowKeys({"max_iterations", "tolerance", "step_tolerance", "damping"});
+    if (f.has("max_iterations")) s.fk.maxIterations = f["max_iterations"].asInt();
+    if (f.has("tolerance")) s.fk.tolerance = f["tolerance"].asPositive();
+    if (f.has("step_tolerance")) s.fk.stepTolerance = f["step_tolerance"].asPositive();
+    if (f.has("damping")) s.fk.damping = f["damping"].asPositive();
+  }
+}
+
+VecX readBound(const YamlNode& node, int size) {
+  if (node.isScalar()) return VecX::Constant(size, node.asDouble());
+  return node.asVector(size);
+}
+
+void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
+  node.allowKeys({"method", "iterations", "step", "min_step", "rho_ilc", "particles", "inertia", "phi_p", "phi_g",
+                  "theta_min", "theta_max", "weights", "normalisation", "common_noise"});
+  LearningSettings& l = ex.learning;
+  ex.hasLearning = true;
+  if (node.has("method")) {
+    const std::string method = node["method"].asString();
+    if (method == "pattern_search") l.method = LearningSettings::Method::PatternSearch;
+    else if (method == "pso") l.method = LearningSettings::Method::ParticleSwarm;
+    else node["method"].fail("unknown learning method '" + method + "' (expected pattern_search or pso)");
+  }
+  if (node.has("iterations")) l.iterations = node["iterations"].asInt();
+  if (l.iterations < 1) node["iterations"].fail("iterations must be at least 1");
+  if (node.has("step")) l.step = node["step"].asPositive();
+  if (node.has("min_step")) l.minStep = node["min_step"].asPositive();
+  if (node.has("rho_ilc")) {
+    l.rhoIlc = node["rho_ilc"].asPositive();
+    if (l.rhoIlc > 1.0) node["rho_ilc"].fail("rho_ilc must be in (0, 1]");
+  }
+  if (node.has("particles")) l.particles = node["particles"].asInt();
+  if (l.particles < 1) node["particles"].fail("particles must be at least 1");
+  if (node.has("inertia")) l.inertia = node["inertia"].asDouble();
+  if (node.has("phi_p")) l.phiP = node["phi_p"].asNonNegative();
+  if (node.has("phi_g")) l.phiG = node["phi_g"].asNonNegative();
+  const int dim = model.n + 2;
+  if (node.has("theta_min")) l.thetaMin = readBound(node["theta_min"], dim);
+  if (node.has("theta_max")) l.thetaMax = readBound(node["theta_max"], dim);
+  if (node.has("weights")) {
+    const YamlNode w = node["weights"];
+    w.allowKeys({"tracking", "cable", "direct"});
+    if (w.has("tracking")) l.rhoE = w["tracking"].asNonNegative();
+    if (w.has("cable")) l.rhoC = w["cable"].asNonNegative();
+    if (w.has("direct")) l.rhoD = w["direct"].asNonNegative();
+  }
+  if (node.has("normalisation")) {
+    const std::string n = node["normalisation"].asString();
+    if (n == "initial") l.normalisation = LearningSettings::Normalisation::Initial;
+    else if (n == "running_best") l.normalisation = LearningSettings::Normalisation::RunningBest;
+    else if (n == "separate") l.normalisation = LearningSettings::Normalisation::Separate;
+    else node["normalisation"].fail("unknown normalisation '" + n + "' (expected initial, running_best or separate)");
+  }
+  if (node.has("common_noise")) l.commonNoise = node["common_noise"].asBool();
+}
+
+Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
+  root.allowKeys({"name", "description", "model", "model_format", "seed", "initial_state", "trajectory", "control",
+                  "plant", "sensing", "failure", "duration", "learning"});
+  Experiment ex;
+  ex.sourcePath = root.file();
+  ex.name = root.has("name") ? root["name"].asString() : fs::path(root.file()).stem().string();
+  if (root.has("description")) ex.description = root["description"].asString();
+  const YamlNode modelNode = root["model"];
+  const std::string format = root.has("model_format") ? root["model_format"].asString() : "auto";
+  try {
+    ex.model = std::make_shared<const Model>(loadModel(resolvePath(baseDir, modelNode.asString()), format));
+  } catch (const ModelError& e) {
+    // Keep the model file's own location, and say which experiment line pointed to it.
+    modelNode.fail(std::string("cannot load the model: ") + e.what());
+  }
+  const Model& model = *ex.model;
+  if (root.has("seed")) ex.seed = static_cast<std::uint64_t>(root["seed"].asInt());
+  if (root.has("initial_state")) {
+    const YamlNode s = root["initial_state"];
+    s.allowKeys({"q", "qdot"});
+    if (s.has("q")) ex.run.q0 = s["q"].asVector(model.n);
+    if (s.has("qdot")) ex.run.qdot0 = s["qdot"].asVector(model.n);
+  }
+  ex.trajectory = readTrajectory(root["trajectory"], baseDir, model);
+  ex.theta0 = ReactiveController::defaultTheta(model, 1e-6, 0.0);
+  if (root.has("control")) readController(root["control"], model, ex);
+  if (root.has("plant")) readPlant(root["plant"], ex);
+  if (root.has("sensing")) readSensing(root["sensing"], ex);
+  if (root.has("failure")) {
+    const YamlNode f = root["failure"];
+    f.allowKeys({"max_error", "max_qp_failures"});
+    if (f.has("max_error")) ex.run.failure.maxError = f["max_error"].asPositive();
+    if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = f["max_qp_failures"].asInt();
+  }
+  if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
+  if (root.has("learning")) readLearning(root["learning"], model, ex);
+  // Catch what only the assembled pieces can tell (sizes, settings the controller rejects).
+  try {
+    (void)ex.makeSimulation();
+  } catch (const ConfigError& e) {
+    root.fail(e.message());
+  }
+  return ex;
+}
+
+// --- Overrides -------------------------------------------------------------------------------
+
+struct Override {
+  std::string text, path, value;
+};
+
+Override parseOverride(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set " + text + ": expected key.path=value (for example control.alpha=1e-5)");
+  return {text, text.substr(0, eq), text.substr(eq + 1)};
+}
+
+void applyOverride(YAML::Node root, const Override& o) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + o.text + ": the value is not valid YAML (" + e.msg + ")");
+  }
+  // Walk "a.b[2].c": maps by key, lists by index; the last key may be new (it is then checked
+  // like any key of the file).
+  std::vector<std::pair<std::string, int>> parts;
+  std::stringstream in(o.path);
+  std::string part;
+  while (std::getline(in, part, '.')) {
+    int index = -1;
+    const size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {
+      const size_t close = part.find(']', bracket);
+      if (close == std::string::npos) throw ConfigError("--set " + o.text + ": unbalanced '[' in the key");
+      try {
+        index = std::stoi(part.substr(bracket + 1, close - bracket - 1));
+      } catch (const std::exception&) {
+        throw ConfigError("--set " + o.text + ": '" + part + "' has no valid list index");
+      }
+      part = part.substr(0, bracket);
+    }
+    if (part.empty()) throw ConfigError("--set " + o.text + ": empty key in '" + o.path + "'");
+    parts.push_back({part, index});
+  }
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i < parts.size(); ++i) {
+    YAML::Node current = chain.back();
+    const bool last = i + 1 == parts.size();
+    if (!current.IsMap()) throw ConfigError("--set " + o.text + ": '" + parts[i].first + "' is not inside a mapping");
+    if (!current[parts[i].first].IsDefined() && !(last && parts[i].second < 0)) {
+      throw ConfigError("--set " + o.text + ": the file has no key '" + parts[i].first + "' here");
+    }
+    if (parts[i].second >= 0) {
+      YAML::Node list = current[parts[i].first];
+      if (!list.IsSequence() || parts[i].second >= static_cast<int>(list.size()))
+        throw ConfigError("--set " + o.text + ": '" + parts[i].first + "' has no element " +
+                          std::to_string(parts[i].second));
+      if (last) list[parts[i].second] = value;
+      else chain.push_back(list[parts[i].second]);
+    } else if (last) {
+      current[parts[i].first] = value;
+    } else {
+      chain.push_back(current[parts[i].first]);
+    }
+  }
+}
+
+Experiment parseWithOverrides(YamlNode root, const std::string& baseDir, const std::vector<std::string>& overrides) {
+  std::vector<Override> parsed;
+  for (const auto& text : overrides) {
+    parsed.push_back(parseOverride(text));
+    applyOverride(root.raw(), parsed.back());
+  }
+  try {
+    return readExperiment(root, baseDir);
+  } catch (const ConfigError& e) {
+    // Name the --set an error comes from (its key is, or lies under, the overridden path).
+    const std::string& key = e.where().key;
+    for (const auto& o : parsed) {
+      std::string plain = o.path;
+      if (key.rfind(plain, 0) == 0) throw ConfigError("--set " + o.text + ": " + e.message());
+    }
+    throw;
+  }
+}
+
+}  // namespace
+
+Experiment parseExperiment(const std::string& text, const std::string& sourceName, const std::string& baseDirectory,
+                           const std::vector<std::string>& overrides) {
+  return parseWithOverrides(YamlNode::loadString(text, sourceName, ErrorKind::Config), baseDirectory, overrides);
+}
+
+Experiment loadExperiment(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string base = fs::path(path).parent_path().string();
+  return parseWithOverrides(YamlNode::loadFile(path, ErrorKind::Config), base.empty() ? "." : base, overrides);
+}
+
+}  // namespace trispace

@@ -1,0 +1,127 @@
+#include "trispace/io/run_io.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+namespace trispace {
+
+namespace {
+
+std::ofstream openForWriting(const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw ConfigError(SourceLocation{path, 0, 0, ""}, "cannot write file");
+  out << std::setprecision(10);
+  return out;
+}
+
+std::string interferenceLabel(const Model& model, const std::pair<SegmentOwner, SegmentOwner>& pair) {
+  auto name = [&](const SegmentOwner& o) {
+    return o.kind == SegmentOwner::Kind::Cable ? model.cables[o.index].name : model.linkName(o.index);
+  };
+  return name(pair.first) + "|" + name(pair.second);
+}
+
+}  // namespace
+
+std::vector<std::string> operationalLabels(const Model& model) {
+  std::vector<std::string> labels;
+  static const char* pos[3] = {"x", "y", "z"};
+  static const char* ori[3] = {"a", "b", "g"};
+  for (const auto& op : model.opSpaces) {
+    const std::string prefix = model.opSpaces.size() > 1 ? op.name + "." : "";
+    if (op.kind != OpSpaceKind::Orientation)
+      for (int a = 0; a < 3; ++a)
+        if (op.axes[a]) labels.push_back(prefix + pos[a]);
+    if (op.kind != OpSpaceKind::Position)
+      for (const char* a : ori) labels.push_back(prefix + a);
+  }
+  return labels;
+}
+
+nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const RunResult& result) {
+  const Model& model = *experiment.model;
+  const RunMetrics& m = result.metrics;
+  nlohmann::json s;
+  s["experiment"] = experiment.name;
+  s["model"] = model.name;
+  s["success"] = result.success;
+  s["failure_reason"] = result.success ? nlohmann::json(nullptr) : nlohmann::json(result.failureReason);
+  s["failure_time"] = toJson(result.failureTime);
+  nlohmann::json rmse = nlohmann::json::object();
+  const auto labels = operationalLabels(model);
+  for (size_t i = 0; i < labels.size(); ++i) rmse[labels[i]] = toJson(m.rmse[static_cast<Eigen::Index>(i)]);
+  s["rmse"] = rmse;
+  s["avg_cable_force_norm"] = toJson(m.avgCableForceNorm);
+  s["avg_direct_actuation_norm"] = model.p > 0 ? toJson(m.avgDirectNorm) : nlohmann::json(nullptr);
+  s["min_manipulability"] = toJson(m.minManipulability);
+  s["min_interference_distance"] = toJson(m.minDistance);
+  s["controller_time_us"] = {{"mean", toJson(m.stepMeanUs)},
+                             {"p50", toJson(m.stepP50Us)},
+                             {"p99", toJson(m.stepP99Us)},
+                             {"max", toJson(m.stepMaxUs)}};
+  s["steps"] = m.steps;
+  s["qp_failures"] = m.qpFailures;
+  s["wall_time_s"] = result.wallTimeS;
+  s["frequency_hz"] = experiment.run.frequency;
+  s["theta"] = toJson(theta);
+  s["performance"] = {{"P_E", m.PE}, {"P_C", m.PC}, {"P_D", m.PD}};
+  return s;
+}
+
+void writeJson(const std::string& path, const nlohmann::json& value) {
+  std::ofstream out = openForWriting(path);
+  out << value.dump(2) << "\n";
+}
+
+void writeLogCsv(const std::string& path, const Experiment& experiment, const RunResult& result) {
+  const Model& model = *experiment.model;
+  const RunLog& log = result.log;
+  std::ofstream out = openForWriting(path);
+  const auto labels = operationalLabels(model);
+  std::vector<std::string> header = {"t"};
+  for (const char* group : {"xd_", "x_", "e_"})
+    for (const auto& l : labels) header.push_back(group + l);
+  for (const char* group : {"q", "qdot", "qest", "qdd"})
+    for (int i = 0; i < model.n; ++i) header.push_back(std::string(group) + std::to_string(i + 1));
+  for (const auto& c : model.cables) header.push_back("f_" + c.name);
+  for (int j = 0; j < model.p; ++j) header.push_back("tau" + std::to_string(model.activeDofs[j] + 1));
+  header.push_back("K");
+  header.push_back("dmin");
+  header.push_back("status");
+  header.push_back("step_us");
+  const InterferenceSettings& inter = experiment.controller.interference;
+  const bool pairs = inter.common.enabled && log.pairDistance.cols() > 0;
+  if (pairs)
+    for (const auto& pair : inter.pairs) header.push_back("d_" + interferenceLabel(model, pair));
+  for (size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << header[i];
+  out << "\n";
+  auto row = [&](const MatX& m, int k) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) out << "," << m(k, j);
+  };
+  for (int k = 0; k < log.rows; ++k) {
+    out << log.t[k];
+    row(log.xd, k);
+    row(log.x, k);
+    row(log.e, k);
+    row(log.q, k);
+    row(log.qdot, k);
+    row(log.qEst, k);
+    row(log.qdd, k);
+    row(log.a, k);
+    out << "," << log.K[k] << "," << log.dmin[k] << "," << stepStatusName(log.status[k]) << "," << log.stepTimeUs[k];
+    if (pairs) row(log.pairDistance, k);
+    out << "\n";
+  }
+}
+
+void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
+                     const RunResult& result) {
+  std::error_code ec;
+  std::filesystem::create_directories(directory, ec);
+  if (ec) throw ConfigError(SourceLocation{directory, 0, 0, ""}, "cannot create directory: " + ec.message());
+  writeLogCsv(directory + "/log.csv", experiment, result);
+  writeJson(directory + "/summary.json", runSummary(experiment, theta, result));
+}
+
+}  // namespace trispace

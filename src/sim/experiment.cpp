@@ -1,0 +1,9 @@
+#include "trispace/sim/experiment.hpp"
+
+namespace trispace {
+
+Simulation Experiment::makeSimulation() const {
+  return Simulation(model, trajectory, controller, plant, sensing, run);
+}
+
+}  // namespace trispace

@@ -1,0 +1,138 @@
+// Plant, sensing and estimation: forward kinematics from exact lengths recovers q; with perfect
+// feedback and no noise, force and length mode give the same run; failures are detected and
+// reported without a crash; noise streams are reproducible.
+#include <gtest/gtest.h>
+
+#include "support/random_models.hpp"
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/sim/estimation.hpp"
+#include "trispace/sim/runner.hpp"
+#include "trispace/trajectory/paper.hpp"
+
+namespace trispace {
+namespace {
+
+TEST(ForwardKinematics, RecoversTheJointsFromExactLengths) {
+  std::mt19937 rng(61);
+  for (const auto& name : test::shippedModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    ForwardKinematicsSolver fk(model);
+    Data data(model);
+    for (int s = 0; s < 20; ++s) {
+      const VecX q = model.qInitial + test::randomVector(rng, model.n, 0.1);
+      updateCableKinematics(model, data, q);
+      VecX active(model.p);
+      for (int j = 0; j < model.p; ++j) active[j] = q[model.activeDofs[j]];
+      // Warm start a little away, as from the last control step.
+      VecX estimate = q + test::randomVector(rng, model.n, 0.01);
+      const FkResult r = fk.solve(data.l, active, estimate);
+      EXPECT_TRUE(r.converged) << name;
+      EXPECT_LT((estimate - q).cwiseAbs().maxCoeff(), 1e-9) << name << " after " << r.iterations << " iterations";
+    }
+  }
+}
+
+struct RunSetup {
+  std::shared_ptr<Model> model;
+  std::shared_ptr<const Trajectory> trajectory;
+  ControllerSettings controller;
+  PlantSettings plant;
+  SensingSettings sensing;
+  RunSettings run;
+};
+
+RunSetup bmarmStarSetup() {
+  RunSetup s;
+  s.model = std::make_shared<Model>(loadModelYaml(test::shippedModelPath("bmarm")));
+  s.trajectory = std::make_shared<QuinticSpline>(bmarmStar());
+  s.run.q0 = (VecX(4) << 0.18, 0, 0, -0.45).finished();
+  s.sensing.perfect = true;
+  s.plant.substeps = 20;
+  return s;
+}
+
+TEST(Plant, ForceAndLengthModeAgreeWithPerfectFeedback) {
+  RunSetup s = bmarmStarSetup();
+  s.plant.mode = ActuationMode::Force;
+  Simulation force(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  s.plant.mode = ActuationMode::Length;
+  Simulation length(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
+  const RunResult a = force.run(theta, 1), b = length.run(theta, 1);
+  ASSERT_TRUE(a.success);
+  ASSERT_TRUE(b.success);
+  ASSERT_EQ(a.log.rows, b.log.rows);
+  // Length mode reaches the same pose through s1 and forward kinematics: the runs agree to the
+  // forward-kinematics tolerance, far below the tracking error itself.
+  EXPECT_LT((a.log.q - b.log.q).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT((a.log.a - b.log.a).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_GT(a.log.e.cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Plant, PerturbedInertiaChangesTheForceModeRun) {
+  RunSetup s = bmarmStarSetup();
+  s.plant.mode = ActuationMode::Force;
+  Simulation nominal(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  s.plant.massScale = 1.2;
+  Simulation heavier(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
+  const RunResult a = nominal.run(theta, 1), b = heavier.run(theta, 1);
+  EXPECT_GT((a.log.q - b.log.q).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+TEST(Estimation, NoiseIsSeededAndReproducible) {
+  RunSetup s = bmarmStarSetup();
+  s.sensing.perfect = false;
+  s.sensing.lengthNoiseStd = 1e-5;
+  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
+  const RunResult a = sim.run(theta, 7), b = sim.run(theta, 7), c = sim.run(theta, 8);
+  EXPECT_EQ((a.log.q - b.log.q).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_GT((a.log.q - c.log.q).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(a.metrics.PE, b.metrics.PE);
+}
+
+TEST(Runner, StopsAndReportsWhenTheErrorPassesItsBound) {
+  RunSetup s = bmarmStarSetup();
+  s.run.failure.maxError = 1e-4;  // the star is tracked to about 1e-3: this must trip
+  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const RunResult r = sim.run(ReactiveController::defaultTheta(*s.model, 1e-6, 0.0), 1);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failureReason.find("tracking error"), std::string::npos) << r.failureReason;
+  EXPECT_TRUE(std::isfinite(r.failureTime));
+  EXPECT_EQ(r.log.rows, r.metrics.steps);
+  EXPECT_LT(r.log.rows, sim.steps());
+  EXPECT_GT(r.log.rows, 0);
+}
+
+TEST(Runner, ReportsRepeatedQpFailures) {
+  RunSetup s = bmarmStarSetup();
+  s.controller.manipulability.common.enabled = true;
+  s.controller.manipulability.common.hard = true;
+  s.controller.manipulability.hardMin = 2.0;     // always inside the hard region...
+  s.controller.manipulability.common.hardRate = 1e9;  // ...with a rate no actuation can meet
+  s.run.failure.maxQpFailures = 3;
+  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const RunResult r = sim.run(ReactiveController::defaultTheta(*s.model, 1e-6, 0.01), 1);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.failureReason.find("QP failed for 3 consecutive steps"), std::string::npos) << r.failureReason;
+  EXPECT_TRUE(r.log.a.allFinite());
+  for (int k = 0; k < r.log.rows; ++k)
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_GE(r.log.a(k, i), s.model->aMin[i]);
+      EXPECT_LE(r.log.a(k, i), s.model->aMax[i]);
+    }
+}
+
+TEST(Runner, NonFiniteParametersAreReportedNotCrashed) {
+  RunSetup s = bmarmStarSetup();
+  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
+  theta[0] = std::numeric_limits<double>::quiet_NaN();
+  const RunResult r = sim.run(theta, 1);
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.log.a.allFinite());
+}
+
+}  // namespace
+}  // namespace trispace
