@@ -66,6 +66,18 @@ nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const
   s["frequency_hz"] = experiment.run.frequency;
   s["theta"] = toJson(theta);
   s["performance"] = {{"P_E", m.PE}, {"P_C", m.PC}, {"P_D", m.PD}};
+  // What the plots draw limits from.
+  nlohmann::json actuators = nlohmann::json::array();
+  for (int i = 0; i < model.m; ++i)
+    actuators.push_back({{"name", "f_" + model.cables[i].name}, {"min", model.aMin[i]}, {"max", model.aMax[i]}});
+  for (int j = 0; j < model.p; ++j)
+    actuators.push_back({{"name", "tau" + std::to_string(model.activeDofs[j] + 1)},
+                         {"min", model.aMin[model.m + j]},
+                         {"max", model.aMax[model.m + j]}});
+  s["actuators"] = actuators;
+  const InterferenceSettings& inter = experiment.controller.interference;
+  if (inter.common.enabled)
+    s["interference"] = {{"buffer", inter.buffer}, {"hard_limit", inter.hardLimit}, {"pairs", inter.pairs.size()}};
   return s;
 }
 
