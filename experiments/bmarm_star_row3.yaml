@@ -26,3 +26,10 @@ sensing:
   length_noise_std: 1.0e-5
 failure:
   max_error: 0.1
+learning:
+  method: pattern_search
+  iterations: 10
+  step: 1.0
+  rho_ilc: 1.0
+  weights: {tracking: 1, cable: 1, direct: 1}
+  normalisation: running_best

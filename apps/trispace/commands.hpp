@@ -9,6 +9,10 @@ namespace trispace::cli {
 
 void registerInspect(CLI::App& app);
 void registerSimulate(CLI::App& app);
+void registerLearn(CLI::App& app);
+
+// Parallel jobs when the user does not say: one per core.
+int defaultJobs();
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
 

@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   trispace::cli::registerInspect(app);
   trispace::cli::registerSimulate(app);
+  trispace::cli::registerLearn(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
   try {

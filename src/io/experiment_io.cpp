@@ -378,7 +378,7 @@ VecX readBound(const YamlNode& node, int size) {
 
 void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
   node.allowKeys({"method", "iterations", "step", "min_step", "rho_ilc", "particles", "inertia", "phi_p", "phi_g",
-                  "theta_min", "theta_max", "weights", "normalisation", "common_noise"});
+                  "theta_min", "theta_max", "weights", "normalisation", "noise"});
   LearningSettings& l = ex.learning;
   ex.hasLearning = true;
   if (node.has("method")) {
@@ -417,7 +417,13 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
     else if (n == "separate") l.normalisation = LearningSettings::Normalisation::Separate;
     else node["normalisation"].fail("unknown normalisation '" + n + "' (expected initial, running_best or separate)");
   }
-  if (node.has("common_noise")) l.commonNoise = node["common_noise"].asBool();
+  if (node.has("noise")) {
+    const std::string n = node["noise"].asString();
+    if (n == "common") l.noise = LearningSettings::Noise::Common;
+    else if (n == "per_iteration") l.noise = LearningSettings::Noise::PerIteration;
+    else if (n == "per_evaluation") l.noise = LearningSettings::Noise::PerEvaluation;
+    else node["noise"].fail("unknown noise mode '" + n + "' (expected common, per_iteration or per_evaluation)");
+  }
 }
 
 Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {

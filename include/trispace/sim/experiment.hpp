@@ -26,8 +26,11 @@ struct LearningSettings {
   // Performance function (eq 43).
   double rhoE = 1.0, rhoC = 1.0, rhoD = 1.0;
   enum class Normalisation { RunningBest, Separate, Initial } normalisation = Normalisation::Initial;
-  // Noise: every evaluation its own stream keyed by (seed, evaluation), or all the same stream.
-  bool commonNoise = false;
+  // Sensor noise across evaluations: the same stream for every evaluation (common: P is then a
+  // fixed function of theta, as Algorithm 1 assumes), one stream per iteration (the candidates of
+  // an iteration are compared on the same noise, repetitions differ), or one per evaluation.
+  // Streams are keyed by (seed, iteration or evaluation), never by the thread.
+  enum class Noise { Common, PerIteration, PerEvaluation } noise = Noise::Common;
 };
 
 struct Experiment {

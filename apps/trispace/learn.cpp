@@ -1,0 +1,61 @@
+// trispace learn EXPERIMENT [-o DIR] [--set ...] [--jobs N]: learn theta over repetitions.
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/io/learn_io.hpp"
+
+namespace trispace::cli {
+
+namespace {
+
+struct LearnOptions {
+  std::string experiment, output;
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  bool quiet = false;
+};
+
+}  // namespace
+
+int defaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+void registerLearn(CLI::App& app) {
+  auto opts = std::make_shared<LearnOptions>();
+  auto* cmd = app.add_subcommand("learn", "Learn the reactive parameters theta over repetitions of the task");
+  cmd->add_option("experiment", opts->experiment, "Experiment file (YAML), with a learning section")->required();
+  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>)");
+  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
+  cmd->add_option("-j,--jobs", opts->jobs, "Parallel evaluations (default: the number of cores)");
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  cmd->callback([opts] {
+    const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
+    const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
+    const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
+    ProgressBar bar("learn " + ex.name, !opts->quiet);
+    const LearnOutputs out = learnAndCompare(ex, jobs, [&](const LearningProgress& p) {
+      std::ostringstream extra;
+      extra << "iteration " << p.iteration << "/" << p.iterations << ", " << p.evaluations << " evaluations, best P "
+            << std::setprecision(4) << p.bestP;
+      bar.update(p.evaluations, p.plannedEvaluations, extra.str());
+    });
+    bar.finish();
+    writeLearnOutputs(dir, ex, out);
+    const LearningResult& l = out.learning;
+    std::cout << std::setprecision(4) << ex.name << ": learned theta in " << l.iterationsRun << " iterations ("
+              << l.evaluations.size() << " evaluations, " << l.wallTimeS << " s on " << jobs << " jobs; "
+              << l.stopReason << ")\n  P(theta0) = " << l.P0 << "  ->  P(theta*) = " << l.PStar << "\n  theta* = ["
+              << l.thetaStar.transpose() << "]\n";
+    std::cout << "before learning:\n";
+    printRunSummary(ex, out.before, std::cout);
+    std::cout << "after learning:\n";
+    printRunSummary(ex, out.after, std::cout);
+    std::cout << "  wrote " << dir << "/learn.json, iterations.csv, before/ and after/\n";
+  });
+}
+
+}  // namespace trispace::cli

@@ -1,0 +1,25 @@
+#pragma once
+// What a learning run writes: DIR/learn.json, DIR/iterations.csv (one row per evaluation), and the
+// runs before learning (theta0) and with theta* in DIR/before and DIR/after (log.csv and
+// summary.json each). Format: docs/experiment-format.md.
+
+#include <string>
+
+#include "trispace/io/json.hpp"
+#include "trispace/learning/learning.hpp"
+
+namespace trispace {
+
+struct LearnOutputs {
+  LearningResult learning;
+  RunResult before, after;  // full runs with theta0 and theta*, on the experiment's own noise seed
+};
+
+// Learns theta, then runs theta0 and theta* again with full logs.
+LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress = {});
+
+nlohmann::json learnSummary(const Experiment& experiment, const LearnOutputs& outputs);
+
+void writeLearnOutputs(const std::string& directory, const Experiment& experiment, const LearnOutputs& outputs);
+
+}  // namespace trispace

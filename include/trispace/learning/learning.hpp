@@ -1,0 +1,94 @@
+#pragma once
+// Iterative learning of the reactive parameters theta = [d_1..d_n, ln alpha, ln beta] (paper
+// Section VI): each evaluation is a whole run of the task, scored by the normalised performance
+// function of eqs (40)-(43); pattern search (Algorithm 1) or particle swarm update theta between
+// repetitions. Candidates of one iteration run concurrently, each worker with its own model Data,
+// controller and plant; the noise stream of an evaluation is keyed by its index, not by the thread,
+// so a parallel search gives exactly the serial result.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trispace/sim/experiment.hpp"
+
+namespace trispace {
+
+// One run of the task with one theta.
+struct Evaluation {
+  int index = 0;       // 0-based, in the order the search asked for them
+  int iteration = 0;   // 0: the initial theta (and, for "separate", the normaliser searches)
+  VecX theta;
+  bool success = false;
+  std::string failureReason;
+  double PE = 0, PC = 0, PD = 0;  // eqs (40)-(42)
+  double P = 0;                    // eq (43) with the normalisers in force when it was compared
+  RunMetrics metrics;
+  double wallTimeS = 0;
+};
+
+// The normalisers P_E*, P_C*, P_D* of eq (43).
+struct Normalisers {
+  double E = 1, C = 1, D = 1;
+};
+
+// P = rho_e P_E / P_E* + rho_c P_C / P_C* + rho_d P_D / P_D*; +inf for a failed run. Terms whose
+// normaliser is 0 (no direct actuation: P_D = P_D* = 0) are left out.
+double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s);
+
+// Runs batches of thetas on `jobs` threads, each with its own Simulation.
+class Evaluator {
+ public:
+  Evaluator(const Experiment& experiment, int jobs);
+  ~Evaluator();
+  // Evaluates every theta; evaluation k of the whole search (counting across batches), made in
+  // iteration i, uses the noise stream noiseSeed(k, i). Results come back in the order of `thetas`.
+  std::vector<Evaluation> evaluate(const std::vector<VecX>& thetas, int iteration);
+  int evaluationsDone() const { return done_; }
+  int jobs() const { return static_cast<int>(sims_.size()); }
+  std::uint64_t noiseSeed(int evaluation, int iteration) const;
+
+ private:
+  const Experiment& experiment_;
+  std::vector<std::unique_ptr<Simulation>> sims_;
+  int done_ = 0;
+};
+
+struct LearningProgress {
+  int iteration = 0, iterations = 0;
+  int evaluations = 0, plannedEvaluations = 0;
+  double bestP = 0;
+};
+using LearningCallback = std::function<void(const LearningProgress&)>;
+
+struct LearningResult {
+  VecX theta0, thetaStar;
+  double P0 = 0, PStar = 0;          // under the final normalisers
+  std::vector<double> PHistory;      // best P (final normalisers) after each iteration
+  std::vector<VecX> thetaHistory;    // incumbent theta after each iteration
+  std::vector<Evaluation> evaluations;
+  Normalisers normalisers;           // final
+  double wallTimeS = 0;
+  double updateTimeUs = 0;           // mean time of one theta update (the search's own work)
+  int iterationsRun = 0;
+  std::string stopReason;
+};
+
+// Evaluates a batch of thetas made in one iteration (in order); the searches know nothing else.
+using BatchFunction = std::function<std::vector<Evaluation>(const std::vector<VecX>&, int)>;
+
+// Pattern search (Algorithm 1) or particle swarm, as the settings say, over the box
+// [lower, upper] (coordinates with lower == upper stay fixed), from theta0. seed drives the
+// swarm's random numbers.
+LearningResult optimiseTheta(const LearningSettings& settings, const VecX& theta0, const VecX& lower,
+                             const VecX& upper, bool hasDirectActuation, std::uint64_t seed,
+                             const BatchFunction& evaluate, const LearningCallback& progress = {});
+
+// The box Theta: the experiment's bounds, or the documented defaults around theta0.
+void learningBounds(const Experiment& experiment, VecX& lower, VecX& upper);
+
+// Learns theta for the experiment (which must have a learning section or use the defaults).
+LearningResult learnTheta(const Experiment& experiment, int jobs, const LearningCallback& progress = {});
+
+}  // namespace trispace

@@ -1,0 +1,408 @@
+#include "trispace/learning/learning.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <thread>
+
+namespace trispace {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// SplitMix64: well-mixed, reproducible noise seeds from (experiment seed, evaluation index).
+std::uint64_t splitmix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+VecX project(const VecX& theta, const VecX& lower, const VecX& upper) {
+  VecX out = theta;
+  for (Eigen::Index i = 0; i < out.size(); ++i) {
+    if (lower[i] == upper[i]) out[i] = lower[i];  // a fixed coordinate (also -inf: beta = 0)
+    else out[i] = std::min(upper[i], std::max(lower[i], out[i]));
+  }
+  return out;
+}
+
+// The search's view of performance: components of every evaluation so far, normalisers from
+// them (running best) or fixed ones, and P under the current normalisers.
+class Scorer {
+ public:
+  Scorer(const LearningSettings& settings, bool running) : settings_(settings), running_(running) {}
+  void setFixed(const Normalisers& n) { norm_ = n; }
+  void observe(const Evaluation& e) {
+    if (!e.success) return;
+    if (running_) {
+      auto better = [&](double& best, double v) {
+        if (!seen_ || v < best) best = v;
+      };
+      better(norm_.E, e.PE);
+      better(norm_.C, e.PC);
+      better(norm_.D, e.PD);
+      seen_ = true;
+    }
+  }
+  double P(const Evaluation& e) const { return performance(e, norm_, settings_); }
+  const Normalisers& normalisers() const { return norm_; }
+
+ private:
+  const LearningSettings& settings_;
+  bool running_;
+  bool seen_ = false;
+  Normalisers norm_;
+};
+
+struct Search {
+  const BatchFunction& evaluate;
+  const LearningSettings& s;
+  std::uint64_t seed;
+  VecX lower, upper;
+  const LearningCallback& progress;
+  std::vector<Evaluation>& all;
+  double updateTimeTotalUs = 0;
+  int updates = 0;
+
+  std::vector<Evaluation> run(const std::vector<VecX>& thetas, int iteration) {
+    std::vector<Evaluation> batch = evaluate(thetas, iteration);
+    for (const auto& e : batch) all.push_back(e);
+    return batch;
+  }
+};
+
+// Algorithm 1 on a scorer; returns the incumbent after each iteration.
+struct SearchOutcome {
+  Evaluation best;
+  std::vector<VecX> thetaHistory;
+  std::vector<int> evaluationsAfterIteration;  // all.size() after each iteration
+  int iterations = 0;
+  std::string stopReason;
+};
+
+SearchOutcome patternSearch(Search& search, Scorer& scorer, const VecX& theta0, int iterationBase,
+                            int plannedEvaluations) {
+  const LearningSettings& s = search.s;
+  SearchOutcome out;
+  std::vector<Evaluation> first = search.run({project(theta0, search.lower, search.upper)}, iterationBase);
+  scorer.observe(first[0]);
+  Evaluation incumbent = first[0];
+  double delta = s.step;
+  std::vector<int> free;
+  for (Eigen::Index j = 0; j < theta0.size(); ++j)
+    if (search.lower[j] != search.upper[j]) free.push_back(static_cast<int>(j));
+  out.stopReason = "iteration budget";
+  for (int i = 1; i <= s.iterations; ++i) {
+    const auto t0 = Clock::now();
+    // Explore the neighbourhood: +delta and -delta on every free coordinate, and the incumbent
+    // itself again (its run is one more sample of a noisy P).
+    std::vector<VecX> candidates;
+    for (int j : free) {
+      for (double sign : {1.0, -1.0}) {
+        VecX t = incumbent.theta;
+        t[j] += sign * delta;
+        candidates.push_back(project(t, search.lower, search.upper));
+      }
+    }
+    candidates.push_back(incumbent.theta);
+    search.updateTimeTotalUs += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    std::vector<Evaluation> batch = search.run(candidates, iterationBase + i);
+    const auto t1 = Clock::now();
+    for (const auto& e : batch) scorer.observe(e);
+    // The incumbent's fresh run (last in the batch) is what the neighbours are compared with.
+    incumbent = batch.back();
+    int bestIndex = -1;
+    double bestP = kInf;
+    for (size_t k = 0; k + 1 < batch.size(); ++k) {
+      const double p = scorer.P(batch[k]);
+      if (p < bestP) {
+        bestP = p;
+        bestIndex = static_cast<int>(k);
+      }
+    }
+    // Accept the best neighbour when P_i* <= rho_ILC P*; otherwise halve the step.
+    const double incumbentP = scorer.P(incumbent);
+    if (bestIndex >= 0 && bestP <= s.rhoIlc * incumbentP && bestP < incumbentP) {
+      incumbent = batch[bestIndex];
+    } else {
+      delta *= 0.5;
+    }
+    search.updateTimeTotalUs += std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+    ++search.updates;
+    out.thetaHistory.push_back(incumbent.theta);
+    out.evaluationsAfterIteration.push_back(static_cast<int>(search.all.size()));
+    out.iterations = i;
+    if (search.progress) {
+      LearningProgress pr;
+      pr.iteration = iterationBase + i;
+      pr.iterations = iterationBase + s.iterations;
+      pr.evaluations = static_cast<int>(search.all.size());
+      pr.plannedEvaluations = plannedEvaluations;
+      pr.bestP = scorer.P(incumbent);
+      search.progress(pr);
+    }
+    if (delta < s.minStep) {
+      out.stopReason = "step below min_step";
+      break;
+    }
+  }
+  out.best = incumbent;
+  return out;
+}
+
+SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, int plannedEvaluations) {
+  const LearningSettings& s = search.s;
+  const int dim = static_cast<int>(theta0.size());
+  std::mt19937_64 rng(splitmix(search.seed ^ 0x5053'4f00ull));  // "PSO"
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  VecX span = search.upper - search.lower;
+  for (int j = 0; j < dim; ++j)
+    if (!std::isfinite(span[j])) span[j] = 0.0;
+  // Particle 0 starts at theta0 (so the swarm can only improve on it), the others uniformly in Theta.
+  std::vector<VecX> x(s.particles, project(theta0, search.lower, search.upper)), v(s.particles, VecX::Zero(dim));
+  for (int k = 0; k < s.particles; ++k) {
+    for (int j = 0; j < dim; ++j) {
+      if (span[j] == 0.0) continue;
+      if (k > 0) x[k][j] = search.lower[j] + u01(rng) * span[j];
+      v[k][j] = (2.0 * u01(rng) - 1.0) * span[j];
+    }
+  }
+  std::vector<Evaluation> personal(s.particles);
+  Evaluation global;
+  bool haveGlobal = false;
+  SearchOutcome out;
+  out.stopReason = "iteration budget";
+  for (int i = 1; i <= s.iterations; ++i) {
+    std::vector<Evaluation> batch = search.run(x, i);
+    const auto t0 = Clock::now();
+    for (const auto& e : batch) scorer.observe(e);
+    for (int k = 0; k < s.particles; ++k) {
+      if (i == 1 || scorer.P(batch[k]) < scorer.P(personal[k])) personal[k] = batch[k];
+      if (!haveGlobal || scorer.P(personal[k]) < scorer.P(global)) {
+        global = personal[k];
+        haveGlobal = true;
+      }
+    }
+    // Velocity and position update; positions are projected onto Theta and the velocity
+    // component that pushed out is stopped.
+    for (int k = 0; k < s.particles; ++k) {
+      for (int j = 0; j < dim; ++j) {
+        if (span[j] == 0.0) continue;
+        const double rp = u01(rng), rg = u01(rng);
+        v[k][j] = s.inertia * v[k][j] + s.phiP * rp * (personal[k].theta[j] - x[k][j]) +
+                  s.phiG * rg * (global.theta[j] - x[k][j]);
+        x[k][j] += v[k][j];
+        if (x[k][j] < search.lower[j] || x[k][j] > search.upper[j]) v[k][j] = 0.0;
+      }
+      x[k] = project(x[k], search.lower, search.upper);
+    }
+    search.updateTimeTotalUs += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+    ++search.updates;
+    out.thetaHistory.push_back(global.theta);
+    out.evaluationsAfterIteration.push_back(static_cast<int>(search.all.size()));
+    out.iterations = i;
+    if (search.progress) {
+      LearningProgress pr;
+      pr.iteration = i;
+      pr.iterations = s.iterations;
+      pr.evaluations = static_cast<int>(search.all.size());
+      pr.plannedEvaluations = plannedEvaluations;
+      pr.bestP = scorer.P(global);
+      search.progress(pr);
+    }
+  }
+  out.best = global;
+  return out;
+}
+
+}  // namespace
+
+double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s) {
+  if (!e.success) return kInf;
+  double p = 0.0;
+  auto term = [&](double rho, double value, double star) {
+    if (rho == 0.0) return;
+    if (star > 0.0) p += rho * value / star;
+    else if (value > 0.0) p += kInf;  // a normaliser of 0 with a nonzero value: cannot compare
+  };
+  term(s.rhoE, e.PE, n.E);
+  term(s.rhoC, e.PC, n.C);
+  term(s.rhoD, e.PD, n.D);
+  return p;
+}
+
+Evaluator::Evaluator(const Experiment& experiment, int jobs) : experiment_(experiment) {
+  jobs = std::max(1, jobs);
+  for (int j = 0; j < jobs; ++j)
+    sims_.push_back(std::make_unique<Simulation>(experiment.model, experiment.trajectory, experiment.controller,
+                                                 experiment.plant, experiment.sensing, experiment.run));
+}
+
+Evaluator::~Evaluator() = default;
+
+std::uint64_t Evaluator::noiseSeed(int evaluation, int iteration) const {
+  switch (experiment_.learning.noise) {
+    case LearningSettings::Noise::Common: return experiment_.seed;
+    case LearningSettings::Noise::PerIteration:
+      return splitmix(experiment_.seed * 0x100000001B3ull + static_cast<std::uint64_t>(iteration));
+    case LearningSettings::Noise::PerEvaluation: break;
+  }
+  return splitmix(experiment_.seed * 0x100000001B3ull + (1ull << 40) + static_cast<std::uint64_t>(evaluation));
+}
+
+std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int iteration) {
+  std::vector<Evaluation> out(thetas.size());
+  const int first = done_;
+  std::atomic<size_t> next{0};
+  auto worker = [&](Simulation& sim) {
+    for (size_t k = next.fetch_add(1); k < thetas.size(); k = next.fetch_add(1)) {
+      Evaluation& e = out[k];
+      e.index = first + static_cast<int>(k);
+      e.iteration = iteration;
+      e.theta = thetas[k];
+      const RunResult r = sim.run(thetas[k], noiseSeed(e.index, iteration), false);
+      e.success = r.success;
+      e.failureReason = r.failureReason;
+      e.metrics = r.metrics;
+      e.PE = r.metrics.PE;
+      e.PC = r.metrics.PC;
+      e.PD = r.metrics.PD;
+      e.wallTimeS = r.wallTimeS;
+    }
+  };
+  const size_t threads = std::min(sims_.size(), thetas.size());
+  if (threads <= 1) {
+    worker(*sims_[0]);
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, std::ref(*sims_[t]));
+    for (auto& th : pool) th.join();
+  }
+  done_ += static_cast<int>(thetas.size());
+  return out;
+}
+
+void learningBounds(const Experiment& ex, VecX& lower, VecX& upper) {
+  const int n = ex.model->n;
+  const VecX& t0 = ex.theta0;
+  const LearningSettings& s = ex.learning;
+  lower = s.thetaMin;
+  upper = s.thetaMax;
+  if (lower.size() == 0) {
+    lower.resize(n + 2);
+    lower.head(n).setConstant(-5.0);
+    lower[n] = t0[n] - 5.0;
+    lower[n + 1] = t0[n + 1] - 5.0;
+  }
+  if (upper.size() == 0) {
+    upper.resize(n + 2);
+    upper.head(n).setConstant(5.0);
+    upper[n] = t0[n] + 5.0;
+    upper[n + 1] = t0[n + 1] + 5.0;
+  }
+  // beta = 0 (avoidance off) stays off: ln beta is fixed at -inf.
+  if (std::isinf(t0[n + 1]) && t0[n + 1] < 0) lower[n + 1] = upper[n + 1] = -kInf;
+  for (int j = 0; j < n + 2; ++j)
+    if (lower[j] > upper[j])
+      throw ConfigError("learning: theta_min[" + std::to_string(j) + "] is above theta_max[" + std::to_string(j) + "]");
+}
+
+LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, const VecX& lower, const VecX& upper,
+                             bool hasDirectActuation, std::uint64_t seed, const BatchFunction& evaluate,
+                             const LearningCallback& progress) {
+  const auto start = Clock::now();
+  LearningResult result;
+  result.theta0 = theta0;
+  Search search{evaluate, s, seed, lower, upper, progress, result.evaluations};
+
+  const bool pso = s.method == LearningSettings::Method::ParticleSwarm;
+  const int free = static_cast<int>((search.lower.array() != search.upper.array()).count());
+  const int perIteration = pso ? s.particles : 2 * free + 1;
+  int planned = pso ? s.particles * s.iterations : 1 + perIteration * s.iterations;
+
+  const bool running = s.normalisation == LearningSettings::Normalisation::RunningBest;
+  Scorer scorer(s, running);
+  int iterationBase = 0;
+  if (s.normalisation == LearningSettings::Normalisation::Initial) {
+    // The initial run sets the scale: P(theta0) = rho_e + rho_c + rho_d.
+    std::vector<Evaluation> first = search.run({project(theta0, search.lower, search.upper)}, 0);
+    if (!first[0].success)
+      throw ConfigError("learning: the run with the initial theta fails (" + first[0].failureReason +
+                        "); 'initial' normalisation needs it to succeed");
+    scorer.setFixed({first[0].PE, first[0].PC, first[0].PD});
+  } else if (s.normalisation == LearningSettings::Normalisation::Separate) {
+    // The paper's Section VI-B: find P_E*, P_C*, P_D* first by a search on each alone.
+    planned *= hasDirectActuation ? 4 : 3;
+    Normalisers found;
+    for (int c = 0; c < 3; ++c) {
+      if (c == 2 && !hasDirectActuation) {
+        found.D = 0.0;
+        continue;
+      }
+      LearningSettings single = s;
+      single.rhoE = c == 0 ? 1.0 : 0.0;
+      single.rhoC = c == 1 ? 1.0 : 0.0;
+      single.rhoD = c == 2 ? 1.0 : 0.0;
+      Search sub{evaluate, single, seed, search.lower, search.upper, progress, result.evaluations};
+      Scorer plain(single, false);  // normalisers 1: the raw index
+      const SearchOutcome o = patternSearch(sub, plain, theta0, iterationBase, planned);
+      (c == 0 ? found.E : c == 1 ? found.C : found.D) = c == 0 ? o.best.PE : c == 1 ? o.best.PC : o.best.PD;
+      iterationBase += o.iterations;
+    }
+    scorer.setFixed(found);
+  }
+  const SearchOutcome outcome = pso ? particleSwarm(search, scorer, theta0, planned)
+                                    : patternSearch(search, scorer, theta0, iterationBase, planned);
+
+  // Report every P with the final normalisers, so that the history is one function of theta:
+  // the best P after iteration i is the smallest P among the evaluations made by then.
+  result.normalisers = scorer.normalisers();
+  for (auto& e : result.evaluations) e.P = performance(e, result.normalisers, s);
+  // theta* is the best theta evaluated (the paper's theta_{i+1} = argmin_s P(theta_s)); P0 is the
+  // initial theta's first run.
+  const Evaluation* bestEvaluation = nullptr;
+  for (const auto& e : result.evaluations)
+    if (!bestEvaluation || e.P < bestEvaluation->P) bestEvaluation = &e;
+  result.thetaStar = bestEvaluation->P < kInf ? bestEvaluation->theta : outcome.best.theta;
+  result.PStar = bestEvaluation->P;
+  const VecX initial = project(theta0, search.lower, search.upper);
+  for (const auto& e : result.evaluations) {
+    if (e.theta == initial) {
+      result.P0 = e.P;
+      break;
+    }
+  }
+  double best = kInf;
+  size_t k = 0;
+  for (int count : outcome.evaluationsAfterIteration) {
+    for (; k < static_cast<size_t>(count); ++k) best = std::min(best, result.evaluations[k].P);
+    result.PHistory.push_back(best);
+  }
+  result.thetaHistory = outcome.thetaHistory;
+  result.iterationsRun = outcome.iterations;
+  result.stopReason = outcome.stopReason;
+  result.updateTimeUs = search.updates > 0 ? search.updateTimeTotalUs / search.updates : 0.0;
+  result.wallTimeS = seconds(start);
+  return result;
+}
+
+LearningResult learnTheta(const Experiment& ex, int jobs, const LearningCallback& progress) {
+  Evaluator evaluator(ex, jobs);
+  VecX lower, upper;
+  learningBounds(ex, lower, upper);
+  const BatchFunction batch = [&](const std::vector<VecX>& thetas, int iteration) {
+    return evaluator.evaluate(thetas, iteration);
+  };
+  return optimiseTheta(ex.learning, ex.theta0, lower, upper, ex.model->p > 0, ex.seed, batch, progress);
+}
+
+}  // namespace trispace
