@@ -33,7 +33,7 @@ control:
     k1: 0.01
 plant:
   mode: length
-  substeps: 5
+  substeps: 2               # RK4 steps per period (1, 2, 5 and 10 agree to 4 digits)
 sensing:
   length_noise_std: 1.0e-5
   encoder_noise_std: 1.0e-5

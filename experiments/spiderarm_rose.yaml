@@ -22,17 +22,17 @@ control:
   alpha: 1.0e-6
   beta: 0.2
   manipulability:
-    k1: 10
+    k1: 0.01
   interference:
     links: [shoulder, upper_arm, forearm, wrist1, wrist2, wrist3]   # x all 8 cables = 48 pairs
     buffer: 0.2             # m (epsilon of eq 37)
     hard_limit: 0.1         # m
     lambda_w: 100
-    k1: 1
+    k1: 0.01
     hard: true
 plant:
   mode: length
-  substeps: 5
+  substeps: 2               # RK4 steps per period (1, 2, 5 and 10 agree to 4 digits)
 sensing:
   length_noise_std: 1.0e-5
 failure:

@@ -47,7 +47,7 @@ RunSetup bmarmStarSetup() {
   s.trajectory = std::make_shared<QuinticSpline>(bmarmStar());
   s.run.q0 = (VecX(4) << 0.18, 0, 0, -0.45).finished();
   s.sensing.perfect = true;
-  s.plant.substeps = 20;
+  s.plant.substeps = 10;
   return s;
 }
 

@@ -19,7 +19,7 @@ enum class ActuationMode { Force, Length };
 
 struct PlantSettings {
   ActuationMode mode = ActuationMode::Length;
-  int substeps = 5;  // RK4 steps per control period
+  int substeps = 2;  // RK4 steps per control period (runs agree to 4 digits from 1 to 10)
   // The plant's inertial parameters against the controller's model: every mass and inertia is
   // multiplied by scale * (1 + U(-randomRelative, randomRelative)), drawn once per link.
   double massScale = 1.0;
