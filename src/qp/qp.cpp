@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -24,6 +25,16 @@ constexpr double kSymmetryTol = 1e-10;
 
 // Times the iterations may resume after the final recomputation of z finds a violation.
 constexpr int kPolishRounds = 3;
+
+// Whether every entry of the block is finite: x * 0 is 0 for finite x and NaN otherwise, and the
+// sum vectorises, unlike Eigen's allFinite on small dynamic blocks.
+template <typename Block>
+bool allFinite(const Block& a) noexcept {
+  double sum = 0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j)
+    for (Eigen::Index i = 0; i < a.rows(); ++i) sum += a(i, j) * 0.0;
+  return sum == 0;
+}
 
 }  // namespace
 
@@ -68,6 +79,9 @@ Solver::Solver(int nv, int neq, int ninCapacity, Settings settings)
   isActive_.setConstant(ncon_, false);
   redundant_.setConstant(neq + nv, false);
   warm_.setZero(nv);
+  jRow_.setZero(nv);
+  D_.setZero(nv, neq);
+  wd_.setZero(neq);
   for (Eigen::VectorXd* v : {&z_, &d_, &v_, &w_, &step_, &r_, &y_, &t0_, &t1_, &bA_})
     v->setZero(nv);
   rowNorm1_.setZero(ninCapacity);
@@ -88,9 +102,9 @@ const char* Solver::validate(const Problem& p) const noexcept {
   if (p.nin < 0 || p.nin > ninCap_) return "nin is negative or above the solver's capacity";
   if (p.Ain.rows() < p.nin || (p.nin > 0 && p.Ain.cols() != nv_)) return "Ain has the wrong size";
   if (p.bin.size() < p.nin) return "bin has the wrong size";
-  if (!p.c.allFinite()) return "c has a NaN or infinite entry";
-  if (!p.Aeq.allFinite() || !p.beq.allFinite()) return "Aeq or beq has a NaN or infinite entry";
-  if (!p.Ain.topRows(p.nin).allFinite() || !p.bin.head(p.nin).allFinite())
+  if (!allFinite(p.c)) return "c has a NaN or infinite entry";
+  if (!allFinite(p.Aeq) || !allFinite(p.beq)) return "Aeq or beq has a NaN or infinite entry";
+  if (!allFinite(p.Ain.topRows(p.nin)) || !allFinite(p.bin.head(p.nin)))
     return "Ain or bin has a NaN or infinite entry in its first nin rows";
   for (int k = 0; k < nv_; ++k) {
     if (std::isnan(p.lb[k]) || std::isnan(p.ub[k])) return "lb or ub has a NaN entry";
@@ -102,9 +116,10 @@ const char* Solver::validate(const Problem& p) const noexcept {
 // Factorises H = L L^T and forms J0 = L^-T, unless H is bitwise the H already factorised.
 // Returns false (with haveFactor_ cleared) when H is not finite, symmetric and positive definite.
 bool Solver::factorizeHessian(const Problem& p) noexcept {
-  if (haveFactor_ && (p.H.array() == Hcopy_.array()).all()) return true;
+  if (haveFactor_ && std::memcmp(p.H.data(), Hcopy_.data(), sizeof(double) * nv_ * nv_) == 0)
+    return true;
   haveFactor_ = false;
-  if (!p.H.allFinite()) return false;
+  if (!allFinite(p.H)) return false;
   const double maxAbs = p.H.cwiseAbs().maxCoeff();
   double maxDiag = 0;
   for (int j = 0; j < nv_; ++j) {
@@ -137,6 +152,13 @@ bool Solver::factorizeHessian(const Problem& p) noexcept {
       J0_(j, i) = t / L_(i, i);
     }
   }
+  j0Diagonal_ = true;
+  for (int j = 0; j < nv_ && j0Diagonal_; ++j)
+    for (int i = 0; i < j; ++i)
+      if (J0_(i, j) != 0) {
+        j0Diagonal_ = false;
+        break;
+      }
   haveFactor_ = true;
   return true;
 }
@@ -181,9 +203,10 @@ void Solver::computeD(const Problem& p, int id) noexcept {
 
 // Appends constraint `id` (whose d_ = J^T n_j is current) to the active set: one orthogonal
 // transformation of the last nv - q columns of J maps d_ tail onto its first entry, which becomes
-// the new diagonal entry of R. Returns false, changing nothing, if the constraint is linearly
-// dependent on the active ones.
-bool Solver::addConstraint(int id) noexcept {
+// the new diagonal entry of R. The same transformation is applied to the columns of D_ from
+// pendingFrom on (the equalities still to be added, during the build). Returns false, changing
+// nothing, if the constraint is linearly dependent on the active ones.
+bool Solver::addConstraint(int id, int pendingFrom) noexcept {
   const int q = q_;
   const int m = nv_ - q;
   if (m == 0) return false;
@@ -201,6 +224,10 @@ bool Solver::addConstraint(int id) noexcept {
     if (last != 0) {
       J_.col(q).swap(J_.col(q + last));
       std::swap(d2[0], d2[last]);
+      std::swap(jRow_[q], jRow_[q + last]);
+      const int pending = neq_ - pendingFrom;
+      if (pendingFrom >= 0 && pending > 0)
+        D_.row(q).tail(pending).swap(D_.row(q + last).tail(pending));
     }
     delta = d2[0];
   } else {
@@ -215,6 +242,15 @@ bool Solver::addConstraint(int id) noexcept {
     w_.noalias() = J2 * v;
     w_ *= beta;
     J2.noalias() -= w_ * v.transpose();
+    const int pending = neq_ - pendingFrom;
+    if (pendingFrom >= 0 && pending > 0) {
+      auto D2 = D_.bottomRightCorner(m, pending);
+      auto wd = wd_.head(pending);
+      wd.noalias() = D2.transpose() * v;
+      wd *= beta;
+      D2.noalias() -= v * wd.transpose();
+    }
+    jSparse_ = false;
     delta = alpha;
   }
   R_.col(q).head(q) = d_.head(q);
@@ -338,44 +374,93 @@ int Solver::findMostViolated(const Problem& p) const noexcept {
   return best;
 }
 
+bool Solver::warmStillApplies(const Problem& p, int id) const noexcept {
+  if (id < neq_ + nv_) {
+    const int k = id - neq_;
+    return p.lb[k] > -kInf && p.lb[k] != p.ub[k];
+  }
+  if (id < neq_ + 2 * nv_) {
+    const int k = id - neq_ - nv_;
+    return p.ub[k] < kInf && p.lb[k] != p.ub[k];
+  }
+  return id - neq_ - 2 * nv_ < p.nin;
+}
+
+// Factorises a starting active set: fixed variables, then (if boundsFirst) the warm start's
+// bounds, then the rows of Aeq as one Householder QR of J^T Aeq^T, then (if not boundsFirst) the
+// warm bounds. Bounds are unit vectors: with a diagonal H each costs a column swap, and going
+// first they shrink the equalities' work. Returns whether an equality row was found dependent.
+bool Solver::buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept {
+  q_ = 0;
+  J_ = J0_;
+  jSparse_ = j0Diagonal_;
+  for (int c = 0; c < nv_; ++c) jRow_[c] = c;
+  isActive_.setConstant(false);
+  redundant_.setConstant(false);
+  for (int k = 0; k < nv_; ++k) {
+    if (p.lb[k] != p.ub[k]) continue;
+    computeD(p, lowerId(k));
+    addConstraint(lowerId(k));  // distinct unit vectors: never dependent
+  }
+  auto addWarmBounds = [&]() {
+    for (int i = 0; i < nWarm_; ++i) {
+      const int id = warm_[i];
+      if (id >= neq_ + 2 * nv_ || !warmStillApplies(p, id)) continue;
+      computeD(p, id);
+      addConstraint(id);
+    }
+  };
+  if (warmStart && boundsFirst) addWarmBounds();
+  bool dependent = false;
+  if (neq_ > 0) {
+    // D = J^T Aeq^T; while J is a scaled permutation (diagonal H, only swaps so far) it is a
+    // scaled copy of Aeq's columns.
+    if (jSparse_) {
+      for (int c = 0; c < nv_; ++c)
+        D_.row(c) = J_(jRow_[c], c) * p.Aeq.col(jRow_[c]).transpose();
+    } else {
+      D_.noalias() = J_.transpose() * p.Aeq.transpose();
+    }
+    for (int i = 0; i < neq_; ++i) {
+      d_ = D_.col(i);
+      if (!addConstraint(i, i + 1)) redundant_[i] = dependent = true;
+    }
+  }
+  if (warmStart && !boundsFirst) addWarmBounds();
+  return dependent;
+}
+
 // The starting point of the dual iterations: the minimiser subject to the equalities (and the
 // warm set, cut down to a dual-feasible part). Returns Optimal when the iterations may go on.
 Status Solver::start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept {
   iterations = 0;
-  q_ = 0;
-  J_ = J0_;
-  isActive_.setConstant(false);
-  redundant_.setConstant(false);
   for (int i = 0; i < p.nin; ++i) {
     rowNorm1_[i] = p.Ain.row(i).lpNorm<1>();
     rowNorm2_[i] = p.Ain.row(i).norm();
   }
+  bool boundsFirst = false;
+  for (int i = 0; warmStart && i < nWarm_ && !boundsFirst; ++i)
+    boundsFirst = warm_[i] < neq_ + 2 * nv_ && warmStillApplies(p, warm_[i]);
+  bool dependent = buildActiveSet(p, warmStart, boundsFirst);
+  // A row of Aeq dependent on equalities and warm bounds together is not redundant: only the
+  // equalities-first order tells redundant rows apart.
+  if (dependent && boundsFirst) dependent = buildActiveSet(p, warmStart, false);
+  if (warmStart) {
+    for (int i = 0; i < nWarm_; ++i) {
+      const int id = warm_[i];
+      if (id < neq_ + 2 * nv_ || !warmStillApplies(p, id)) continue;
+      computeD(p, id);
+      addConstraint(id);
+    }
+  }
+  solveOnActiveSet(p);
 
-  // Equalities first (fixed variables, cheap when H is diagonal, then rows of Aeq); a dependent
-  // one is skipped and must then be consistent with the others.
-  bool anyRedundant = false;
-  for (int k = 0; k < nv_; ++k) {
-    if (p.lb[k] != p.ub[k]) continue;
-    computeD(p, lowerId(k));
-    if (!addConstraint(lowerId(k))) redundant_[neq_ + k] = anyRedundant = true;
-  }
-  for (int i = 0; i < neq_; ++i) {
-    computeD(p, i);
-    if (!addConstraint(i)) redundant_[i] = anyRedundant = true;
-  }
-  qEq_ = q_;
-  if (anyRedundant) {
-    solveOnActiveSet(p);
+  // A dependent row of Aeq was skipped: it must agree with the others.
+  if (dependent) {
     const double zMax = z_.lpNorm<Eigen::Infinity>();
-    const double tol = settings_.feasibilityTol;
     for (int i = 0; i < neq_; ++i)
-      if (redundant_[i] && std::abs(slack(p, i)) > tol * scaleOf(p, i, zMax)) {
-        detail = "the equality constraints contradict each other";
-        return Status::Infeasible;
-      }
-    for (int k = 0; k < nv_; ++k)
-      if (redundant_[neq_ + k] && std::abs(slack(p, lowerId(k))) > tol * scaleOf(p, lowerId(k), zMax)) {
-        detail = "a fixed variable (lb = ub) contradicts the equality constraints";
+      if (redundant_[i] && std::abs(slack(p, i)) > settings_.feasibilityTol * scaleOf(p, i, zMax)) {
+        detail = "the equality constraints contradict each other (or a fixed variable)";
         return Status::Infeasible;
       }
   }
@@ -385,34 +470,14 @@ Status Solver::start(const Problem& p, bool warmStart, int& iterations, const ch
       return Status::Infeasible;
     }
 
-  // Warm start: re-add the previous active set, as long as each constraint still exists and is
-  // independent of those already in.
-  if (warmStart) {
-    for (int i = 0; i < nWarm_; ++i) {
-      const int id = warm_[i];
-      if (id < neq_ + nv_) {
-        const int k = id - neq_;
-        if (!(p.lb[k] > -kInf) || p.lb[k] == p.ub[k]) continue;
-      } else if (id < neq_ + 2 * nv_) {
-        const int k = id - neq_ - nv_;
-        if (!(p.ub[k] < kInf) || p.lb[k] == p.ub[k]) continue;
-      } else if (id - neq_ - 2 * nv_ >= p.nin) {
-        continue;
-      }
-      computeD(p, id);
-      addConstraint(id);
-    }
-  }
-  solveOnActiveSet(p);
-
   // A warm set whose multipliers are not all >= 0 is not a dual-feasible start: drop the most
   // negative until it is (the equalities alone always are).
   const int maxIt = settings_.maxIterations;
   for (;;) {
     int worst = -1;
     double worstU = 0;
-    for (int j = qEq_; j < q_; ++j)
-      if (u_[j] < worstU) worstU = u_[j], worst = j;
+    for (int j = 0; j < q_; ++j)
+      if (u_[j] < worstU && !isEqualityLike(p, active_[j])) worstU = u_[j], worst = j;
     if (worst < 0) break;
     if (iterations >= maxIt) {
       detail = "iteration limit reached while dropping the warm start's constraints";
@@ -450,8 +515,8 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
       R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
       double t1 = kInf;
       int drop = -1;
-      for (int j = qEq_; j < q; ++j)
-        if (r[j] > 0) {
+      for (int j = 0; j < q; ++j)
+        if (r[j] > 0 && !isEqualityLike(p, active_[j])) {
           const double t = std::max(0.0, u_[j]) / r[j];
           if (t < t1) t1 = t, drop = j;
         }

@@ -118,7 +118,9 @@ class Solver {
   double slack(const Problem& p, int id) const noexcept;
   double rhs(const Problem& p, int id) const noexcept;
   void computeD(const Problem& p, int id) noexcept;
-  bool addConstraint(int id) noexcept;
+  bool addConstraint(int id, int pendingFrom = -1) noexcept;
+  bool buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept;
+  bool warmStillApplies(const Problem& p, int id) const noexcept;
   void dropConstraint(int position) noexcept;
   void kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept;
   void solveOnActiveSet(const Problem& p) noexcept;
@@ -137,14 +139,20 @@ class Solver {
   // Hessian and its factorisation H = L L^T, J0 = L^-T.
   Eigen::MatrixXd Hcopy_, L_, J0_;
   bool haveFactor_ = false;
+  bool j0Diagonal_ = false;  // H diagonal, so J0 is
 
   // Active-set factorisation: L^-1 N_A = Q [R; 0], J = L^-T Q; the first q columns of J span the
   // active constraints, the others their H-orthogonal complement.
   Eigen::MatrixXd J_, R_;
   int q_ = 0;         // active constraints
-  int qEq_ = 0;       // of which equality-like (equality rows and fixed variables), first
   Eigen::VectorXi active_;    // id of the constraint at each active position (size nv)
   Eigen::VectorXd u_;         // Goldfarb-Idnani multiplier at each active position (size nv)
+  // While building: J is a scaled permutation (jSparse_), column c nonzero in row jRow_[c] only;
+  // D_ = J^T Aeq^T for the equalities not yet added.
+  bool jSparse_ = false;
+  Eigen::VectorXi jRow_;
+  Eigen::MatrixXd D_;
+  Eigen::VectorXd wd_;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> isActive_;  // per constraint id
   Eigen::Matrix<bool, Eigen::Dynamic, 1> redundant_;  // per equality row: dependent, skipped
 
