@@ -18,7 +18,11 @@ namespace {
 using namespace trispace::qp;
 using namespace trispace::qp::test;
 
-constexpr int kSteps = 2000;
+// 64 consecutive control steps (64 ms at 1 kHz): about 10 KB each for SpiderArm, so the window
+// stays in L2 as the controller's freshly written problem would be in cache. A longer sequence
+// would mostly measure cache misses on the problem data.
+constexpr int kFirstStep = 1000;
+constexpr int kSteps = 64;
 
 const std::vector<Problem>& sequence(const ControllerShape& shape) {
   static std::map<std::string, std::vector<Problem>> cache;
@@ -27,7 +31,7 @@ const std::vector<Problem>& sequence(const ControllerShape& shape) {
     ControllerSequence gen(shape, 2024, 1e-6, 0.01);
     Problem p = makeControllerProblem(shape);
     for (int k = 0; k < kSteps; ++k) {
-      gen.fill(k, p);
+      gen.fill(kFirstStep + k, p);
       seq.push_back(p);
     }
   }
@@ -50,7 +54,7 @@ void ours(benchmark::State& state, const ControllerShape& shape, bool warm) {
   Solver solver(shape.nv(), shape.n, shape.ninMax);
   Result r = solver.makeResult();
   Walker walk;
-  long changes = 0, solves = 0;
+  long changes = 0, solves = 0, bounds = 0;
   for (auto _ : state) {
     const Status s = solver.solve(seq[walk.next()], r, warm);
     if (s != Status::Optimal) {
@@ -58,10 +62,12 @@ void ours(benchmark::State& state, const ControllerShape& shape, bool warm) {
       break;
     }
     changes += r.iterations;
+    bounds += r.activeBounds;
     ++solves;
     benchmark::DoNotOptimize(r.z.data());
   }
   state.counters["changes/solve"] = solves ? double(changes) / solves : 0;
+  state.counters["active bounds"] = solves ? double(bounds) / solves : 0;
 }
 
 void alglib(benchmark::State& state, const ControllerShape& shape, AlglibAlgo algo) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -26,14 +27,69 @@ constexpr double kSymmetryTol = 1e-10;
 // Times the iterations may resume after the final recomputation of z finds a violation.
 constexpr int kPolishRounds = 3;
 
-// Whether every entry of the block is finite: x * 0 is 0 for finite x and NaN otherwise, and the
-// sum vectorises, unlike Eigen's allFinite on small dynamic blocks.
+// Multipliers above -kDualRounding * max(1, max |u|) count as nonnegative.
+constexpr double kDualRounding = 1e-14;
+
+constexpr std::uint64_t kExponentMask = 0x7ff0000000000000ull;
+
+// Whether every entry of the block is finite (exponent bits not all ones). The OR of integer
+// tests over each contiguous column vectorises, where a floating-point reduction or Eigen's
+// allFinite would not.
 template <typename Block>
 bool allFinite(const Block& a) noexcept {
-  double sum = 0;
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i) sum += a(i, j) * 0.0;
-  return sum == 0;
+  std::uint64_t bad = 0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    const double* col = a.data() + j * a.outerStride();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      std::uint64_t bits;
+      std::memcpy(&bits, col + i, sizeof bits);
+      bad |= std::uint64_t((bits & kExponentMask) == kExponentMask);
+    }
+  }
+  return bad == 0;
+}
+
+// A <- A (I - beta v v^T) for the n x m column-major block A (leading dimension ld), w of size
+// n as workspace. Four columns per pass share the loads and stores of w: at these sizes this is
+// about twice as fast as Eigen's general gemv and rank-1 kernels.
+void reflectColumns(double* a, int ld, int n, int m, const double* v, double beta,
+                    double* __restrict w) noexcept {
+  for (int i = 0; i < n; ++i) w[i] = 0;
+  int j = 0;
+  for (; j + 4 <= m; j += 4) {
+    const double* __restrict c0 = a + j * ld;
+    const double* __restrict c1 = c0 + ld;
+    const double* __restrict c2 = c1 + ld;
+    const double* __restrict c3 = c2 + ld;
+    const double v0 = v[j], v1 = v[j + 1], v2 = v[j + 2], v3 = v[j + 3];
+    for (int i = 0; i < n; ++i) w[i] += v0 * c0[i] + v1 * c1[i] + v2 * c2[i] + v3 * c3[i];
+  }
+  for (; j < m; ++j) {
+    const double* __restrict c0 = a + j * ld;
+    const double v0 = v[j];
+    for (int i = 0; i < n; ++i) w[i] += v0 * c0[i];
+  }
+  for (int i = 0; i < n; ++i) w[i] *= beta;
+  j = 0;
+  for (; j + 4 <= m; j += 4) {
+    double* __restrict c0 = a + j * ld;
+    double* __restrict c1 = c0 + ld;
+    double* __restrict c2 = c1 + ld;
+    double* __restrict c3 = c2 + ld;
+    const double v0 = v[j], v1 = v[j + 1], v2 = v[j + 2], v3 = v[j + 3];
+    for (int i = 0; i < n; ++i) {
+      const double wi = w[i];
+      c0[i] -= v0 * wi;
+      c1[i] -= v1 * wi;
+      c2[i] -= v2 * wi;
+      c3[i] -= v3 * wi;
+    }
+  }
+  for (; j < m; ++j) {
+    double* __restrict c0 = a + j * ld;
+    const double v0 = v[j];
+    for (int i = 0; i < n; ++i) c0[i] -= v0 * w[i];
+  }
 }
 
 }  // namespace
@@ -238,17 +294,11 @@ bool Solver::addConstraint(int id, int pendingFrom) noexcept {
     auto v = v_.head(m);
     v = d2;
     v[0] = d0 - alpha;
-    auto J2 = J_.rightCols(m);
-    w_.noalias() = J2 * v;
-    w_ *= beta;
-    J2.noalias() -= w_ * v.transpose();
+    reflectColumns(J_.col(q).data(), nv_, nv_, m, v.data(), beta, w_.data());
     const int pending = neq_ - pendingFrom;
-    if (pendingFrom >= 0 && pending > 0) {
-      auto D2 = D_.bottomRightCorner(m, pending);
-      auto wd = wd_.head(pending);
-      wd.noalias() = D2.transpose() * v;
-      wd *= beta;
-      D2.noalias() -= v * wd.transpose();
+    for (int j = neq_ - pending; pendingFrom >= 0 && j < neq_; ++j) {
+      auto col = D_.col(j).tail(m);
+      col -= (beta * v.dot(col)) * v;
     }
     jSparse_ = false;
     delta = alpha;
@@ -314,12 +364,18 @@ void Solver::kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::Vecto
 void Solver::solveOnActiveSet(const Problem& p) noexcept {
   for (int i = 0; i < q_; ++i) bA_[i] = rhs(p, active_[i]);
   kktSolve(p.c, z_, u_);
+  fresh_ = true;
 }
 
 // One step of iterative refinement of the KKT system on the active set: the residuals of
 // stationarity and of the active constraints are solved for a correction with the same factors.
+void Solver::hessianTimes(const Eigen::VectorXd& x, Eigen::VectorXd& out) const noexcept {
+  if (j0Diagonal_) out = Hcopy_.diagonal().cwiseProduct(x);
+  else out.noalias() = Hcopy_ * x;
+}
+
 void Solver::refine(const Problem& p) noexcept {
-  w_.noalias() = Hcopy_ * z_;
+  hessianTimes(z_, w_);
   w_ += p.c;
   for (int i = 0; i < q_; ++i) {
     const int id = active_[i];
@@ -470,24 +526,29 @@ Status Solver::start(const Problem& p, bool warmStart, int& iterations, const ch
       return Status::Infeasible;
     }
 
-  // A warm set whose multipliers are not all >= 0 is not a dual-feasible start: drop the most
-  // negative until it is (the equalities alone always are).
-  const int maxIt = settings_.maxIterations;
+  // A warm set whose multipliers are not all >= 0 is not a dual-feasible start.
+  return dropNegativeMultipliers(p, iterations, detail);
+}
+
+// Drops the active inequality with the most negative multiplier, re-solving on the active set,
+// until none is negative (beyond rounding): the equalities alone always qualify. This makes a
+// dual-feasible pair of a warm set, or of a pair recomputed from the factorisation.
+Status Solver::dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept {
   for (;;) {
+    const double threshold = -kDualRounding * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
     int worst = -1;
-    double worstU = 0;
+    double worstU = threshold;
     for (int j = 0; j < q_; ++j)
       if (u_[j] < worstU && !isEqualityLike(p, active_[j])) worstU = u_[j], worst = j;
-    if (worst < 0) break;
-    if (iterations >= maxIt) {
-      detail = "iteration limit reached while dropping the warm start's constraints";
+    if (worst < 0) return Status::Optimal;
+    if (iterations >= settings_.maxIterations) {
+      detail = "iteration limit reached";
       return Status::MaxIterations;
     }
     dropConstraint(worst);
     ++iterations;
     solveOnActiveSet(p);
   }
-  return Status::Optimal;
 }
 
 // The dual active-set iterations (Goldfarb-Idnani steps 1 to 3) from the current dual-feasible
@@ -525,10 +586,23 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
         step_.noalias() = J_.rightCols(m) * d_.tail(m);
         t2 = std::max(0.0, -slack(p, np) / sigma2);
       } else if (drop < 0) {
+        // Infeasible in exact arithmetic. But the iterate carries the rounding of many updates:
+        // on an ill-conditioned problem at a degenerate vertex that alone can fake the violation.
+        // On the active set the slack of np is fixed by the data (np is a combination of active
+        // rows), so decide it at z recomputed from the factorisation.
+        if (!fresh_) {
+          solveOnActiveSet(p);
+          if (slack(p, np) >= -settings_.feasibilityTol * scaleOf(p, np, z_.lpNorm<Eigen::Infinity>())) {
+            const Status s = dropNegativeMultipliers(p, iterations, detail);
+            if (s != Status::Optimal) return s;
+            break;
+          }
+        }
         detail = "a violated constraint depends linearly on active ones that cannot be dropped";
         return Status::Infeasible;
       }
       ++iterations;
+      fresh_ = false;
       const double t = std::min(t1, t2);
       if (!dependent) z_.noalias() += t * step_;
       u_.head(q).noalias() -= t * r;
@@ -580,7 +654,7 @@ void Solver::writeResult(const Problem& p, Result& r, Status status, const char*
     if (!isEqualityLike(p, id)) warm_[nWarm_++] = id;
   }
   r.z = z_;
-  w_.noalias() = Hcopy_ * z_;
+  hessianTimes(z_, w_);
   r.objective = 0.5 * z_.dot(w_) + p.c.dot(z_);
   if (status == Status::Infeasible) nWarm_ = 0;
   if (!r.z.allFinite() || !std::isfinite(r.objective) || !r.yEq.allFinite() ||
@@ -618,10 +692,13 @@ Status Solver::solve(const Problem& p, Result& r, bool warmStart) noexcept {
   Status status = start(p, warmStart && nWarm_ > 0, iterations, detail);
   if (status == Status::Optimal) status = iterate(p, iterations, detail);
   // The iterates carry the rounding of many updates: recompute z and u from the final
-  // factorisation. On an ill-conditioned problem that may move z past the tolerance of a
+  // factorisation (unless no step was taken since). On an ill-conditioned problem that may move z past the tolerance of a
   // degenerate inactive constraint; the iterations then go on from the recomputed pair.
   for (int round = 0;; ++round) {
-    solveOnActiveSet(p);
+    if (!fresh_) {
+      solveOnActiveSet(p);
+      if (status == Status::Optimal) status = dropNegativeMultipliers(p, iterations, detail);
+    }
     for (int s = 0; s < settings_.refinementSteps; ++s) refine(p);
     if (status != Status::Optimal || findMostViolated(p) < 0) break;
     if (round == kPolishRounds) {

@@ -125,9 +125,11 @@ class Solver {
   void kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept;
   void solveOnActiveSet(const Problem& p) noexcept;
   void refine(const Problem& p) noexcept;
+  void hessianTimes(const Eigen::VectorXd& x, Eigen::VectorXd& out) const noexcept;
   double scaleOf(const Problem& p, int id, double zMax) const noexcept;
   Status start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept;
   Status iterate(const Problem& p, int& iterations, const char*& detail) noexcept;
+  Status dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept;
   bool isEqualityLike(const Problem& p, int id) const noexcept;
   int findMostViolated(const Problem& p) const noexcept;
   void writeResult(const Problem& p, Result& r, Status status, const char* detail) noexcept;
@@ -145,6 +147,7 @@ class Solver {
   // active constraints, the others their H-orthogonal complement.
   Eigen::MatrixXd J_, R_;
   int q_ = 0;         // active constraints
+  bool fresh_ = false;  // z_, u_ solved from the factorisation, no step taken since
   Eigen::VectorXi active_;    // id of the constraint at each active position (size nv)
   Eigen::VectorXd u_;         // Goldfarb-Idnani multiplier at each active position (size nv)
   // While building: J is a scaled permutation (jSparse_), column c nonzero in row jRow_[c] only;
