@@ -133,11 +133,10 @@ Solver::Solver(int nv, int neq, int ninCapacity, Settings settings)
   active_.setZero(nv);
   u_.setZero(nv);
   isActive_.setConstant(ncon_, false);
-  redundant_.setConstant(neq + nv, false);
+  redundant_.setConstant(neq, false);
   warm_.setZero(nv);
   jRow_.setZero(nv);
   D_.setZero(nv, neq);
-  wd_.setZero(neq);
   for (Eigen::VectorXd* v : {&z_, &d_, &v_, &w_, &step_, &r_, &y_, &t0_, &t1_, &bA_})
     v->setZero(nv);
   rowNorm1_.setZero(ninCapacity);

@@ -94,6 +94,16 @@ TEST(QpAlloc, SolveAllocatesNothing) {
   contradictory.Ain(0, shape.n) = -1;  // a_0 >= 70, above its upper bound 60
   contradictory.bin[0] = -70;
   contradictory.nin = 1;
+  // A dense H (the general, non-diagonal paths), and a warm start whose bound a new equality
+  // depends on (the equalities-first rebuild).
+  Rng rng(8);
+  Problem dense = problems[15];
+  dense.H.bottomRightCorner(shape.nv() - shape.n, shape.nv() - shape.n) =
+      randomHessian(rng, shape.nv() - shape.n, 1e6, false);
+  Problem dependent = problems[0];
+  dependent.Aeq.row(0).setZero();
+  dependent.Aeq(0, shape.n) = 1;  // a_0 = 1: on its lower bound, active in problems[0]'s solution
+  dependent.beq[0] = 1;
   Settings few;
   few.maxIterations = 1;
   Solver limited(shape.nv(), shape.n, shape.ninMax, few);
@@ -106,7 +116,8 @@ TEST(QpAlloc, SolveAllocatesNothing) {
       ++statuses[int(solver.solve(problems[k], r, k % 3 != 0))];
       ++statuses[int(limited.solve(problems[k], r, false))];
     }
-    for (const Problem* q : {&changedH, &infeasible, &invalid, &semidefinite, &contradictory, &problems[0]})
+    for (const Problem* q : {&changedH, &infeasible, &invalid, &semidefinite, &contradictory,
+                             &dense, &dense, &problems[0], &dependent, &problems[0]})
       ++statuses[int(solver.solve(*q, r, true))];
     solver.solve(problems[0], wrong, true);
   }

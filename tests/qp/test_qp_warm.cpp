@@ -110,6 +110,25 @@ TEST(QpWarm, WarmStartFromAnUnrelatedProblemIsSafe) {
   }
 }
 
+// The warm bound z0 >= 1 goes in first; the new equality z0 = 2 then depends on it. It must not
+// be taken for a redundant equality (which would then look contradictory).
+TEST(QpWarm, EqualityDependentOnAWarmBoundIsNotRedundant) {
+  Solver solver(2, 1, 0);
+  Problem p = solver.makeProblem();
+  Result r = solver.makeResult();
+  p.H.setIdentity();
+  p.lb[0] = 1;
+  p.Aeq << 0, 1;
+  ASSERT_EQ(solver.solve(p, r), Status::Optimal);
+  ASSERT_EQ(r.activeBounds, 1);
+  p.Aeq << 1, 0;
+  p.beq << 2;
+  ASSERT_EQ(solver.solve(p, r, true), Status::Optimal) << r.detail;
+  EXPECT_NEAR(r.z[0], 2, 1e-15);
+  EXPECT_NEAR(r.yEq[0], -2, 1e-15);
+  EXPECT_EQ(r.yBound[0], 0);
+}
+
 TEST(QpWarm, SameProblemTwiceNeedsNoChange) {
   ControllerSequence seq(kSpiderArm, 5);
   Problem p = makeControllerProblem(kSpiderArm);

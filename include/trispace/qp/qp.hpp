@@ -155,7 +155,6 @@ class Solver {
   bool jSparse_ = false;
   Eigen::VectorXi jRow_;
   Eigen::MatrixXd D_;
-  Eigen::VectorXd wd_;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> isActive_;  // per constraint id
   Eigen::Matrix<bool, Eigen::Dynamic, 1> redundant_;  // per equality row: dependent, skipped
 
