@@ -49,9 +49,11 @@ struct Walker {
   }
 };
 
-void ours(benchmark::State& state, const ControllerShape& shape, bool warm) {
+void ours(benchmark::State& state, const ControllerShape& shape, bool warm, int refinementSteps) {
   const auto& seq = sequence(shape);
-  Solver solver(shape.nv(), shape.n, shape.ninMax);
+  Settings settings;
+  settings.refinementSteps = refinementSteps;
+  Solver solver(shape.nv(), shape.n, shape.ninMax, settings);
   Result r = solver.makeResult();
   Walker walk;
   long changes = 0, solves = 0, bounds = 0;
@@ -90,21 +92,23 @@ void registerAll() {
     auto tune = [](benchmark::internal::Benchmark* b) {
       b->Unit(benchmark::kMicrosecond)->MinTime(0.2)->Repetitions(10)->ReportAggregatesOnly(true);
     };
-    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), ours, *shape, true));
-    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), ours, *shape, false));
+    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), ours, *shape, true, 1));
+    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), ours, *shape, false, 1));
+    // Without the default refinement step: stationarity to ~1e-11 instead of ~1e-15.
+    tune(benchmark::RegisterBenchmark((n + "/ours_warm_norefine").c_str(), ours, *shape, true, 0));
     tune(benchmark::RegisterBenchmark((n + "/alglib_bleic").c_str(), alglib, *shape, AlglibAlgo::Bleic));
     tune(benchmark::RegisterBenchmark((n + "/alglib_denseipm").c_str(), alglib, *shape, AlglibAlgo::DenseIpm));
   }
 }
 
-// Console output as usual, plus the medians kept for the summary.
+// Console output as usual, plus the medians (real and CPU time) kept for the summary.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> medians;
+  std::map<std::string, std::pair<double, double>> medians;
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& run : runs)
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-        medians[run.run_name.function_name] = run.GetAdjustedRealTime();
+        medians[run.run_name.function_name] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
     ConsoleReporter::ReportRuns(runs);
   }
 };
@@ -116,20 +120,24 @@ int main(int argc, char** argv) {
   registerAll();
   MedianReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nmedians (us) and ALGLIB / ours ratios, same run:\n");
-  for (const ControllerShape* shape : {&kBMArm, &kSpiderArm}) {
-    const std::string n = shape->name;
-    auto get = [&](const std::string& what) {
-      auto it = reporter.medians.find(n + "/" + what);
-      return it == reporter.medians.end() ? 0.0 : it->second;
-    };
-    const double warm = get("ours_warm"), cold = get("ours_cold");
-    const double bleic = get("alglib_bleic"), ipm = get("alglib_denseipm");
-    std::printf("%-10s warm %8.3f  cold %8.3f  ALGLIB BLEIC %9.2f  DENSE-IPM %9.2f\n", n.c_str(), warm,
-                cold, bleic, ipm);
-    if (warm > 0 && cold > 0)
-      std::printf("%-10s BLEIC/warm %7.1fx  IPM/warm %7.1fx  BLEIC/cold %7.1fx  IPM/cold %7.1fx\n", "",
-                  bleic / warm, ipm / warm, bleic / cold, ipm / cold);
+  // On a shared machine real time includes waiting for a core; CPU time is the solver's cost.
+  for (int cpu = 0; cpu < 2; ++cpu) {
+    std::printf("\nmedians (us, %s time) and ALGLIB / ours ratios, same run:\n", cpu ? "CPU" : "real");
+    for (const ControllerShape* shape : {&kBMArm, &kSpiderArm}) {
+      const std::string n = shape->name;
+      auto get = [&](const std::string& what) {
+        auto it = reporter.medians.find(n + "/" + what);
+        if (it == reporter.medians.end()) return 0.0;
+        return cpu ? it->second.second : it->second.first;
+      };
+      const double warm = get("ours_warm"), cold = get("ours_cold"), bare = get("ours_warm_norefine");
+      const double bleic = get("alglib_bleic"), ipm = get("alglib_denseipm");
+      std::printf("%-10s warm %7.3f  cold %7.3f  warm, no refinement %7.3f  ALGLIB BLEIC %8.2f  DENSE-IPM %8.2f\n",
+                  n.c_str(), warm, cold, bare, bleic, ipm);
+      if (warm > 0 && cold > 0)
+        std::printf("%-10s fastest ALGLIB / warm %6.1fx   / cold %6.1fx   (BLEIC/warm %6.1fx, IPM/warm %6.1fx)\n",
+                    "", std::min(bleic, ipm) / warm, std::min(bleic, ipm) / cold, bleic / warm, ipm / warm);
+    }
   }
   benchmark::Shutdown();
   return 0;

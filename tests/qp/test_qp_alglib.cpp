@@ -13,7 +13,7 @@
 namespace trispace::qp::test {
 namespace {
 
-TEST(QpAlglib, SameOptimalObjectiveAsAlglib) {
+TEST(qpAlglib, SameOptimalObjectiveAsAlglib) {
   constexpr int kProblems = 600;
   constexpr double kTol = 1e-7;  // |f - f_alglib| / max(1, |f|)
   Rng rng(4242);

@@ -57,7 +57,7 @@ int posix_memalign(void** out, size_t alignment, size_t size) {
 namespace trispace::qp::test {
 namespace {
 
-TEST(QpAlloc, CounterSeesAllocations) {
+TEST(qpAlloc, CounterSeesAllocations) {
   // The check below would pass vacuously if the replacement were not in effect.
   long before = gAllocations;
   Eigen::VectorXd v(100);
@@ -69,7 +69,7 @@ TEST(QpAlloc, CounterSeesAllocations) {
   delete i;
 }
 
-TEST(QpAlloc, SolveAllocatesNothing) {
+TEST(qpAlloc, SolveAllocatesNothing) {
   const ControllerShape& shape = kSpiderArm;
   ControllerSequence seq(shape, 1);
   Solver solver(shape.nv(), shape.n, shape.ninMax);

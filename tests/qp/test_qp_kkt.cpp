@@ -9,7 +9,7 @@
 namespace trispace::qp::test {
 namespace {
 
-TEST(QpSmall, UnconstrainedIsNewtonStep) {
+TEST(qpSmall, UnconstrainedIsNewtonStep) {
   Solver solver(2, 0, 0);
   Problem p = solver.makeProblem();
   Result r = solver.makeResult();
@@ -22,7 +22,7 @@ TEST(QpSmall, UnconstrainedIsNewtonStep) {
   EXPECT_EQ(r.iterations, 0);
 }
 
-TEST(QpSmall, BoundsAndSignConventions) {
+TEST(qpSmall, BoundsAndSignConventions) {
   // min 1/2 |z|^2 - z0 + z1  s.t. z0 <= 0.5, z1 >= 0: optimum (0.5, 0), upper multiplier 0.5 on
   // z0 (positive), lower multiplier -1 on z1 (negative).
   Solver solver(2, 0, 0);
@@ -40,7 +40,7 @@ TEST(QpSmall, BoundsAndSignConventions) {
   EXPECT_EQ(r.activeBounds, 2);
 }
 
-TEST(QpSmall, EqualityAndInequalitySignConventions) {
+TEST(qpSmall, EqualityAndInequalitySignConventions) {
   // min 1/2 |z|^2 s.t. z0 + z1 = 2, z0 - z1 <= -1: optimum (0.5, 1.5).
   Solver solver(2, 1, 1);
   Problem p = solver.makeProblem();
@@ -60,7 +60,7 @@ TEST(QpSmall, EqualityAndInequalitySignConventions) {
   EXPECT_NEAR(r.objective, 0.5 * (0.25 + 2.25), 1e-14);
 }
 
-TEST(QpSmall, EqualBoundsFixTheVariable) {
+TEST(qpSmall, EqualBoundsFixTheVariable) {
   Solver solver(3, 0, 0);
   Problem p = solver.makeProblem();
   Result r = solver.makeResult();
@@ -106,7 +106,7 @@ GeneratorOptions randomOptions(Rng& rng) {
   return o;
 }
 
-TEST(QpRandom, KktHoldsOnFeasibleProblems) {
+TEST(qpRandom, KktHoldsOnFeasibleProblems) {
   constexpr int kProblems = 3000;
   constexpr double kTol = 1e-8;
   Rng rng(20240601);

@@ -30,7 +30,7 @@ struct Small {
   Status solve() { return solver.solve(p, r); }
 };
 
-TEST(QpInfeasible, ContradictoryEqualities) {
+TEST(qpInfeasible, ContradictoryEqualities) {
   Small s;
   s.p.Aeq << 1, 1, 0, 2, 2, 0;
   s.p.beq << 1, 3;
@@ -42,7 +42,7 @@ TEST(QpInfeasible, ContradictoryEqualities) {
   EXPECT_NEAR(s.r.z[0] + s.r.z[1], 1, 1e-14);
 }
 
-TEST(QpInfeasible, EmptyBoundBox) {
+TEST(qpInfeasible, EmptyBoundBox) {
   Small s;
   s.p.Aeq.setZero();
   s.p.lb[1] = 2;
@@ -51,7 +51,7 @@ TEST(QpInfeasible, EmptyBoundBox) {
   expectFinite(s.r);
 }
 
-TEST(QpInfeasible, InequalityContradictsBounds) {
+TEST(qpInfeasible, InequalityContradictsBounds) {
   Small s;
   s.p.Aeq.setZero();
   s.p.lb << 0, 0, 0;
@@ -65,7 +65,7 @@ TEST(QpInfeasible, InequalityContradictsBounds) {
   EXPECT_EQ(s.solve(), Status::Optimal);
 }
 
-TEST(QpInfeasible, InequalitiesContradictEachOther) {
+TEST(qpInfeasible, InequalitiesContradictEachOther) {
   Small s;
   s.p.Aeq.setZero();
   s.p.Ain.row(0) << 1, 1, 0;
@@ -76,7 +76,7 @@ TEST(QpInfeasible, InequalitiesContradictEachOther) {
   expectFinite(s.r);
 }
 
-TEST(QpInfeasible, EqualityContradictsBounds) {
+TEST(qpInfeasible, EqualityContradictsBounds) {
   Small s;
   s.p.Aeq.row(0) << 1, 1, 1;
   s.p.Aeq.row(1).setZero();
@@ -91,7 +91,7 @@ TEST(QpInfeasible, EqualityContradictsBounds) {
   EXPECT_NEAR(s.r.z.sum(), 2, 1e-14);
 }
 
-TEST(QpInfeasible, FixedVariableContradictsEquality) {
+TEST(qpInfeasible, FixedVariableContradictsEquality) {
   Small s;
   s.p.Aeq.row(0) << 1, 0, 0;
   s.p.Aeq.row(1).setZero();
@@ -103,7 +103,7 @@ TEST(QpInfeasible, FixedVariableContradictsEquality) {
 
 // Random feasible problems made infeasible by a hidden contradiction: a row demanding more than
 // the bound box can give, or a pair of rows a^T z <= beta, a^T z >= beta + gap.
-TEST(QpInfeasible, RandomInfeasibleProblemsAreNeverOptimal) {
+TEST(qpInfeasible, RandomInfeasibleProblemsAreNeverOptimal) {
   Rng rng(77);
   int count = 0;
   for (int t = 0; t < 600; ++t) {
@@ -145,7 +145,7 @@ TEST(QpInfeasible, RandomInfeasibleProblemsAreNeverOptimal) {
   std::printf("[ infeasible ] %d random infeasible problems\n", count);
 }
 
-TEST(QpInvalid, NanInfAndSizesAreInvalidInput) {
+TEST(qpInvalid, NanInfAndSizesAreInvalidInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto expectInvalid = [](const std::function<void(Problem&)>& spoil) {
     Small s;
@@ -181,7 +181,7 @@ TEST(QpInvalid, NanInfAndSizesAreInvalidInput) {
   expectInvalid([&](Problem& p) { p.H(2, 2) = 1e-15; });                 // cond above 1 / pdTol
 }
 
-TEST(QpInvalid, RowsPastNinAreIgnoredAndResultSizeIsChecked) {
+TEST(qpInvalid, RowsPastNinAreIgnoredAndResultSizeIsChecked) {
   Small s;
   s.p.Ain.row(2).setConstant(std::numeric_limits<double>::quiet_NaN());
   s.p.nin = 1;
@@ -194,7 +194,7 @@ TEST(QpInvalid, RowsPastNinAreIgnoredAndResultSizeIsChecked) {
   EXPECT_EQ(s.solver.solve(s.p, wrong), Status::InvalidInput);
 }
 
-TEST(QpInvalid, SemidefiniteHessianRecoversAfterValidOne) {
+TEST(qpInvalid, SemidefiniteHessianRecoversAfterValidOne) {
   // A rejected H must not leave a stale factorisation behind.
   Small s;
   s.p.H(2, 2) = 0;
@@ -204,7 +204,7 @@ TEST(QpInvalid, SemidefiniteHessianRecoversAfterValidOne) {
   EXPECT_NEAR(s.r.z[2], -0.5, 1e-15);
 }
 
-TEST(QpMaxIterations, ResultIsTheMinimiserOnTheCurrentActiveSet) {
+TEST(qpMaxIterations, ResultIsTheMinimiserOnTheCurrentActiveSet) {
   Rng rng(5);
   GeneratorOptions o;
   o.nv = 30;

@@ -20,7 +20,7 @@ void expectSameSolution(const Problem& p, const Result& warm, const Result& cold
   EXPECT_LE(kktResiduals(p, warm).worst(), 1e-8) << "step " << step;
 }
 
-TEST(QpWarm, ControllerSequencesMatchColdSolves) {
+TEST(qpWarm, ControllerSequencesMatchColdSolves) {
   for (const ControllerShape& shape : {kBMArm, kSpiderArm}) {
     for (double alpha : {1e-7, 1e-4}) {
       ControllerSequence seq(shape, 11, alpha);
@@ -50,7 +50,7 @@ TEST(QpWarm, ControllerSequencesMatchColdSolves) {
 
 // Generic random problems drifting slowly: c, right-hand sides and matrices move a little each
 // step, with H changing or not.
-TEST(QpWarm, RandomDriftingSequencesMatchColdSolves) {
+TEST(qpWarm, RandomDriftingSequencesMatchColdSolves) {
   Rng rng(99);
   long warmIt = 0, coldIt = 0, steps = 0;
   for (int seqIndex = 0; seqIndex < 40; ++seqIndex) {
@@ -89,7 +89,7 @@ TEST(QpWarm, RandomDriftingSequencesMatchColdSolves) {
 }
 
 // A warm start from an unrelated problem (other active set, fewer rows) still gives the optimum.
-TEST(QpWarm, WarmStartFromAnUnrelatedProblemIsSafe) {
+TEST(qpWarm, WarmStartFromAnUnrelatedProblemIsSafe) {
   Rng rng(3);
   for (int t = 0; t < 200; ++t) {
     GeneratorOptions o;
@@ -112,7 +112,7 @@ TEST(QpWarm, WarmStartFromAnUnrelatedProblemIsSafe) {
 
 // The warm bound z0 >= 1 goes in first; the new equality z0 = 2 then depends on it. It must not
 // be taken for a redundant equality (which would then look contradictory).
-TEST(QpWarm, EqualityDependentOnAWarmBoundIsNotRedundant) {
+TEST(qpWarm, EqualityDependentOnAWarmBoundIsNotRedundant) {
   Solver solver(2, 1, 0);
   Problem p = solver.makeProblem();
   Result r = solver.makeResult();
@@ -129,7 +129,7 @@ TEST(QpWarm, EqualityDependentOnAWarmBoundIsNotRedundant) {
   EXPECT_EQ(r.yBound[0], 0);
 }
 
-TEST(QpWarm, SameProblemTwiceNeedsNoChange) {
+TEST(qpWarm, SameProblemTwiceNeedsNoChange) {
   ControllerSequence seq(kSpiderArm, 5);
   Problem p = makeControllerProblem(kSpiderArm);
   seq.fill(100, p);
