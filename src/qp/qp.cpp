@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -24,6 +26,71 @@ constexpr double kSymmetryTol = 1e-10;
 
 // Times the iterations may resume after the final recomputation of z finds a violation.
 constexpr int kPolishRounds = 3;
+
+// Multipliers above -kDualRounding * max(1, max |u|) count as nonnegative.
+constexpr double kDualRounding = 1e-14;
+
+constexpr std::uint64_t kExponentMask = 0x7ff0000000000000ull;
+
+// Whether every entry of the block is finite (exponent bits not all ones). The OR of integer
+// tests over each contiguous column vectorises, where a floating-point reduction or Eigen's
+// allFinite would not.
+template <typename Block>
+bool allFinite(const Block& a) noexcept {
+  std::uint64_t bad = 0;
+  for (Eigen::Index j = 0; j < a.cols(); ++j) {
+    const double* col = a.data() + j * a.outerStride();
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      std::uint64_t bits;
+      std::memcpy(&bits, col + i, sizeof bits);
+      bad |= std::uint64_t((bits & kExponentMask) == kExponentMask);
+    }
+  }
+  return bad == 0;
+}
+
+// A <- A (I - beta v v^T) for the n x m column-major block A (leading dimension ld), w of size
+// n as workspace. Four columns per pass share the loads and stores of w: at these sizes this is
+// about twice as fast as Eigen's general gemv and rank-1 kernels.
+void reflectColumns(double* a, int ld, int n, int m, const double* v, double beta,
+                    double* __restrict w) noexcept {
+  for (int i = 0; i < n; ++i) w[i] = 0;
+  int j = 0;
+  for (; j + 4 <= m; j += 4) {
+    const double* __restrict c0 = a + j * ld;
+    const double* __restrict c1 = c0 + ld;
+    const double* __restrict c2 = c1 + ld;
+    const double* __restrict c3 = c2 + ld;
+    const double v0 = v[j], v1 = v[j + 1], v2 = v[j + 2], v3 = v[j + 3];
+    for (int i = 0; i < n; ++i) w[i] += v0 * c0[i] + v1 * c1[i] + v2 * c2[i] + v3 * c3[i];
+  }
+  for (; j < m; ++j) {
+    const double* __restrict c0 = a + j * ld;
+    const double v0 = v[j];
+    for (int i = 0; i < n; ++i) w[i] += v0 * c0[i];
+  }
+  for (int i = 0; i < n; ++i) w[i] *= beta;
+  j = 0;
+  for (; j + 4 <= m; j += 4) {
+    double* __restrict c0 = a + j * ld;
+    double* __restrict c1 = c0 + ld;
+    double* __restrict c2 = c1 + ld;
+    double* __restrict c3 = c2 + ld;
+    const double v0 = v[j], v1 = v[j + 1], v2 = v[j + 2], v3 = v[j + 3];
+    for (int i = 0; i < n; ++i) {
+      const double wi = w[i];
+      c0[i] -= v0 * wi;
+      c1[i] -= v1 * wi;
+      c2[i] -= v2 * wi;
+      c3[i] -= v3 * wi;
+    }
+  }
+  for (; j < m; ++j) {
+    double* __restrict c0 = a + j * ld;
+    const double v0 = v[j];
+    for (int i = 0; i < n; ++i) c0[i] -= v0 * w[i];
+  }
+}
 
 }  // namespace
 
@@ -66,8 +133,10 @@ Solver::Solver(int nv, int neq, int ninCapacity, Settings settings)
   active_.setZero(nv);
   u_.setZero(nv);
   isActive_.setConstant(ncon_, false);
-  redundant_.setConstant(neq + nv, false);
+  redundant_.setConstant(neq, false);
   warm_.setZero(nv);
+  jRow_.setZero(nv);
+  D_.setZero(nv, neq);
   for (Eigen::VectorXd* v : {&z_, &d_, &v_, &w_, &step_, &r_, &y_, &t0_, &t1_, &bA_})
     v->setZero(nv);
   rowNorm1_.setZero(ninCapacity);
@@ -88,9 +157,9 @@ const char* Solver::validate(const Problem& p) const noexcept {
   if (p.nin < 0 || p.nin > ninCap_) return "nin is negative or above the solver's capacity";
   if (p.Ain.rows() < p.nin || (p.nin > 0 && p.Ain.cols() != nv_)) return "Ain has the wrong size";
   if (p.bin.size() < p.nin) return "bin has the wrong size";
-  if (!p.c.allFinite()) return "c has a NaN or infinite entry";
-  if (!p.Aeq.allFinite() || !p.beq.allFinite()) return "Aeq or beq has a NaN or infinite entry";
-  if (!p.Ain.topRows(p.nin).allFinite() || !p.bin.head(p.nin).allFinite())
+  if (!allFinite(p.c)) return "c has a NaN or infinite entry";
+  if (!allFinite(p.Aeq) || !allFinite(p.beq)) return "Aeq or beq has a NaN or infinite entry";
+  if (!allFinite(p.Ain.topRows(p.nin)) || !allFinite(p.bin.head(p.nin)))
     return "Ain or bin has a NaN or infinite entry in its first nin rows";
   for (int k = 0; k < nv_; ++k) {
     if (std::isnan(p.lb[k]) || std::isnan(p.ub[k])) return "lb or ub has a NaN entry";
@@ -102,9 +171,10 @@ const char* Solver::validate(const Problem& p) const noexcept {
 // Factorises H = L L^T and forms J0 = L^-T, unless H is bitwise the H already factorised.
 // Returns false (with haveFactor_ cleared) when H is not finite, symmetric and positive definite.
 bool Solver::factorizeHessian(const Problem& p) noexcept {
-  if (haveFactor_ && (p.H.array() == Hcopy_.array()).all()) return true;
+  if (haveFactor_ && std::memcmp(p.H.data(), Hcopy_.data(), sizeof(double) * nv_ * nv_) == 0)
+    return true;
   haveFactor_ = false;
-  if (!p.H.allFinite()) return false;
+  if (!allFinite(p.H)) return false;
   const double maxAbs = p.H.cwiseAbs().maxCoeff();
   double maxDiag = 0;
   for (int j = 0; j < nv_; ++j) {
@@ -137,6 +207,13 @@ bool Solver::factorizeHessian(const Problem& p) noexcept {
       J0_(j, i) = t / L_(i, i);
     }
   }
+  j0Diagonal_ = true;
+  for (int j = 0; j < nv_ && j0Diagonal_; ++j)
+    for (int i = 0; i < j; ++i)
+      if (J0_(i, j) != 0) {
+        j0Diagonal_ = false;
+        break;
+      }
   haveFactor_ = true;
   return true;
 }
@@ -181,9 +258,10 @@ void Solver::computeD(const Problem& p, int id) noexcept {
 
 // Appends constraint `id` (whose d_ = J^T n_j is current) to the active set: one orthogonal
 // transformation of the last nv - q columns of J maps d_ tail onto its first entry, which becomes
-// the new diagonal entry of R. Returns false, changing nothing, if the constraint is linearly
-// dependent on the active ones.
-bool Solver::addConstraint(int id) noexcept {
+// the new diagonal entry of R. The same transformation is applied to the columns of D_ from
+// pendingFrom on (the equalities still to be added, during the build). Returns false, changing
+// nothing, if the constraint is linearly dependent on the active ones.
+bool Solver::addConstraint(int id, int pendingFrom) noexcept {
   const int q = q_;
   const int m = nv_ - q;
   if (m == 0) return false;
@@ -201,6 +279,10 @@ bool Solver::addConstraint(int id) noexcept {
     if (last != 0) {
       J_.col(q).swap(J_.col(q + last));
       std::swap(d2[0], d2[last]);
+      std::swap(jRow_[q], jRow_[q + last]);
+      const int pending = neq_ - pendingFrom;
+      if (pendingFrom >= 0 && pending > 0)
+        D_.row(q).tail(pending).swap(D_.row(q + last).tail(pending));
     }
     delta = d2[0];
   } else {
@@ -211,10 +293,13 @@ bool Solver::addConstraint(int id) noexcept {
     auto v = v_.head(m);
     v = d2;
     v[0] = d0 - alpha;
-    auto J2 = J_.rightCols(m);
-    w_.noalias() = J2 * v;
-    w_ *= beta;
-    J2.noalias() -= w_ * v.transpose();
+    reflectColumns(J_.col(q).data(), nv_, nv_, m, v.data(), beta, w_.data());
+    const int pending = neq_ - pendingFrom;
+    for (int j = neq_ - pending; pendingFrom >= 0 && j < neq_; ++j) {
+      auto col = D_.col(j).tail(m);
+      col -= (beta * v.dot(col)) * v;
+    }
+    jSparse_ = false;
     delta = alpha;
   }
   R_.col(q).head(q) = d_.head(q);
@@ -278,12 +363,18 @@ void Solver::kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::Vecto
 void Solver::solveOnActiveSet(const Problem& p) noexcept {
   for (int i = 0; i < q_; ++i) bA_[i] = rhs(p, active_[i]);
   kktSolve(p.c, z_, u_);
+  fresh_ = true;
 }
 
 // One step of iterative refinement of the KKT system on the active set: the residuals of
 // stationarity and of the active constraints are solved for a correction with the same factors.
+void Solver::hessianTimes(const Eigen::VectorXd& x, Eigen::VectorXd& out) const noexcept {
+  if (j0Diagonal_) out = Hcopy_.diagonal().cwiseProduct(x);
+  else out.noalias() = Hcopy_ * x;
+}
+
 void Solver::refine(const Problem& p) noexcept {
-  w_.noalias() = Hcopy_ * z_;
+  hessianTimes(z_, w_);
   w_ += p.c;
   for (int i = 0; i < q_; ++i) {
     const int id = active_[i];
@@ -338,44 +429,93 @@ int Solver::findMostViolated(const Problem& p) const noexcept {
   return best;
 }
 
+bool Solver::warmStillApplies(const Problem& p, int id) const noexcept {
+  if (id < neq_ + nv_) {
+    const int k = id - neq_;
+    return p.lb[k] > -kInf && p.lb[k] != p.ub[k];
+  }
+  if (id < neq_ + 2 * nv_) {
+    const int k = id - neq_ - nv_;
+    return p.ub[k] < kInf && p.lb[k] != p.ub[k];
+  }
+  return id - neq_ - 2 * nv_ < p.nin;
+}
+
+// Factorises a starting active set: fixed variables, then (if boundsFirst) the warm start's
+// bounds, then the rows of Aeq as one Householder QR of J^T Aeq^T, then (if not boundsFirst) the
+// warm bounds. Bounds are unit vectors: with a diagonal H each costs a column swap, and going
+// first they shrink the equalities' work. Returns whether an equality row was found dependent.
+bool Solver::buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept {
+  q_ = 0;
+  J_ = J0_;
+  jSparse_ = j0Diagonal_;
+  for (int c = 0; c < nv_; ++c) jRow_[c] = c;
+  isActive_.setConstant(false);
+  redundant_.setConstant(false);
+  for (int k = 0; k < nv_; ++k) {
+    if (p.lb[k] != p.ub[k]) continue;
+    computeD(p, lowerId(k));
+    addConstraint(lowerId(k));  // distinct unit vectors: never dependent
+  }
+  auto addWarmBounds = [&]() {
+    for (int i = 0; i < nWarm_; ++i) {
+      const int id = warm_[i];
+      if (id >= neq_ + 2 * nv_ || !warmStillApplies(p, id)) continue;
+      computeD(p, id);
+      addConstraint(id);
+    }
+  };
+  if (warmStart && boundsFirst) addWarmBounds();
+  bool dependent = false;
+  if (neq_ > 0) {
+    // D = J^T Aeq^T; while J is a scaled permutation (diagonal H, only swaps so far) it is a
+    // scaled copy of Aeq's columns.
+    if (jSparse_) {
+      for (int c = 0; c < nv_; ++c)
+        D_.row(c) = J_(jRow_[c], c) * p.Aeq.col(jRow_[c]).transpose();
+    } else {
+      D_.noalias() = J_.transpose() * p.Aeq.transpose();
+    }
+    for (int i = 0; i < neq_; ++i) {
+      d_ = D_.col(i);
+      if (!addConstraint(i, i + 1)) redundant_[i] = dependent = true;
+    }
+  }
+  if (warmStart && !boundsFirst) addWarmBounds();
+  return dependent;
+}
+
 // The starting point of the dual iterations: the minimiser subject to the equalities (and the
 // warm set, cut down to a dual-feasible part). Returns Optimal when the iterations may go on.
 Status Solver::start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept {
   iterations = 0;
-  q_ = 0;
-  J_ = J0_;
-  isActive_.setConstant(false);
-  redundant_.setConstant(false);
   for (int i = 0; i < p.nin; ++i) {
     rowNorm1_[i] = p.Ain.row(i).lpNorm<1>();
     rowNorm2_[i] = p.Ain.row(i).norm();
   }
+  bool boundsFirst = false;
+  for (int i = 0; warmStart && i < nWarm_ && !boundsFirst; ++i)
+    boundsFirst = warm_[i] < neq_ + 2 * nv_ && warmStillApplies(p, warm_[i]);
+  bool dependent = buildActiveSet(p, warmStart, boundsFirst);
+  // A row of Aeq dependent on equalities and warm bounds together is not redundant: only the
+  // equalities-first order tells redundant rows apart.
+  if (dependent && boundsFirst) dependent = buildActiveSet(p, warmStart, false);
+  if (warmStart) {
+    for (int i = 0; i < nWarm_; ++i) {
+      const int id = warm_[i];
+      if (id < neq_ + 2 * nv_ || !warmStillApplies(p, id)) continue;
+      computeD(p, id);
+      addConstraint(id);
+    }
+  }
+  solveOnActiveSet(p);
 
-  // Equalities first (fixed variables, cheap when H is diagonal, then rows of Aeq); a dependent
-  // one is skipped and must then be consistent with the others.
-  bool anyRedundant = false;
-  for (int k = 0; k < nv_; ++k) {
-    if (p.lb[k] != p.ub[k]) continue;
-    computeD(p, lowerId(k));
-    if (!addConstraint(lowerId(k))) redundant_[neq_ + k] = anyRedundant = true;
-  }
-  for (int i = 0; i < neq_; ++i) {
-    computeD(p, i);
-    if (!addConstraint(i)) redundant_[i] = anyRedundant = true;
-  }
-  qEq_ = q_;
-  if (anyRedundant) {
-    solveOnActiveSet(p);
+  // A dependent row of Aeq was skipped: it must agree with the others.
+  if (dependent) {
     const double zMax = z_.lpNorm<Eigen::Infinity>();
-    const double tol = settings_.feasibilityTol;
     for (int i = 0; i < neq_; ++i)
-      if (redundant_[i] && std::abs(slack(p, i)) > tol * scaleOf(p, i, zMax)) {
-        detail = "the equality constraints contradict each other";
-        return Status::Infeasible;
-      }
-    for (int k = 0; k < nv_; ++k)
-      if (redundant_[neq_ + k] && std::abs(slack(p, lowerId(k))) > tol * scaleOf(p, lowerId(k), zMax)) {
-        detail = "a fixed variable (lb = ub) contradicts the equality constraints";
+      if (redundant_[i] && std::abs(slack(p, i)) > settings_.feasibilityTol * scaleOf(p, i, zMax)) {
+        detail = "the equality constraints contradict each other (or a fixed variable)";
         return Status::Infeasible;
       }
   }
@@ -385,44 +525,29 @@ Status Solver::start(const Problem& p, bool warmStart, int& iterations, const ch
       return Status::Infeasible;
     }
 
-  // Warm start: re-add the previous active set, as long as each constraint still exists and is
-  // independent of those already in.
-  if (warmStart) {
-    for (int i = 0; i < nWarm_; ++i) {
-      const int id = warm_[i];
-      if (id < neq_ + nv_) {
-        const int k = id - neq_;
-        if (!(p.lb[k] > -kInf) || p.lb[k] == p.ub[k]) continue;
-      } else if (id < neq_ + 2 * nv_) {
-        const int k = id - neq_ - nv_;
-        if (!(p.ub[k] < kInf) || p.lb[k] == p.ub[k]) continue;
-      } else if (id - neq_ - 2 * nv_ >= p.nin) {
-        continue;
-      }
-      computeD(p, id);
-      addConstraint(id);
-    }
-  }
-  solveOnActiveSet(p);
+  // A warm set whose multipliers are not all >= 0 is not a dual-feasible start.
+  return dropNegativeMultipliers(p, iterations, detail);
+}
 
-  // A warm set whose multipliers are not all >= 0 is not a dual-feasible start: drop the most
-  // negative until it is (the equalities alone always are).
-  const int maxIt = settings_.maxIterations;
+// Drops the active inequality with the most negative multiplier, re-solving on the active set,
+// until none is negative (beyond rounding): the equalities alone always qualify. This makes a
+// dual-feasible pair of a warm set, or of a pair recomputed from the factorisation.
+Status Solver::dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept {
   for (;;) {
+    const double threshold = -kDualRounding * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
     int worst = -1;
-    double worstU = 0;
-    for (int j = qEq_; j < q_; ++j)
-      if (u_[j] < worstU) worstU = u_[j], worst = j;
-    if (worst < 0) break;
-    if (iterations >= maxIt) {
-      detail = "iteration limit reached while dropping the warm start's constraints";
+    double worstU = threshold;
+    for (int j = 0; j < q_; ++j)
+      if (u_[j] < worstU && !isEqualityLike(p, active_[j])) worstU = u_[j], worst = j;
+    if (worst < 0) return Status::Optimal;
+    if (iterations >= settings_.maxIterations) {
+      detail = "iteration limit reached";
       return Status::MaxIterations;
     }
     dropConstraint(worst);
     ++iterations;
     solveOnActiveSet(p);
   }
-  return Status::Optimal;
 }
 
 // The dual active-set iterations (Goldfarb-Idnani steps 1 to 3) from the current dual-feasible
@@ -450,8 +575,8 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
       R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
       double t1 = kInf;
       int drop = -1;
-      for (int j = qEq_; j < q; ++j)
-        if (r[j] > 0) {
+      for (int j = 0; j < q; ++j)
+        if (r[j] > 0 && !isEqualityLike(p, active_[j])) {
           const double t = std::max(0.0, u_[j]) / r[j];
           if (t < t1) t1 = t, drop = j;
         }
@@ -460,10 +585,23 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
         step_.noalias() = J_.rightCols(m) * d_.tail(m);
         t2 = std::max(0.0, -slack(p, np) / sigma2);
       } else if (drop < 0) {
+        // Infeasible in exact arithmetic. But the iterate carries the rounding of many updates:
+        // on an ill-conditioned problem at a degenerate vertex that alone can fake the violation.
+        // On the active set the slack of np is fixed by the data (np is a combination of active
+        // rows), so decide it at z recomputed from the factorisation.
+        if (!fresh_) {
+          solveOnActiveSet(p);
+          if (slack(p, np) >= -settings_.feasibilityTol * scaleOf(p, np, z_.lpNorm<Eigen::Infinity>())) {
+            const Status s = dropNegativeMultipliers(p, iterations, detail);
+            if (s != Status::Optimal) return s;
+            break;
+          }
+        }
         detail = "a violated constraint depends linearly on active ones that cannot be dropped";
         return Status::Infeasible;
       }
       ++iterations;
+      fresh_ = false;
       const double t = std::min(t1, t2);
       if (!dependent) z_.noalias() += t * step_;
       u_.head(q).noalias() -= t * r;
@@ -515,7 +653,7 @@ void Solver::writeResult(const Problem& p, Result& r, Status status, const char*
     if (!isEqualityLike(p, id)) warm_[nWarm_++] = id;
   }
   r.z = z_;
-  w_.noalias() = Hcopy_ * z_;
+  hessianTimes(z_, w_);
   r.objective = 0.5 * z_.dot(w_) + p.c.dot(z_);
   if (status == Status::Infeasible) nWarm_ = 0;
   if (!r.z.allFinite() || !std::isfinite(r.objective) || !r.yEq.allFinite() ||
@@ -553,10 +691,13 @@ Status Solver::solve(const Problem& p, Result& r, bool warmStart) noexcept {
   Status status = start(p, warmStart && nWarm_ > 0, iterations, detail);
   if (status == Status::Optimal) status = iterate(p, iterations, detail);
   // The iterates carry the rounding of many updates: recompute z and u from the final
-  // factorisation. On an ill-conditioned problem that may move z past the tolerance of a
+  // factorisation (unless no step was taken since). On an ill-conditioned problem that may move z past the tolerance of a
   // degenerate inactive constraint; the iterations then go on from the recomputed pair.
   for (int round = 0;; ++round) {
-    solveOnActiveSet(p);
+    if (!fresh_) {
+      solveOnActiveSet(p);
+      if (status == Status::Optimal) status = dropNegativeMultipliers(p, iterations, detail);
+    }
     for (int s = 0; s < settings_.refinementSteps; ++s) refine(p);
     if (status != Status::Optimal || findMostViolated(p) < 0) break;
     if (round == kPolishRounds) {

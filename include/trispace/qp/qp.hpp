@@ -118,14 +118,18 @@ class Solver {
   double slack(const Problem& p, int id) const noexcept;
   double rhs(const Problem& p, int id) const noexcept;
   void computeD(const Problem& p, int id) noexcept;
-  bool addConstraint(int id) noexcept;
+  bool addConstraint(int id, int pendingFrom = -1) noexcept;
+  bool buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept;
+  bool warmStillApplies(const Problem& p, int id) const noexcept;
   void dropConstraint(int position) noexcept;
   void kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept;
   void solveOnActiveSet(const Problem& p) noexcept;
   void refine(const Problem& p) noexcept;
+  void hessianTimes(const Eigen::VectorXd& x, Eigen::VectorXd& out) const noexcept;
   double scaleOf(const Problem& p, int id, double zMax) const noexcept;
   Status start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept;
   Status iterate(const Problem& p, int& iterations, const char*& detail) noexcept;
+  Status dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept;
   bool isEqualityLike(const Problem& p, int id) const noexcept;
   int findMostViolated(const Problem& p) const noexcept;
   void writeResult(const Problem& p, Result& r, Status status, const char* detail) noexcept;
@@ -137,14 +141,20 @@ class Solver {
   // Hessian and its factorisation H = L L^T, J0 = L^-T.
   Eigen::MatrixXd Hcopy_, L_, J0_;
   bool haveFactor_ = false;
+  bool j0Diagonal_ = false;  // H diagonal, so J0 is
 
   // Active-set factorisation: L^-1 N_A = Q [R; 0], J = L^-T Q; the first q columns of J span the
   // active constraints, the others their H-orthogonal complement.
   Eigen::MatrixXd J_, R_;
   int q_ = 0;         // active constraints
-  int qEq_ = 0;       // of which equality-like (equality rows and fixed variables), first
+  bool fresh_ = false;  // z_, u_ solved from the factorisation, no step taken since
   Eigen::VectorXi active_;    // id of the constraint at each active position (size nv)
   Eigen::VectorXd u_;         // Goldfarb-Idnani multiplier at each active position (size nv)
+  // While building: J is a scaled permutation (jSparse_), column c nonzero in row jRow_[c] only;
+  // D_ = J^T Aeq^T for the equalities not yet added.
+  bool jSparse_ = false;
+  Eigen::VectorXi jRow_;
+  Eigen::MatrixXd D_;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> isActive_;  // per constraint id
   Eigen::Matrix<bool, Eigen::Dynamic, 1> redundant_;  // per equality row: dependent, skipped
 
