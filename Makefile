@@ -16,8 +16,13 @@ build: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+DEMO_DIR  ?= results/demo
+
+# The main job: the BMArm star of the paper (Table I row 3) learned over repetitions, with plots.
 demo: build
-	$(TRISPACE) inspect models/bmarm.yaml
+	$(TRISPACE) learn experiments/bmarm_star_row3.yaml -o $(DEMO_DIR)
+	$(TRISPACE) plot $(DEMO_DIR)
+	@echo "demo: results and figures in $(DEMO_DIR)/"
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

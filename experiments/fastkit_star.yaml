@@ -7,9 +7,9 @@ model: ../models/fastkit_planar.yaml
 seed: 1
 initial_state:              # platform at Table I's x0 = [1.5, 0, 1.35]
   q: [0, 0, 0, 3, 1.5, 1.35, 0]
-trajectory:                 # the reference model's FASTKIT star (radius 1.5 m, 2.5 s per edge), at z = 1.35
+trajectory:                 # the reference model's FASTKIT star vertices (radius 1.5 m), at z = 1.35
   type: spline
-  durations: [2.5, 2.5, 2.5, 2.5, 2.5]
+  durations: [5, 5, 5, 5, 5]   # the reference star is 2.5 s per edge; see docs/reproduction.md
   points:
     - [1.5, 0, 1.35]
     - [-0.92, -1.77, 1.35]
