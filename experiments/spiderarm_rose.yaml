@@ -37,3 +37,11 @@ sensing:
   length_noise_std: 1.0e-5
 failure:
   max_error: 0.2
+learning:
+  method: pattern_search    # Algorithm 1, as in the paper's simulations
+  iterations: 15            # 29 evaluations each (2 x 14 + 1)
+  step: 1.0
+  rho_ilc: 1.0
+  weights: {tracking: 1, cable: 1, direct: 1}
+  normalisation: running_best
+  noise: common

@@ -10,6 +10,10 @@ namespace trispace::cli {
 void registerInspect(CLI::App& app);
 void registerSimulate(CLI::App& app);
 void registerLearn(CLI::App& app);
+void registerStudy(CLI::App& app);
+
+// Runs tools/plot.py on a directory (see plot.cpp); returns its exit code.
+int runPlotScript(const std::string& directory, const std::string& output);
 
 // Parallel jobs when the user does not say: one per core.
 int defaultJobs();

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerInspect(app);
   trispace::cli::registerSimulate(app);
   trispace::cli::registerLearn(app);
+  trispace::cli::registerStudy(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
   try {

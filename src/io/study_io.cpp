@@ -1,0 +1,149 @@
+#include "trispace/io/study_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "yaml_node.hpp"
+
+namespace trispace {
+
+namespace {
+
+using io::ErrorKind;
+using io::YamlNode;
+
+PaperRow readPaper(const YamlNode& node) {
+  node.allowKeys({"rmse_before", "rmse_after", "force_before", "force_after", "direct_before", "direct_after",
+                  "controller_time", "net_time", "failed_before"});
+  PaperRow p;
+  if (node.has("rmse_before")) p.rmseBefore = node["rmse_before"].asVector(3);
+  if (node.has("rmse_after")) p.rmseAfter = node["rmse_after"].asVector(3);
+  auto opt = [&](const char* key, std::optional<double>& out) {
+    if (node.has(key)) out = node[key].asDouble();
+  };
+  opt("force_before", p.forceBefore);
+  opt("force_after", p.forceAfter);
+  opt("direct_before", p.directBefore);
+  opt("direct_after", p.directAfter);
+  opt("controller_time", p.controllerTime);
+  opt("net_time", p.netTime);
+  if (node.has("failed_before")) p.failedBefore = node["failed_before"].asBool();
+  return p;
+}
+
+std::string fmt(double v, int precision = 3, bool scientific = true) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  if (scientific) s << std::scientific;
+  s << std::setprecision(precision - 1) << v;
+  return s.str();
+}
+
+std::string fmtOpt(const std::optional<double>& v, bool scientific = false) {
+  return v ? fmt(*v, 3, scientific) : "-";
+}
+
+}  // namespace
+
+Study loadStudy(const std::string& path) {
+  const YamlNode root = YamlNode::loadFile(path, ErrorKind::Config);
+  root.allowKeys({"name", "description", "rows"});
+  Study study;
+  study.sourcePath = path;
+  study.name = root.has("name") ? root["name"].asString() : std::filesystem::path(path).stem().string();
+  if (root.has("description")) study.description = root["description"].asString();
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  const YamlNode rows = root["rows"];
+  if (rows.size() == 0) rows.fail("a study needs at least one row");
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const YamlNode r = rows.at(i);
+    r.allowKeys({"name", "robot", "trajectory", "experiment", "set", "paper"});
+    StudyRow row;
+    row.name = r["name"].asString();
+    row.robot = r.has("robot") ? r["robot"].asString() : row.name;
+    row.trajectory = r.has("trajectory") ? r["trajectory"].asString() : "";
+    const std::string exp = r["experiment"].asString();
+    row.experimentPath = std::filesystem::path(exp).is_absolute()
+                             ? exp
+                             : (std::filesystem::path(base.empty() ? "." : base) / exp).lexically_normal().string();
+    if (!std::filesystem::exists(row.experimentPath)) r["experiment"].fail("no such file: " + row.experimentPath);
+    if (r.has("set")) {
+      const YamlNode set = r["set"];
+      for (size_t k = 0; k < set.size(); ++k) row.overrides.push_back(set.at(k).asString());
+    }
+    if (r.has("paper")) row.paper = readPaper(r["paper"]);
+    for (const auto& other : study.rows)
+      if (other.name == row.name) r["name"].fail("duplicate row name '" + row.name + "'");
+    study.rows.push_back(row);
+  }
+  return study;
+}
+
+std::string studyTableCsv(const std::vector<StudyRowResult>& rows) {
+  std::ostringstream s;
+  s << "robot,trajectory,success_before,success_after,rmse_x_before,rmse_y_before,rmse_z_before,rmse_x_after,"
+       "rmse_y_after,rmse_z_after,force_before,force_after,direct_before,direct_after,controller_time_s,"
+       "net_time_s,P0,P_star,evaluations\n";
+  s << std::setprecision(6);
+  for (const auto& r : rows) {
+    const RunMetrics& b = r.outputs.before.metrics;
+    const RunMetrics& a = r.outputs.after.metrics;
+    auto val = [&](double v) -> std::string { return std::isfinite(v) ? std::to_string(v) : ""; };
+    s << r.row.robot << "," << r.row.trajectory << "," << r.outputs.before.success << "," << r.outputs.after.success;
+    for (const RunMetrics* m : {&b, &a})
+      for (int i = 0; i < 3; ++i) s << "," << (i < m->rmse.size() ? val(m->rmse[i]) : "");
+    s << "," << val(b.avgCableForceNorm) << "," << val(a.avgCableForceNorm) << "," << val(b.avgDirectNorm) << ","
+      << val(a.avgDirectNorm) << "," << val(b.stepMeanUs * 1e-6) << "," << val(r.outputs.learning.wallTimeS) << ","
+      << val(r.outputs.learning.P0) << "," << val(r.outputs.learning.PStar) << "," << r.outputs.learning.evaluations.size()
+      << "\n";
+  }
+  return s.str();
+}
+
+std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowResult>& rows, double wallTimeS) {
+  std::ostringstream s;
+  s << "# " << study.name << "\n\n";
+  if (!study.description.empty()) s << study.description << "\n\n";
+  s << "Each cell: ours / the paper's. RMSE in m; forces in N (direct actuation in N or N m); controller time: "
+       "mean per control step; net time: the whole learning run (ours: wall time on this machine).\n\n";
+  s << "| Robot | Trajectory | RMSE before (x, y, z) | RMSE after (x, y, z) | Cable force before | Cable force after | "
+       "Direct before | Direct after | Controller time (s) | Net time (s) |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    const RunResult& before = r.outputs.before;
+    const RunResult& after = r.outputs.after;
+    auto rmse = [&](const RunResult& run, const std::optional<VecX>& paper, bool paperFailed) {
+      std::string ours;
+      if (!run.success) ours = "Fail (t = " + fmt(run.failureTime, 3, false) + " s)";
+      else
+        for (int i = 0; i < 3 && i < run.metrics.rmse.size(); ++i) ours += (i ? ", " : "") + fmt(run.metrics.rmse[i]);
+      std::string theirs = paperFailed ? "Fail" : "-";
+      if (paper && !paperFailed) theirs = fmt((*paper)[0]) + ", " + fmt((*paper)[1]) + ", " + fmt((*paper)[2]);
+      return ours + " / " + theirs;
+    };
+    auto num = [&](const RunResult& run, double ours, const std::optional<double>& paper, bool paperFailed) {
+      const std::string o = run.success ? fmt(ours, 3, false) : "Fail";
+      return o + " / " + (paperFailed ? std::string("Fail") : fmtOpt(paper));
+    };
+    const bool direct = r.experiment.model->p > 0;
+    s << "| " << r.row.robot << " | " << r.row.trajectory << " | " << rmse(before, r.row.paper.rmseBefore, r.row.paper.failedBefore)
+      << " | " << rmse(after, r.row.paper.rmseAfter, false) << " | "
+      << num(before, before.metrics.avgCableForceNorm, r.row.paper.forceBefore, false) << " | "
+      << num(after, after.metrics.avgCableForceNorm, r.row.paper.forceAfter, false) << " | "
+      << (direct ? num(before, before.metrics.avgDirectNorm, r.row.paper.directBefore, r.row.paper.failedBefore) : "- / -")
+      << " | " << (direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -") << " | "
+      << fmt(before.metrics.stepMeanUs * 1e-6, 2) << " / " << fmtOpt(r.row.paper.controllerTime) << " | "
+      << fmt(r.outputs.learning.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " |\n";
+  }
+  s << "\nLearning: P(theta0) -> P(theta*) per row (lower is better; evaluations):\n\n";
+  for (const auto& r : rows)
+    s << "- " << r.row.robot << " " << r.row.trajectory << ": " << fmt(r.outputs.learning.P0, 4, false) << " -> "
+      << fmt(r.outputs.learning.PStar, 4, false) << " (" << r.outputs.learning.evaluations.size() << " evaluations, "
+      << fmt(r.outputs.learning.wallTimeS, 3, false) << " s)\n";
+  s << "\nWhole study: " << fmt(wallTimeS, 4, false) << " s wall time.\n";
+  return s.str();
+}
+
+}  // namespace trispace
