@@ -11,6 +11,7 @@ void registerInspect(CLI::App& app);
 void registerSimulate(CLI::App& app);
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
+void registerPlot(CLI::App& app);
 
 // The short run summary simulate and learn print.
 void printRunSummary(const Experiment& experiment, const RunResult& result, std::ostream& out);

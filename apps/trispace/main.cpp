@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerSimulate(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
+  trispace::cli::registerPlot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
