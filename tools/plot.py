@@ -37,6 +37,7 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib import ticker
 except ImportError as error:
     missing = "python3-numpy" if getattr(error, "name", "") == "numpy" else "python3-matplotlib"
     fail(f"{sys.executable} cannot import {getattr(error, 'name', None) or 'matplotlib'} ({error}); "
@@ -200,9 +201,11 @@ def finish_time_axis(axes, log, summary):
     t_fail = number(summary.get("failure_time")) if failed else math.nan
     if math.isfinite(t_fail):
         t_end = max(t_end, t_fail)
-    if t_end > 0:
-        for ax in axes:
-            ax.set_xlim(0, t_end * (1.02 if failed else 1.0))
+    if t_end <= 0:  # a run that stopped at its first step: show its first ten steps' worth
+        frequency = number((summary or {}).get("frequency_hz"))
+        t_end = 10.0 / frequency if math.isfinite(frequency) and frequency > 0 else 1.0
+    for ax in axes:
+        ax.set_xlim(0, t_end * (1.02 if failed else 1.0))
 
 
 def mark_failure(axes, summary, label=True, colour="#b00000"):
@@ -540,6 +543,17 @@ def theta_labels(count):
     return [f"$d_{{{i + 1}}}$" for i in range(n)] + ["ln α", "ln β"]
 
 
+def log_scale_if_wide(ax, values):
+    """Log scale when the positive values span more than 10x, with plain-number ticks at 1, 2, 5."""
+    if positive_span(values) <= 10:
+        return
+    ax.set_yscale("log")
+    plain = ticker.FuncFormatter(lambda v, _: f"{v:g}")
+    ax.yaxis.set_major_formatter(plain)
+    ax.yaxis.set_minor_locator(ticker.LogLocator(subs=(2.0, 5.0)))
+    ax.yaxis.set_minor_formatter(plain)
+
+
 def positive_span(values):
     v = np.asarray([x for x in values if math.isfinite(x) and x > 0])
     return (v.max() / v.min()) if v.size else 1.0
@@ -602,8 +616,7 @@ def plot_performance(learn, iterations, name, out):
             ax.plot(its[~ok], ps[~ok], linestyle="none", marker="x", color="#b00000", markersize=4,
                     label="evaluated θ, run failed")
     ax.plot(best_its, best, color=AFTER_COLOUR, marker="o", markersize=4, linewidth=1.6, label="best P(θ)")
-    if positive_span(best + (list(iterations.column(iterations.rows, "P")) if iterations else [])) > 10:
-        ax.set_yscale("log")
+    log_scale_if_wide(ax, best + (list(iterations.column(iterations.rows, "P")) if iterations else []))
     ax.set_ylabel("performance P(θ)")
     p_star = number(learn.get("P_star"))
     if math.isfinite(p0) and math.isfinite(p_star):
@@ -653,8 +666,10 @@ def plot_theta(learn, iterations, name, out):
     if thetas is not None:
         for ax, indices, what in groups:
             for i in indices:
+                finite = np.isfinite(thetas[i]).any()
+                # ln beta = -inf is beta = 0 (no avoidance): say so rather than draw nothing silently.
                 ax.plot(its, thetas[i], marker="o", markersize=3, linewidth=1.3, color=colours[i % len(colours)],
-                        label=labels[i])
+                        label=labels[i] if finite else f"{labels[i]} = −∞ (not drawn)")
             ax.set_ylabel(what)
             legend_outside(ax, len(indices))
         axes[-1].set_xlabel("iteration")
@@ -782,11 +797,16 @@ def plot_study_overview(directory, rows, out):
         return
     fig, axes = plt.subplots(1, 1, figsize=(max(5.0, 1.0 + 0.9 * len(rows)), 3.6), layout="constrained")
     x = np.arange(len(rows))
-    axes.bar(x - 0.2, [a for a, _ in values], 0.4, color=BEFORE_COLOUR, label="P(θ0) before")
-    axes.bar(x + 0.2, [b for _, b in values], 0.4, color=AFTER_COLOUR, label="P(θ*) after")
+    for shift, index, colour, label in ((-0.2, 0, BEFORE_COLOUR, "P(θ0) before"), (0.2, 1, AFTER_COLOUR, "P(θ*) after")):
+        bars = axes.bar(x + shift, [v[index] for v in values], 0.4, color=colour, label=label)
+        axes.bar_label(bars, fmt="%.3g", fontsize=7, padding=2)
     axes.set_xticks(x, rows, rotation=30 if len(rows) > 4 else 0, ha="right" if len(rows) > 4 else "center")
-    if positive_span([v for pair in values for v in pair]) > 10:
-        axes.set_yscale("log")
+    log_scale_if_wide(axes, [v for pair in values for v in pair])
+    axes.set_xlim(-0.6, len(rows) - 0.4)
+    for i, (a, b) in enumerate(values):
+        if not (math.isfinite(a) or math.isfinite(b)):
+            axes.text(i, 0.02, "no learn.json", transform=axes.get_xaxis_transform(), ha="center", color="grey",
+                      fontsize=8)
     axes.set_ylabel("performance P(θ)")
     axes.legend()
     axes.set_title(f"{os.path.basename(os.path.normpath(directory))}: performance before and after learning, per row")
