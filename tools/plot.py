@@ -31,32 +31,40 @@ def warn(message):
     print(f"{PROG}: warning: {message}", file=sys.stderr)
 
 
-try:
-    import numpy as np
-    import matplotlib
+np = plt = ticker = None  # imported by import_plotting(), once the directory is known to be usable
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib import ticker
-except ImportError as error:
-    missing = "python3-numpy" if getattr(error, "name", "") == "numpy" else "python3-matplotlib"
-    fail(f"{sys.executable} cannot import {getattr(error, 'name', None) or 'matplotlib'} ({error}); "
-         f"install the Debian package {missing}: sudo apt-get install {missing}", 3)
+
+def import_plotting():
+    """numpy and matplotlib (Agg): a second or so, so only after the directory has been checked."""
+    global np, plt, ticker
+    try:
+        import numpy
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot
+        import matplotlib.ticker
+    except ImportError as error:
+        name = getattr(error, "name", None) or "matplotlib"
+        package = "python3-numpy" if name == "numpy" else "python3-matplotlib"
+        fail(f"{sys.executable} cannot import {name} ({error}); "
+             f"install the Debian package {package}: sudo apt-get install {package}", 3)
+    np, plt, ticker = numpy, matplotlib.pyplot, matplotlib.ticker
+    plt.rcParams.update({
+        "axes.grid": True,
+        "grid.alpha": 0.3,
+        "axes.titlesize": 10,
+        "axes.labelsize": 9,
+        "xtick.labelsize": 8,
+        "ytick.labelsize": 8,
+        "legend.fontsize": 8,
+        "figure.titlesize": 11,
+    })
 
 
 DPI = 110
 WIDTH = 9.0  # inches
 BEFORE_COLOUR, AFTER_COLOUR = "#d62728", "#1f77b4"
-plt.rcParams.update({
-    "axes.grid": True,
-    "grid.alpha": 0.3,
-    "axes.titlesize": 10,
-    "axes.labelsize": 9,
-    "xtick.labelsize": 8,
-    "ytick.labelsize": 8,
-    "legend.fontsize": 8,
-    "figure.titlesize": 11,
-})
 
 
 # ---------------------------------------------------------------------------------------------
@@ -839,6 +847,7 @@ def main():
     if kind is None:
         fail(f"{directory}: not a run directory (log.csv), a learn directory (learn.json, iterations.csv, "
              f"before/, after/) or a study directory (table.md, table.csv)")
+    import_plotting()
     out = Writer(args.output or directory)
     try:
         {"run": plot_run, "learn": plot_learn, "study": plot_study}[kind](directory, out)
