@@ -18,6 +18,7 @@ import math
 import os
 import re
 import sys
+import warnings
 
 PROG = "plot.py"
 
@@ -161,9 +162,8 @@ def pretty_axis(label):
 class Writer:
     """Saves figures into a directory and remembers what it wrote."""
 
-    def __init__(self, directory, prefix=""):
+    def __init__(self, directory):
         self.directory = directory
-        self.prefix = prefix
         self.written = []
 
     def sub(self, name):
@@ -173,7 +173,7 @@ class Writer:
 
     def save(self, fig, name):
         os.makedirs(self.directory, exist_ok=True)
-        path = os.path.join(self.directory, self.prefix + name + ".png")
+        path = os.path.join(self.directory, name + ".png")
         fig.savefig(path, dpi=DPI)
         plt.close(fig)
         self.written.append(path)
@@ -190,15 +190,27 @@ def style_line(n):
     return {"marker": "."} if n < 3 else {}
 
 
-def legend(ax, entries, **kwargs):
-    if entries > 0:
-        ncol = 1 if entries <= 4 else min(6, math.ceil(entries / 2))
-        ax.legend(loc=kwargs.pop("loc", "best"), ncol=ncol, framealpha=0.8, **kwargs)
+def entries(ax):
+    return len(ax.get_legend_handles_labels()[0])
 
 
-def legend_outside(ax, entries):
-    if entries > 0:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=1 if entries <= 14 else 2,
+def legend(ax, loc="best"):
+    if entries(ax):
+        ax.legend(loc=loc, ncol=1 if entries(ax) <= 4 else min(6, math.ceil(entries(ax) / 2)), framealpha=0.8)
+
+
+def legend_above(ax, handles=None, labels=None):
+    """A one-row legend between the title and the top panel, where it hides no data."""
+    if handles is None:
+        handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        ax.legend(handles, labels, loc="lower left", bbox_to_anchor=(0.0, 1.02), ncol=min(len(labels), 5),
+                  borderaxespad=0, frameon=False)
+
+
+def legend_outside(ax):
+    if entries(ax):
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=1 if entries(ax) <= 14 else 2,
                   framealpha=0.8, borderaxespad=0)
 
 
@@ -295,7 +307,8 @@ def min_distance(log):
         return log.columns["dmin"]
     pairs = pair_columns(log)
     if pairs:
-        with np.errstate(all="ignore"):
+        with warnings.catch_warnings():  # rows where every distance is NaN stay NaN, quietly
+            warnings.simplefilter("ignore", RuntimeWarning)
             return np.nanmin(log.matrix(pairs), axis=1)
     return np.full(log.rows, math.nan)
 
@@ -337,7 +350,7 @@ def plot_tracking(log, summary, directory, out):
         ax.set_ylabel(f"{pretty_axis(label)} ({unit_of(label)})")
         note_if_empty(ax, log)
     mark_failure(axes, summary)
-    legend(axes[0], 3 if summary and not summary.get("success", True) else 2, loc="upper right")
+    legend_above(axes[0])
     finish_time_axis(axes, log, summary)
     what = "operational space tracking"
     if any(axis_kind(l) == "orientation" for l in labels):
@@ -354,26 +367,23 @@ def plot_error(log, summary, directory, out):
     fig, axes = figure(len(norms), 2.3)
     rmse = (summary or {}).get("rmse") or {}
     for ax, (label, unit, values) in zip(axes, norms):
-        ax.plot(log.t, values, color=AFTER_COLOUR, linewidth=1.2, label=label, **style_line(log.rows))
+        ax.plot(log.t, values, color=AFTER_COLOUR, linewidth=1.2, **style_line(log.rows))
         ax.set_ylabel(f"{label} ({unit})")
         ax.set_ylim(bottom=0)
         note_if_empty(ax, log)
         kind = label.split()[0]
-        values_rmse = [number(v) for k, v in rmse.items() if axis_kind(k) == kind]
-        if values_rmse:
-            text = "RMSE " + ", ".join(f"{pretty_axis(k)} {number(v):.3g}" for k, v in rmse.items()
-                                       if axis_kind(k) == kind) + f" {unit}"
-            ax.text(0.01, 0.97, text, transform=ax.transAxes, va="top", fontsize=8,
-                    bbox=dict(facecolor="white", alpha=0.8, edgecolor="none"))
+        per_axis = [f"{pretty_axis(k)} {number(v):.3g}" for k, v in rmse.items() if axis_kind(k) == kind]
+        if per_axis:
+            ax.text(0.01, 0.97, "RMSE " + ", ".join(per_axis) + f" {unit}", transform=ax.transAxes, va="top",
+                    fontsize=8, bbox=dict(facecolor="white", alpha=0.8, edgecolor="none"))
     # Steps whose QP was not solved (the controller fell back): ticks along the bottom.
     bad = [i for i, s in enumerate(log.status) if s and s != "ok"]
     if bad:
         for ax in axes:
             ax.plot(log.t[bad], np.zeros(len(bad)), linestyle="none", marker="|", color="#ff7f0e", markersize=8,
-                    clip_on=False, label="QP not solved")
+                    clip_on=False, label="QP not solved" if ax is axes[0] else None)
     mark_failure(axes, summary)
-    for ax in axes:
-        legend(ax, len(ax.get_legend_handles_labels()[0]), loc="upper right")
+    legend_above(axes[0])
     finish_time_axis(axes, log, summary)
     fig.suptitle(run_title(summary, directory, "tracking error norm"))
     out.save(fig, "error_norm")
@@ -406,7 +416,7 @@ def draw_actuators(ax, log, names, bounds, unit, what):
                         textcoords="offset points", ha="right", va="bottom", fontsize=7, color="0.3")
     ax.set_ylabel(f"{what} ({unit})")
     note_if_empty(ax, log)
-    legend_outside(ax, len(ax.get_legend_handles_labels()[0]))
+    legend_outside(ax)
 
 
 def plot_actuation(log, summary, directory, out):
@@ -431,12 +441,12 @@ def plot_manipulability(log, summary, directory, out):
         return
     fig, axes = figure(1, 2.6)
     ax = axes[0]
-    ax.plot(log.t, log.columns["K"], color="black", linewidth=1.2, label="K(q)", **style_line(log.rows))
+    ax.plot(log.t, log.columns["K"], color="black", linewidth=1.2, **style_line(log.rows))
     ax.set_ylabel("manipulability K(q)")
     ax.axhline(0.0, color="0.4", linewidth=0.8)
     note_if_empty(ax, log)
     mark_failure(axes, summary)
-    legend(ax, len(ax.get_legend_handles_labels()[0]), loc="upper right")
+    legend_above(ax)
     finish_time_axis(axes, log, summary)
     fig.suptitle(run_title(summary, directory, "manipulability K(q)"))
     out.save(fig, "manipulability")
@@ -448,8 +458,7 @@ def plot_interference(log, summary, directory, out):
     ax = axes[0]
     pairs = pair_columns(log)
     buffer, _ = interference_limits(summary)
-    with np.errstate(all="ignore"):
-        lowest = {n: np.nanmin(log.columns[n]) if np.isfinite(log.columns[n]).any() else math.inf for n in pairs}
+    lowest = {n: np.nanmin(log.columns[n]) if np.isfinite(log.columns[n]).any() else math.inf for n in pairs}
     # Name (and colour) the pairs that matter: those entering the buffer, else the closest few.
     threshold = buffer if math.isfinite(buffer) else math.inf
     named = sorted((n for n in pairs if lowest[n] < threshold), key=lambda n: lowest[n])[:8]
@@ -470,7 +479,7 @@ def plot_interference(log, summary, directory, out):
     ax.set_ylim(bottom=0)
     note_if_empty(ax, log)
     mark_failure(axes, summary)
-    legend_outside(ax, len(ax.get_legend_handles_labels()[0]))
+    legend_outside(ax)
     finish_time_axis(axes, log, summary)
     fig.suptitle(run_title(summary, directory, "cable-link distances"))
     out.save(fig, "interference")
@@ -491,7 +500,7 @@ def plot_joints(log, summary, directory, out):
     ax.set_ylabel("joint position q (rad or m)")
     note_if_empty(ax, log)
     mark_failure(axes, summary, label=False)
-    legend_outside(ax, len(names))
+    legend_outside(ax)
     finish_time_axis(axes, log, summary)
     fig.suptitle(run_title(summary, directory, "joint space position q"))
     out.save(fig, "joints")
@@ -631,7 +640,7 @@ def plot_performance(learn, iterations, name, out):
         ax.set_title(f"P: {p0:.4g} → {p_star:.4g} ({learn.get('evaluations', '?')} evaluations"
                      + (f", {number(learn.get('wall_time_s')):.3g} s)" if math.isfinite(number(learn.get("wall_time_s")))
                         else ")"))
-    legend(ax, len(ax.get_legend_handles_labels()[0]), loc="upper right")
+    legend(ax, loc="upper right")
     if components:
         # Each index relative to its first value: they differ by orders of magnitude in size.
         rows = iterations.per_iteration()
@@ -644,7 +653,7 @@ def plot_performance(learn, iterations, name, out):
                              label=f"{names[key]}, first {values[0]:.4g}")
         axes[1].axhline(1.0, color="0.4", linewidth=0.8)
         axes[1].set_ylabel("index of the best θ\n/ its first value")
-        legend_outside(axes[1], len(axes[1].get_legend_handles_labels()[0]))
+        legend_outside(axes[1])
     axes[-1].set_xlabel("iteration")
     axes[-1].xaxis.get_major_locator().set_params(integer=True)
     fig.suptitle(f"{name}: iterative learning, performance function")
@@ -679,7 +688,7 @@ def plot_theta(learn, iterations, name, out):
                 ax.plot(its, thetas[i], marker="o", markersize=3, linewidth=1.3, color=colours[i % len(colours)],
                         label=labels[i] if finite else f"{labels[i]} = −∞ (not drawn)")
             ax.set_ylabel(what)
-            legend_outside(ax, len(indices))
+            legend_outside(ax)
         axes[-1].set_xlabel("iteration")
         axes[-1].xaxis.get_major_locator().set_params(integer=True)
         title = "parameters θ of the best run after each iteration"
@@ -691,7 +700,7 @@ def plot_theta(learn, iterations, name, out):
             ax.bar(x + 0.2, [theta_star[i] for i in idx], 0.4, color=AFTER_COLOUR, label="θ*")
             ax.set_xticks(x, [labels[i] for i in idx])
             ax.set_ylabel(what)
-            legend_outside(ax, 2)
+            legend_outside(ax)
         title = "parameters θ before (θ0) and after (θ*) learning"
     fig.suptitle(f"{name}: {title}")
     out.save(fig, "theta")
@@ -758,9 +767,14 @@ def plot_comparison(learn, runs, name, out):
         row += 1
     for ax in axes:
         ax.yaxis.label.set_size(8)
-    legend(axes[0], len(axes[0].get_legend_handles_labels()[0]), loc="upper right")
+    # One legend for all panels: the two runs and, from the distance panel, its limits.
+    handles, labels = axes[0].get_legend_handles_labels()
     if "dmin" in dict(panels):
-        legend(axes[-1], len(axes[-1].get_legend_handles_labels()[0]), loc="lower right")
+        for h, l in zip(*axes[-1].get_legend_handles_labels()):
+            if not l.startswith(("before", "after")):
+                handles.append(h)
+                labels.append(l)
+    legend_above(axes[0], handles, labels)
     axes[-1].set_xlabel("time t (s)")
     t_end = max((np.nanmax(log.t) for log, _ in runs.values() if log.rows), default=0)
     if t_end > 0:
