@@ -28,6 +28,10 @@ def fail(message, code=2):
     sys.exit(code)
 
 
+class PlotError(Exception):
+    """A file that cannot be used; a study reports it and goes on with its other rows."""
+
+
 def warn(message):
     print(f"{PROG}: warning: {message}", file=sys.stderr)
 
@@ -323,7 +327,7 @@ def plot_run(directory, out):
         log = Log(log_path)
         summary = read_json(os.path.join(directory, "summary.json"), required=False)
     except (OSError, ValueError) as error:
-        fail(str(error))
+        raise PlotError(str(error)) from None
     if summary is None:
         warn(f"{directory}: no summary.json; plotting without bounds, failure time or names")
     plot_tracking(log, summary, directory, out)
@@ -582,7 +586,7 @@ def plot_learn(directory, out):
         it_path = os.path.join(directory, "iterations.csv")
         iterations = Iterations(it_path) if os.path.isfile(it_path) else None
     except (OSError, ValueError) as error:
-        fail(str(error))
+        raise PlotError(str(error)) from None
     if learn is None:
         warn(f"{directory}: no learn.json; plotting from what is there")
         learn = {}
@@ -597,7 +601,7 @@ def plot_learn(directory, out):
                 runs[which] = (Log(os.path.join(sub, "log.csv")),
                                read_json(os.path.join(sub, "summary.json"), required=False))
             except (OSError, ValueError) as error:
-                fail(str(error))
+                raise PlotError(str(error)) from None
         else:
             warn(f"{directory}: no {which}/log.csv")
     if runs:
@@ -800,11 +804,18 @@ def study_rows(directory):
 def plot_study(directory, out):
     rows = study_rows(directory)
     if not rows:
-        fail(f"{directory}: a study directory (table.md/table.csv) but no row has a learn directory "
+        raise PlotError(f"{directory}: a study directory (table.md/table.csv) but no row has a learn directory "
              f"(learn.json, iterations.csv or before/ and after/)")
+    failed = []
     for row in rows:
-        plot_learn(os.path.join(directory, row), out.sub(row))
+        try:
+            plot_learn(os.path.join(directory, row), out.sub(row))
+        except PlotError as error:
+            print(f"{PROG}: row {row}: {error}", file=sys.stderr)
+            failed.append(row)
     plot_study_overview(directory, rows, out)
+    if failed:
+        raise PlotError(f"{directory}: could not plot row(s) {', '.join(failed)} (see above)")
 
 
 def plot_study_overview(directory, rows, out):
@@ -812,8 +823,8 @@ def plot_study_overview(directory, rows, out):
     for row in rows:
         try:
             learn = read_json(os.path.join(directory, row, "learn.json"), required=False) or {}
-        except ValueError as error:
-            fail(str(error))
+        except ValueError:
+            learn = {}  # already reported with the row's own figures
         values.append((number(learn.get("P0")), number(learn.get("P_star"))))
     if not any(math.isfinite(a) or math.isfinite(b) for a, b in values):
         return
@@ -827,7 +838,7 @@ def plot_study_overview(directory, rows, out):
     axes.set_xlim(-0.6, len(rows) - 0.4)
     for i, (a, b) in enumerate(values):
         if not (math.isfinite(a) or math.isfinite(b)):
-            axes.text(i, 0.02, "no learn.json", transform=axes.get_xaxis_transform(), ha="center", color="grey",
+            axes.text(i, 0.02, "no P in learn.json", transform=axes.get_xaxis_transform(), ha="center", color="grey",
                       fontsize=8)
     axes.set_ylabel("performance P(θ)")
     axes.legend()
@@ -863,14 +874,19 @@ def main():
              f"before/, after/) or a study directory (table.md, table.csv)")
     import_plotting()
     out = Writer(args.output or directory)
+    error = None
     try:
         {"run": plot_run, "learn": plot_learn, "study": plot_study}[kind](directory, out)
-    except OSError as error:
-        fail(f"cannot write the figures: {error}")
+    except PlotError as e:
+        error = str(e)
+    except OSError as e:
+        error = f"cannot write the figures: {e}"
+    for path in out.written:  # what was written before any error, too
+        print(path)
+    if error:
+        fail(error)
     if not out.written:
         fail(f"{directory}: nothing to plot")
-    for path in out.written:
-        print(path)
 
 
 if __name__ == "__main__":

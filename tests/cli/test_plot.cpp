@@ -144,9 +144,10 @@ TEST(Plot, LearnDirectoryGivesLearningAndBothRunsFigures) {
   expectFigures(out + "/after", kRunFigures, r.out);
 }
 
-// A study: its table and one learn directory per row; here a row with only learn.json and a
-// per-iteration iterations.csv (no runs), which still gets its learning figures.
-TEST(Plot, StudyDirectoryPlotsEachRow) {
+// A study: its table and one learn directory per row. Row a has only learn.json and a
+// per-iteration iterations.csv (no runs) and still gets its learning figures; row b's learn.json
+// is broken, which is reported (non-zero exit) without losing row a's figures.
+TEST(Plot, StudyDirectoryPlotsEachRowAndReportsABrokenOne) {
   const std::string study = scratch("study");
   test::writeFile(study + "/table.md", "| row | P0 | P* |\n|---|---|---|\n| row_a | 2 | 0.5 |\n");
   fs::create_directories(study + "/row_a");
@@ -157,11 +158,15 @@ TEST(Plot, StudyDirectoryPlotsEachRow) {
                   "iteration,evaluations,P,P_E,P_C,P_D,best_P,theta_1,theta_2,theta_3,theta_4,theta_5,theta_6\n"
                   "1,13,1.0,0.2,900,0,1.0,0.25,0,0,0,-13.8,-4.6\n"
                   "2,26,0.5,0.1,890,0,0.5,0.5,0,0,0,-13.8,-4.6\n");
+  fs::create_directories(study + "/row_b");
+  test::writeFile(study + "/row_b/learn.json", "{\"P0\": 2.0,");
   const test::CliResult r = test::runCli({"plot", study}, study);
-  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.exitCode, 2);
   expectFigures(study + "/row_a", {"performance", "theta"}, r.out);
   expectFigures(study, {"study_performance"}, r.out);
-  EXPECT_NE(r.err.find("no before/log.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("row_a: no before/log.csv"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("row row_b: " + study + "/row_b/learn.json: not valid JSON"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("could not plot row(s) row_b"), std::string::npos) << r.err;
 }
 
 TEST(Plot, DirectoriesItCannotUseGiveAMessageAndNonZeroExit) {
