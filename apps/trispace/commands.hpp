@@ -19,6 +19,7 @@ int runPlotScript(const std::string& directory, const std::string& output);
 int defaultJobs();
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
+void registerPlot(CLI::App& app);
 
 // The short run summary simulate and learn print.
 void printRunSummary(const Experiment& experiment, const RunResult& result, std::ostream& out);

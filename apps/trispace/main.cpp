@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerStudy(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
+  trispace::cli::registerPlot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
