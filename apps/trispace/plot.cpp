@@ -61,23 +61,27 @@ int runProgram(const std::vector<std::string>& args) {
 
 }  // namespace
 
+int runPlotScript(const std::string& directory, const std::string& output) {
+  const std::string python = pythonPath();
+  if (access(python.c_str(), X_OK) != 0)
+    throw Error("plot: " + python +
+                " not found; plotting needs Debian's python3 with matplotlib: sudo apt-get install python3-matplotlib");
+  const std::string script = plotScript();
+  if (!std::filesystem::is_regular_file(script))
+    throw Error("plot: " + script + " not found; set TRISPACE_TOOLS to the directory that holds plot.py");
+  std::vector<std::string> args = {python, script};
+  if (!output.empty()) args.insert(args.end(), {"-o", output});
+  args.insert(args.end(), {"--", directory});  // a directory may begin with '-'
+  return runProgram(args);
+}
+
 void registerPlot(CLI::App& app) {
   auto opts = std::make_shared<PlotOptions>();
   auto* cmd = app.add_subcommand("plot", "Draw the figures (PNG) of a run, learn or study directory");
   cmd->add_option("directory", opts->directory, "Directory written by simulate, learn or study")->required();
   cmd->add_option("-o,--output", opts->output, "Where to write the PNGs (default: the directory itself)");
   cmd->callback([opts] {
-    const std::string python = pythonPath();
-    if (access(python.c_str(), X_OK) != 0)
-      throw Error("plot: " + python +
-                  " not found; plotting needs Debian's python3 with matplotlib: sudo apt-get install python3-matplotlib");
-    const std::string script = plotScript();
-    if (!std::filesystem::is_regular_file(script))
-      throw Error("plot: " + script + " not found; set TRISPACE_TOOLS to the directory that holds plot.py");
-    std::vector<std::string> args = {python, script};
-    if (!opts->output.empty()) args.insert(args.end(), {"-o", opts->output});
-    args.insert(args.end(), {"--", opts->directory});  // a directory may begin with '-'
-    const int code = runProgram(args);
+    const int code = runPlotScript(opts->directory, opts->output);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }
