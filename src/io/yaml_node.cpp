@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace trispace::io {
@@ -16,6 +17,28 @@ namespace {
 std::string joinKey(const std::string& parent, const std::string& child) {
   if (parent.empty()) return child;
   return parent + "." + child;
+}
+
+// yaml-cpp keeps both entries of a key given twice and every lookup finds the first, so the
+// second would be ignored without a word: a document must not repeat a key in any mapping.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& key, const std::string& file, ErrorKind kind) {
+  if (node.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      const std::string path = joinKey(key, name);
+      const auto [first, isNew] = seen.emplace(name, kv.first.Mark());
+      if (!isNew) {
+        const YAML::Mark here = kv.first.Mark();
+        raise(kind, SourceLocation{file, here.line + 1, here.column + 1, path},
+              "key '" + name + "' given twice (first on line " + std::to_string(first->second.line + 1) + ")");
+      }
+      rejectDuplicateKeys(kv.second, path, file, kind);
+    }
+  } else if (node.IsSequence()) {
+    for (size_t i = 0; i < node.size(); ++i)
+      rejectDuplicateKeys(node[i], key + "[" + std::to_string(i) + "]", file, kind);
+  }
 }
 
 }  // namespace
@@ -36,6 +59,7 @@ YamlNode YamlNode::loadString(const std::string& text, const std::string& source
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull())
       raise(kind, SourceLocation{sourceName, 0, 0, ""}, "the document is empty");
+    rejectDuplicateKeys(root, "", sourceName, kind);
     return YamlNode(root, sourceName, "", kind);
   } catch (const YAML::Exception& e) {
     raise(kind, SourceLocation{sourceName, e.mark.line + 1, e.mark.column + 1, ""},
