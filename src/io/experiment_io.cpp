@@ -40,6 +40,10 @@ VecX readPerRow(const YamlNode& node, int size) {
 
 ShapeFrame readFrame(const YamlNode& node) {
   const Vec3 centre = node["centre"].asVec3();
+  // One way of giving the axes; keys of another would be ignored.
+  const int ways = static_cast<int>(node.has("u") || node.has("v")) + static_cast<int>(node.has("orientation")) +
+                   static_cast<int>(node.has("normal") || node.has("u_hint"));
+  if (ways > 1) node.fail("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
   try {
     if (node.has("u") || node.has("v")) return ShapeFrame{centre, node["u"].asVec3(), node["v"].asVec3()};
     if (node.has("orientation")) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(node["orientation"].asVec3()));
@@ -91,37 +95,32 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
   const std::string type = node["type"].asString();
   auto num = [&](const char* key, double fallback) { return node.has(key) ? node[key].asDouble() : fallback; };
   auto integer = [&](const char* key, int fallback) { return node.has(key) ? node[key].asInt() : fallback; };
-  static const std::initializer_list<const char*> frameKeys = {"centre", "normal", "u_hint", "u", "v", "orientation"};
-  auto allow = [&](std::initializer_list<const char*> own) {
-    std::vector<const char*> keys = {"type", "orientation_euler", "orientation_spline", "duration", "laps", "repeat"};
-    keys.insert(keys.end(), frameKeys.begin(), frameKeys.end());
+  // Only the keys this type reads: a 'duration' on a spline or 'laps' on a spherical helix would
+  // otherwise be ignored without a word. Shapes also take a frame and a duration.
+  auto allow = [&](std::initializer_list<const char*> own, bool shape) {
+    std::vector<const char*> keys = {"type", "repeat", "orientation_euler", "orientation_spline"};
+    if (shape) keys.insert(keys.end(), {"centre", "normal", "u_hint", "u", "v", "orientation", "duration"});
     keys.insert(keys.end(), own.begin(), own.end());
-    for (const auto& key : node.keys()) {
-      if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) == keys.end()) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        node[key].fail("unknown key '" + key + "' for a " + type + " trajectory (expected one of: " + list + ")");
-      }
-    }
+    node.allowKeys(keys, "for a " + type + " trajectory");
   };
   if (type == "spline") {
-    allow({"points", "times", "durations", "velocities", "accelerations"});
+    allow({"points", "times", "durations", "velocities", "accelerations"}, false);
     return readSpline(node, dim);
   }
   if (type == "bmarm_star") {
-    allow({});
+    allow({}, false);
     if (dim != 3) node.fail("the BMArm star is a position trajectory (r = 3)");
     return std::make_shared<QuinticSpline>(bmarmStar());
   }
   if (type == "caspr") {
-    allow({"file", "id"});
+    allow({"file", "id"}, false);
     const std::string file = resolvePath(baseDir, node["file"].asString());
     const CasprTrajectory t = loadCasprOperationalTrajectory(file, node["id"].asString(), dim);
     return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
   }
   if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
   if (type == "star") {
-    allow({"radius", "first_vertex_angle"});
+    allow({"radius", "first_vertex_angle", "laps"}, true);
     StarParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);
@@ -131,7 +130,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Star>(node, p);
   }
   if (type == "rectangle") {
-    allow({"width", "height"});
+    allow({"width", "height", "laps"}, true);
     RectangleParams p;
     p.frame = readFrame(node);
     p.width = num("width", p.width);
@@ -141,7 +140,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Rectangle>(node, p);
   }
   if (type == "toroidal") {
-    allow({"major_radius", "minor_radius", "turns"});
+    allow({"major_radius", "minor_radius", "turns", "laps"}, true);
     ToroidalParams p;
     p.frame = readFrame(node);
     p.majorRadius = num("major_radius", p.majorRadius);
@@ -152,7 +151,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Toroidal>(node, p);
   }
   if (type == "spherical_helix") {
-    allow({"radius", "turns", "polar_start", "polar_end"});
+    allow({"radius", "turns", "polar_start", "polar_end"}, true);
     SphericalHelixParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);
@@ -163,7 +162,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<SphericalHelix>(node, p);
   }
   if (type == "rose") {
-    allow({"amplitude", "k"});
+    allow({"amplitude", "k", "laps"}, true);
     RoseParams p;
     p.frame = readFrame(node);
     p.amplitude = num("amplitude", p.amplitude);
@@ -173,7 +172,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Rose>(node, p);
   }
   if (type == "cylindrical_sine") {
-    allow({"radius", "amplitude", "waves"});
+    allow({"radius", "amplitude", "waves", "laps"}, true);
     CylindricalSineParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);

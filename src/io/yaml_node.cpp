@@ -115,6 +115,10 @@ std::vector<std::string> YamlNode::keys() const {
 }
 
 void YamlNode::allowKeys(std::initializer_list<const char*> allowed) const {
+  allowKeys(std::vector<const char*>(allowed), "");
+}
+
+void YamlNode::allowKeys(const std::vector<const char*>& allowed, const std::string& context) const {
   if (!node_.IsMap()) fail("expected a mapping, got " + describe());
   for (const auto& kv : node_) {
     const std::string name = kv.first.as<std::string>();
@@ -125,7 +129,7 @@ void YamlNode::allowKeys(std::initializer_list<const char*> allowed) const {
       for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
       const YAML::Mark mark = kv.first.Mark();
       raise(kind_, SourceLocation{file_, mark.line + 1, mark.column + 1, joinKey(key_, name)},
-            "unknown key '" + name + "' (expected one of: " + list + ")");
+            "unknown key '" + name + "'" + (context.empty() ? "" : " " + context) + " (expected one of: " + list + ")");
     }
   }
 }

@@ -44,6 +44,9 @@ class YamlNode {
   std::vector<std::string> keys() const;
   // Rejects keys not in `allowed` (catches typos such as "mas:" for "mass:").
   void allowKeys(std::initializer_list<const char*> allowed) const;
+  // The same for a list built at run time; `context` goes after the key in the message
+  // ("unknown key 'laps' for a spline trajectory").
+  void allowKeys(const std::vector<const char*>& allowed, const std::string& context) const;
 
   std::string asString() const;
   bool asBool() const;
