@@ -114,9 +114,16 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
   }
   if (type == "caspr") {
     allow({"file", "id"}, false);
-    const std::string file = resolvePath(baseDir, node["file"].asString());
-    const CasprTrajectory t = loadCasprOperationalTrajectory(file, node["id"].asString(), dim);
-    return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
+    const YamlNode fileNode = node["file"];
+    const std::string file = resolvePath(baseDir, fileNode.asString());
+    const std::string id = node["id"].asString();
+    try {
+      const CasprTrajectory t = loadCasprOperationalTrajectory(file, id, dim);
+      return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
+    } catch (const Error& e) {
+      // Keep the XML file's own location, and say which experiment line pointed to it.
+      fileNode.fail(std::string("cannot load CASPR trajectory '") + id + "': " + e.what());
+    }
   }
   if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
   if (type == "star") {
