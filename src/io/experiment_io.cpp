@@ -435,6 +435,8 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   if (root.has("description")) ex.description = root["description"].asString();
   const YamlNode modelNode = root["model"];
   const std::string format = root.has("model_format") ? root["model_format"].asString() : "auto";
+  if (format != "auto" && format != "yaml" && format != "caspr")
+    root["model_format"].fail("unknown model format '" + format + "' (expected yaml, caspr or auto)");
   try {
     ex.model = std::make_shared<const Model>(loadModel(resolvePath(baseDir, modelNode.asString()), format));
   } catch (const ModelError& e) {
