@@ -28,6 +28,21 @@ std::string resolvePath(const std::string& base, const std::string& path) {
   return (fs::path(base) / path).lexically_normal().string();
 }
 
+// A count such as an iteration limit: an integer of at least 1 (0 would make every run fail or
+// every solve stop at once).
+int readCount(const YamlNode& node) {
+  const int v = node.asInt();
+  if (v < 1) node.fail("expected an integer >= 1, got " + std::to_string(v));
+  return v;
+}
+
+// A noise seed: an integer >= 0 (a negative one would wrap round to a huge unsigned number).
+std::uint64_t readSeed(const YamlNode& node) {
+  const int v = node.asInt();
+  if (v < 0) node.fail("expected an integer >= 0, got " + std::to_string(v));
+  return static_cast<std::uint64_t>(v);
+}
+
 // A scalar or a list: a gain on every row, or one per row.
 VecX readPerRow(const YamlNode& node, int size) {
   if (node.isScalar()) return VecX::Constant(size, node.asPositive());
@@ -332,7 +347,7 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
   if (node.has("qp")) {
     const YamlNode q = node["qp"];
     q.allowKeys({"max_iterations", "feasibility_tol", "dependency_tol"});
-    if (q.has("max_iterations")) c.qp.maxIterations = q["max_iterations"].asInt();
+    if (q.has("max_iterations")) c.qp.maxIterations = readCount(q["max_iterations"]);
     if (q.has("feasibility_tol")) c.qp.feasibilityTol = q["feasibility_tol"].asPositive();
     if (q.has("dependency_tol")) c.qp.dependencyTol = q["dependency_tol"].asPositive();
   }
@@ -347,17 +362,14 @@ void readPlant(const YamlNode& node, Experiment& ex) {
     else if (mode == "force") p.mode = ActuationMode::Force;
     else node["mode"].fail("unknown plant mode '" + mode + "' (expected length or force)");
   }
-  if (node.has("substeps")) {
-    p.substeps = node["substeps"].asInt();
-    if (p.substeps < 1) node["substeps"].fail("substeps must be at least 1");
-  }
+  if (node.has("substeps")) p.substeps = readCount(node["substeps"]);
   if (node.has("mass_scale")) p.massScale = node["mass_scale"].asPositive();
   if (node.has("inertia_scale")) p.inertiaScale = node["inertia_scale"].asPositive();
   if (node.has("random_relative")) {
     p.randomRelative = node["random_relative"].asNonNegative();
     if (p.randomRelative >= 1.0) node["random_relative"].fail("random_relative must be below 1");
   }
-  if (node.has("seed")) p.seed = static_cast<std::uint64_t>(node["seed"].asInt());
+  if (node.has("seed")) p.seed = readSeed(node["seed"]);
 }
 
 void readSensing(const YamlNode& node, Experiment& ex) {
@@ -370,7 +382,7 @@ void readSensing(const YamlNode& node, Experiment& ex) {
   if (node.has("fk")) {
     const YamlNode f = node["fk"];
     f.allowKeys({"max_iterations", "tolerance", "step_tolerance", "damping"});
-    if (f.has("max_iterations")) s.fk.maxIterations = f["max_iterations"].asInt();
+    if (f.has("max_iterations")) s.fk.maxIterations = readCount(f["max_iterations"]);
     if (f.has("tolerance")) s.fk.tolerance = f["tolerance"].asPositive();
     if (f.has("step_tolerance")) s.fk.stepTolerance = f["step_tolerance"].asPositive();
     if (f.has("damping")) s.fk.damping = f["damping"].asPositive();
@@ -393,16 +405,14 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
     else if (method == "pso") l.method = LearningSettings::Method::ParticleSwarm;
     else node["method"].fail("unknown learning method '" + method + "' (expected pattern_search or pso)");
   }
-  if (node.has("iterations")) l.iterations = node["iterations"].asInt();
-  if (l.iterations < 1) node["iterations"].fail("iterations must be at least 1");
+  if (node.has("iterations")) l.iterations = readCount(node["iterations"]);
   if (node.has("step")) l.step = node["step"].asPositive();
   if (node.has("min_step")) l.minStep = node["min_step"].asPositive();
   if (node.has("rho_ilc")) {
     l.rhoIlc = node["rho_ilc"].asPositive();
     if (l.rhoIlc > 1.0) node["rho_ilc"].fail("rho_ilc must be in (0, 1]");
   }
-  if (node.has("particles")) l.particles = node["particles"].asInt();
-  if (l.particles < 1) node["particles"].fail("particles must be at least 1");
+  if (node.has("particles")) l.particles = readCount(node["particles"]);
   if (node.has("inertia")) l.inertia = node["inertia"].asDouble();
   if (node.has("phi_p")) l.phiP = node["phi_p"].asNonNegative();
   if (node.has("phi_g")) l.phiG = node["phi_g"].asNonNegative();
@@ -444,7 +454,7 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     modelNode.fail(std::string("cannot load the model: ") + e.what());
   }
   const Model& model = *ex.model;
-  if (root.has("seed")) ex.seed = static_cast<std::uint64_t>(root["seed"].asInt());
+  if (root.has("seed")) ex.seed = readSeed(root["seed"]);
   if (root.has("initial_state")) {
     const YamlNode s = root["initial_state"];
     s.allowKeys({"q", "qdot"});
@@ -460,7 +470,7 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     const YamlNode f = root["failure"];
     f.allowKeys({"max_error", "max_qp_failures"});
     if (f.has("max_error")) ex.run.failure.maxError = f["max_error"].asPositive();
-    if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = f["max_qp_failures"].asInt();
+    if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = readCount(f["max_qp_failures"]);
   }
   if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
   if (root.has("learning")) readLearning(root["learning"], model, ex);
