@@ -419,6 +419,11 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
   const int dim = model.n + 2;
   if (node.has("theta_min")) l.thetaMin = readBound(node["theta_min"], dim);
   if (node.has("theta_max")) l.thetaMax = readBound(node["theta_max"], dim);
+  if (l.thetaMin.size() > 0 && l.thetaMax.size() > 0) {
+    for (int i = 0; i < dim; ++i)
+      if (l.thetaMin[i] > l.thetaMax[i])
+        node["theta_min"].fail("theta_min[" + std::to_string(i) + "] is above theta_max[" + std::to_string(i) + "]");
+  }
   if (node.has("weights")) {
     const YamlNode w = node["weights"];
     w.allowKeys({"tracking", "cable", "direct"});
