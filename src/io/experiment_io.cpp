@@ -517,13 +517,14 @@ void applyOverride(YAML::Node root, const Override& o) {
     int index = -1;
     const size_t bracket = part.find('[');
     if (bracket != std::string::npos) {
-      const size_t close = part.find(']', bracket);
-      if (close == std::string::npos) throw ConfigError("--set " + o.text + ": unbalanced '[' in the key");
-      try {
-        index = std::stoi(part.substr(bracket + 1, close - bracket - 1));
-      } catch (const std::exception&) {
-        throw ConfigError("--set " + o.text + ": '" + part + "' has no valid list index");
-      }
+      // key[N] with N a plain non-negative integer and nothing after the ']' (std::stoi alone
+      // would take "q[-1]" as no index and "q[1x]" or "q[1]x" as q[1]).
+      const std::string digits = part.substr(bracket + 1, part.size() - bracket - 2);
+      const bool valid = part.back() == ']' && !digits.empty() && digits.size() <= 9 &&
+                         digits.find_first_not_of("0123456789") == std::string::npos;
+      if (!valid)
+        throw ConfigError("--set " + o.text + ": '" + part + "' is not key[N] with a list index N = 0, 1, ...");
+      index = std::stoi(digits);
       part = part.substr(0, bracket);
     }
     if (part.empty()) throw ConfigError("--set " + o.text + ": empty key in '" + o.path + "'");
@@ -564,8 +565,10 @@ Experiment parseWithOverrides(YamlNode root, const std::string& baseDir, const s
     // Name the --set an error comes from (its key is, or lies under, the overridden path).
     const std::string& key = e.where().key;
     for (const auto& o : parsed) {
-      std::string plain = o.path;
-      if (key.rfind(plain, 0) == 0) throw ConfigError("--set " + o.text + ": " + e.message());
+      const std::string& path = o.path;
+      const bool under = key.rfind(path, 0) == 0 &&
+                         (key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[');
+      if (under) throw ConfigError("--set " + o.text + ": " + e.message());
     }
     throw;
   }
