@@ -93,6 +93,8 @@ OperationalSpace readOpSpace(const YamlNode& node, const Model& model) {
   op.offset = node.has("offset") ? node["offset"].asVec3() : Vec3::Zero();
   if (node.has("axes")) {
     const YamlNode axesNode = node["axes"];
+    // An orientation space always has its three Euler angles: axes would be ignored.
+    if (op.kind == OpSpaceKind::Orientation) axesNode.fail("an orientation space has no axes (they select position rows)");
     const std::string axes = axesNode.asString();
     op.axes = {false, false, false};
     for (char c : axes) {
