@@ -28,6 +28,21 @@ std::string resolvePath(const std::string& base, const std::string& path) {
   return (fs::path(base) / path).lexically_normal().string();
 }
 
+// A count such as an iteration limit: an integer of at least 1 (0 would make every run fail or
+// every solve stop at once).
+int readCount(const YamlNode& node) {
+  const int v = node.asInt();
+  if (v < 1) node.fail("expected an integer >= 1, got " + std::to_string(v));
+  return v;
+}
+
+// A noise seed: an integer >= 0 (a negative one would wrap round to a huge unsigned number).
+std::uint64_t readSeed(const YamlNode& node) {
+  const int v = node.asInt();
+  if (v < 0) node.fail("expected an integer >= 0, got " + std::to_string(v));
+  return static_cast<std::uint64_t>(v);
+}
+
 // A scalar or a list: a gain on every row, or one per row.
 VecX readPerRow(const YamlNode& node, int size) {
   if (node.isScalar()) return VecX::Constant(size, node.asPositive());
@@ -40,6 +55,10 @@ VecX readPerRow(const YamlNode& node, int size) {
 
 ShapeFrame readFrame(const YamlNode& node) {
   const Vec3 centre = node["centre"].asVec3();
+  // One way of giving the axes; keys of another would be ignored.
+  const int ways = static_cast<int>(node.has("u") || node.has("v")) + static_cast<int>(node.has("orientation")) +
+                   static_cast<int>(node.has("normal") || node.has("u_hint"));
+  if (ways > 1) node.fail("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
   try {
     if (node.has("u") || node.has("v")) return ShapeFrame{centre, node["u"].asVec3(), node["v"].asVec3()};
     if (node.has("orientation")) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(node["orientation"].asVec3()));
@@ -91,37 +110,39 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
   const std::string type = node["type"].asString();
   auto num = [&](const char* key, double fallback) { return node.has(key) ? node[key].asDouble() : fallback; };
   auto integer = [&](const char* key, int fallback) { return node.has(key) ? node[key].asInt() : fallback; };
-  static const std::initializer_list<const char*> frameKeys = {"centre", "normal", "u_hint", "u", "v", "orientation"};
-  auto allow = [&](std::initializer_list<const char*> own) {
-    std::vector<const char*> keys = {"type", "orientation_euler", "orientation_spline", "duration", "laps", "repeat"};
-    keys.insert(keys.end(), frameKeys.begin(), frameKeys.end());
+  // Only the keys this type reads: a 'duration' on a spline or 'laps' on a spherical helix would
+  // otherwise be ignored without a word. Shapes also take a frame and a duration.
+  auto allow = [&](std::initializer_list<const char*> own, bool shape) {
+    std::vector<const char*> keys = {"type", "repeat", "orientation_euler", "orientation_spline"};
+    if (shape) keys.insert(keys.end(), {"centre", "normal", "u_hint", "u", "v", "orientation", "duration"});
     keys.insert(keys.end(), own.begin(), own.end());
-    for (const auto& key : node.keys()) {
-      if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) == keys.end()) {
-        std::string list;
-        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        node[key].fail("unknown key '" + key + "' for a " + type + " trajectory (expected one of: " + list + ")");
-      }
-    }
+    node.allowKeys(keys, "for a " + type + " trajectory");
   };
   if (type == "spline") {
-    allow({"points", "times", "durations", "velocities", "accelerations"});
+    allow({"points", "times", "durations", "velocities", "accelerations"}, false);
     return readSpline(node, dim);
   }
   if (type == "bmarm_star") {
-    allow({});
+    allow({}, false);
     if (dim != 3) node.fail("the BMArm star is a position trajectory (r = 3)");
     return std::make_shared<QuinticSpline>(bmarmStar());
   }
   if (type == "caspr") {
-    allow({"file", "id"});
-    const std::string file = resolvePath(baseDir, node["file"].asString());
-    const CasprTrajectory t = loadCasprOperationalTrajectory(file, node["id"].asString(), dim);
-    return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
+    allow({"file", "id"}, false);
+    const YamlNode fileNode = node["file"];
+    const std::string file = resolvePath(baseDir, fileNode.asString());
+    const std::string id = node["id"].asString();
+    try {
+      const CasprTrajectory t = loadCasprOperationalTrajectory(file, id, dim);
+      return std::make_shared<QuinticSpline>(t.times, t.y.transpose(), t.ydot.transpose(), t.yddot.transpose());
+    } catch (const Error& e) {
+      // Keep the XML file's own location, and say which experiment line pointed to it.
+      fileNode.fail(std::string("cannot load CASPR trajectory '") + id + "': " + e.what());
+    }
   }
   if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
   if (type == "star") {
-    allow({"radius", "first_vertex_angle"});
+    allow({"radius", "first_vertex_angle", "laps"}, true);
     StarParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);
@@ -131,7 +152,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Star>(node, p);
   }
   if (type == "rectangle") {
-    allow({"width", "height"});
+    allow({"width", "height", "laps"}, true);
     RectangleParams p;
     p.frame = readFrame(node);
     p.width = num("width", p.width);
@@ -141,7 +162,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Rectangle>(node, p);
   }
   if (type == "toroidal") {
-    allow({"major_radius", "minor_radius", "turns"});
+    allow({"major_radius", "minor_radius", "turns", "laps"}, true);
     ToroidalParams p;
     p.frame = readFrame(node);
     p.majorRadius = num("major_radius", p.majorRadius);
@@ -152,7 +173,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Toroidal>(node, p);
   }
   if (type == "spherical_helix") {
-    allow({"radius", "turns", "polar_start", "polar_end"});
+    allow({"radius", "turns", "polar_start", "polar_end"}, true);
     SphericalHelixParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);
@@ -163,7 +184,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<SphericalHelix>(node, p);
   }
   if (type == "rose") {
-    allow({"amplitude", "k"});
+    allow({"amplitude", "k", "laps"}, true);
     RoseParams p;
     p.frame = readFrame(node);
     p.amplitude = num("amplitude", p.amplitude);
@@ -173,7 +194,7 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return makeShape<Rose>(node, p);
   }
   if (type == "cylindrical_sine") {
-    allow({"radius", "amplitude", "waves"});
+    allow({"radius", "amplitude", "waves", "laps"}, true);
     CylindricalSineParams p;
     p.frame = readFrame(node);
     p.radius = num("radius", p.radius);
@@ -326,7 +347,7 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
   if (node.has("qp")) {
     const YamlNode q = node["qp"];
     q.allowKeys({"max_iterations", "feasibility_tol", "dependency_tol"});
-    if (q.has("max_iterations")) c.qp.maxIterations = q["max_iterations"].asInt();
+    if (q.has("max_iterations")) c.qp.maxIterations = readCount(q["max_iterations"]);
     if (q.has("feasibility_tol")) c.qp.feasibilityTol = q["feasibility_tol"].asPositive();
     if (q.has("dependency_tol")) c.qp.dependencyTol = q["dependency_tol"].asPositive();
   }
@@ -341,17 +362,14 @@ void readPlant(const YamlNode& node, Experiment& ex) {
     else if (mode == "force") p.mode = ActuationMode::Force;
     else node["mode"].fail("unknown plant mode '" + mode + "' (expected length or force)");
   }
-  if (node.has("substeps")) {
-    p.substeps = node["substeps"].asInt();
-    if (p.substeps < 1) node["substeps"].fail("substeps must be at least 1");
-  }
+  if (node.has("substeps")) p.substeps = readCount(node["substeps"]);
   if (node.has("mass_scale")) p.massScale = node["mass_scale"].asPositive();
   if (node.has("inertia_scale")) p.inertiaScale = node["inertia_scale"].asPositive();
   if (node.has("random_relative")) {
     p.randomRelative = node["random_relative"].asNonNegative();
     if (p.randomRelative >= 1.0) node["random_relative"].fail("random_relative must be below 1");
   }
-  if (node.has("seed")) p.seed = static_cast<std::uint64_t>(node["seed"].asInt());
+  if (node.has("seed")) p.seed = readSeed(node["seed"]);
 }
 
 void readSensing(const YamlNode& node, Experiment& ex) {
@@ -364,7 +382,7 @@ void readSensing(const YamlNode& node, Experiment& ex) {
   if (node.has("fk")) {
     const YamlNode f = node["fk"];
     f.allowKeys({"max_iterations", "tolerance", "step_tolerance", "damping"});
-    if (f.has("max_iterations")) s.fk.maxIterations = f["max_iterations"].asInt();
+    if (f.has("max_iterations")) s.fk.maxIterations = readCount(f["max_iterations"]);
     if (f.has("tolerance")) s.fk.tolerance = f["tolerance"].asPositive();
     if (f.has("step_tolerance")) s.fk.stepTolerance = f["step_tolerance"].asPositive();
     if (f.has("damping")) s.fk.damping = f["damping"].asPositive();
@@ -387,22 +405,25 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
     else if (method == "pso") l.method = LearningSettings::Method::ParticleSwarm;
     else node["method"].fail("unknown learning method '" + method + "' (expected pattern_search or pso)");
   }
-  if (node.has("iterations")) l.iterations = node["iterations"].asInt();
-  if (l.iterations < 1) node["iterations"].fail("iterations must be at least 1");
+  if (node.has("iterations")) l.iterations = readCount(node["iterations"]);
   if (node.has("step")) l.step = node["step"].asPositive();
   if (node.has("min_step")) l.minStep = node["min_step"].asPositive();
   if (node.has("rho_ilc")) {
     l.rhoIlc = node["rho_ilc"].asPositive();
     if (l.rhoIlc > 1.0) node["rho_ilc"].fail("rho_ilc must be in (0, 1]");
   }
-  if (node.has("particles")) l.particles = node["particles"].asInt();
-  if (l.particles < 1) node["particles"].fail("particles must be at least 1");
+  if (node.has("particles")) l.particles = readCount(node["particles"]);
   if (node.has("inertia")) l.inertia = node["inertia"].asDouble();
   if (node.has("phi_p")) l.phiP = node["phi_p"].asNonNegative();
   if (node.has("phi_g")) l.phiG = node["phi_g"].asNonNegative();
   const int dim = model.n + 2;
   if (node.has("theta_min")) l.thetaMin = readBound(node["theta_min"], dim);
   if (node.has("theta_max")) l.thetaMax = readBound(node["theta_max"], dim);
+  if (l.thetaMin.size() > 0 && l.thetaMax.size() > 0) {
+    for (int i = 0; i < dim; ++i)
+      if (l.thetaMin[i] > l.thetaMax[i])
+        node["theta_min"].fail("theta_min[" + std::to_string(i) + "] is above theta_max[" + std::to_string(i) + "]");
+  }
   if (node.has("weights")) {
     const YamlNode w = node["weights"];
     w.allowKeys({"tracking", "cable", "direct"});
@@ -435,6 +456,8 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   if (root.has("description")) ex.description = root["description"].asString();
   const YamlNode modelNode = root["model"];
   const std::string format = root.has("model_format") ? root["model_format"].asString() : "auto";
+  if (format != "auto" && format != "yaml" && format != "caspr")
+    root["model_format"].fail("unknown model format '" + format + "' (expected yaml, caspr or auto)");
   try {
     ex.model = std::make_shared<const Model>(loadModel(resolvePath(baseDir, modelNode.asString()), format));
   } catch (const ModelError& e) {
@@ -442,7 +465,7 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     modelNode.fail(std::string("cannot load the model: ") + e.what());
   }
   const Model& model = *ex.model;
-  if (root.has("seed")) ex.seed = static_cast<std::uint64_t>(root["seed"].asInt());
+  if (root.has("seed")) ex.seed = readSeed(root["seed"]);
   if (root.has("initial_state")) {
     const YamlNode s = root["initial_state"];
     s.allowKeys({"q", "qdot"});
@@ -458,7 +481,7 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     const YamlNode f = root["failure"];
     f.allowKeys({"max_error", "max_qp_failures"});
     if (f.has("max_error")) ex.run.failure.maxError = f["max_error"].asPositive();
-    if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = f["max_qp_failures"].asInt();
+    if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = readCount(f["max_qp_failures"]);
   }
   if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
   if (root.has("learning")) readLearning(root["learning"], model, ex);
@@ -500,13 +523,14 @@ void applyOverride(YAML::Node root, const Override& o) {
     int index = -1;
     const size_t bracket = part.find('[');
     if (bracket != std::string::npos) {
-      const size_t close = part.find(']', bracket);
-      if (close == std::string::npos) throw ConfigError("--set " + o.text + ": unbalanced '[' in the key");
-      try {
-        index = std::stoi(part.substr(bracket + 1, close - bracket - 1));
-      } catch (const std::exception&) {
-        throw ConfigError("--set " + o.text + ": '" + part + "' has no valid list index");
-      }
+      // key[N] with N a plain non-negative integer and nothing after the ']' (std::stoi alone
+      // would take "q[-1]" as no index and "q[1x]" or "q[1]x" as q[1]).
+      const std::string digits = part.substr(bracket + 1, part.size() - bracket - 2);
+      const bool valid = part.back() == ']' && !digits.empty() && digits.size() <= 9 &&
+                         digits.find_first_not_of("0123456789") == std::string::npos;
+      if (!valid)
+        throw ConfigError("--set " + o.text + ": '" + part + "' is not key[N] with a list index N = 0, 1, ...");
+      index = std::stoi(digits);
       part = part.substr(0, bracket);
     }
     if (part.empty()) throw ConfigError("--set " + o.text + ": empty key in '" + o.path + "'");
@@ -547,8 +571,10 @@ Experiment parseWithOverrides(YamlNode root, const std::string& baseDir, const s
     // Name the --set an error comes from (its key is, or lies under, the overridden path).
     const std::string& key = e.where().key;
     for (const auto& o : parsed) {
-      std::string plain = o.path;
-      if (key.rfind(plain, 0) == 0) throw ConfigError("--set " + o.text + ": " + e.message());
+      const std::string& path = o.path;
+      const bool under = key.rfind(path, 0) == 0 &&
+                         (key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[');
+      if (under) throw ConfigError("--set " + o.text + ": " + e.message());
     }
     throw;
   }
