@@ -16,6 +16,7 @@ control:
   beta: 0
 plant:
   mode: length              # the paper's simulation mode
+  predict_from: estimate    # the FD prediction starts at the estimated state (Fig. 2)
   substeps: 2               # RK4 steps per period (1, 2, 5 and 10 agree to 4 digits)
 sensing:
   length_noise_std: 1.0e-5  # m, white Gaussian noise on each measured cable length

@@ -21,6 +21,7 @@ control:
     buffer_fraction: 0.1
 plant:
   mode: length
+  predict_from: estimate    # the FD prediction starts at the estimated state (Fig. 2)
   substeps: 2               # RK4 steps per period (1, 2, 5 and 10 agree to 4 digits)
 sensing:
   length_noise_std: 1.0e-5

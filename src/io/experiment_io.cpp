@@ -354,7 +354,7 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
 }
 
 void readPlant(const YamlNode& node, Experiment& ex) {
-  node.allowKeys({"mode", "substeps", "mass_scale", "inertia_scale", "random_relative", "seed"});
+  node.allowKeys({"mode", "substeps", "predict_from", "mass_scale", "inertia_scale", "random_relative", "seed"});
   PlantSettings& p = ex.plant;
   if (node.has("mode")) {
     const std::string mode = node["mode"].asString();

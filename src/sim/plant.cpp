@@ -79,9 +79,15 @@ bool Plant::step(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst
   if (settings_.mode == ActuationMode::Force) {
     return integrator_.integrate(*truth_, truthData_, q_, qdot_, a, Ts, settings_.substeps);
   }
-  // Length mode: predict with the controller's model from the estimate, command the lengths.
-  qPred_ = qEst;
-  qdotPred_ = qdotEst;
+  // Length mode: predict with the controller's model over one period, from the last command (the
+  // smooth commanded motion the length-controlled robot follows) or from the state estimate.
+  if (settings_.predictFrom == PredictionStart::Estimate) {
+    qPred_ = qEst;
+    qdotPred_ = qdotEst;
+  } else {
+    qPred_ = q_;
+    qdotPred_ = qdot_;
+  }
   if (!integrator_.integrate(controllerModel_, predictData_, qPred_, qdotPred_, a, Ts, settings_.substeps)) return false;
   updateCableKinematics(controllerModel_, predictData_, qPred_);
   lengthCommand_ = predictData_.l;

@@ -69,6 +69,31 @@ TEST(Plant, ForceAndLengthModeAgreeWithPerfectFeedback) {
   EXPECT_GT(a.log.e.cwiseAbs().maxCoeff(), 1e-4);
 }
 
+TEST(Plant, LengthModePredictionStartsAgreeWithPerfectFeedbackAndDifferWithNoise) {
+  RunSetup s = bmarmStarSetup();
+  s.plant.predictFrom = PredictionStart::Command;
+  Simulation command(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  s.plant.predictFrom = PredictionStart::Estimate;
+  Simulation estimate(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
+  EXPECT_LT((command.run(theta, 1).log.q - estimate.run(theta, 1).log.q).cwiseAbs().maxCoeff(), 1e-9);
+  // With noise, starting from the estimate turns estimation noise into commanded motion: the
+  // pose jumps by the estimation error from one step to the next, which the motion's own
+  // velocity does not explain.
+  s.sensing.perfect = false;
+  s.sensing.lengthNoiseStd = 1e-5;
+  s.plant.predictFrom = PredictionStart::Command;
+  Simulation noisyCommand(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  s.plant.predictFrom = PredictionStart::Estimate;
+  Simulation noisyEstimate(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  auto roughness = [](const RunLog& log) {  // mean |q_k+1 - q_k - Ts (qdot_k + qdot_k+1) / 2|
+    const Eigen::Index n = log.rows - 1;
+    const MatX jump = log.q.bottomRows(n) - log.q.topRows(n) - 0.005 * (log.qdot.bottomRows(n) + log.qdot.topRows(n));
+    return jump.cwiseAbs().mean();
+  };
+  EXPECT_LT(roughness(noisyCommand.run(theta, 1).log), 0.5 * roughness(noisyEstimate.run(theta, 1).log));
+}
+
 TEST(Plant, PerturbedInertiaChangesTheForceModeRun) {
   RunSetup s = bmarmStarSetup();
   s.plant.mode = ActuationMode::Force;

@@ -17,9 +17,15 @@ namespace trispace {
 
 enum class ActuationMode { Force, Length };
 
+// Where the length-mode prediction starts: the previous command (the pose the cables were last
+// commanded to, which the position-controlled robot holds), or the controller's state estimate
+// (then estimation noise becomes commanded motion).
+enum class PredictionStart { Command, Estimate };
+
 struct PlantSettings {
   ActuationMode mode = ActuationMode::Length;
   int substeps = 2;  // RK4 steps per control period (runs agree to 4 digits from 1 to 10)
+  PredictionStart predictFrom = PredictionStart::Estimate;  // the paper's Fig. 2 data flow
   // The plant's inertial parameters against the controller's model: every mass and inertia is
   // multiplied by scale * (1 + U(-randomRelative, randomRelative)), drawn once per link.
   double massScale = 1.0;
