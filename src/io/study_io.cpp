@@ -85,7 +85,7 @@ std::string studyTableCsv(const std::vector<StudyRowResult>& rows) {
   std::ostringstream s;
   s << "robot,trajectory,success_before,success_after,rmse_x_before,rmse_y_before,rmse_z_before,rmse_x_after,"
        "rmse_y_after,rmse_z_after,force_before,force_after,direct_before,direct_after,controller_time_s,"
-       "net_time_s,P0,P_star,evaluations\n";
+       "net_time_s,learning_time_s,P0,P_star,evaluations\n";
   s << std::setprecision(6);
   for (const auto& r : rows) {
     const RunMetrics& b = r.outputs.before.metrics;
@@ -95,7 +95,8 @@ std::string studyTableCsv(const std::vector<StudyRowResult>& rows) {
     for (const RunMetrics* m : {&b, &a})
       for (int i = 0; i < 3; ++i) s << "," << (i < m->rmse.size() ? val(m->rmse[i]) : "");
     s << "," << val(b.avgCableForceNorm) << "," << val(a.avgCableForceNorm) << "," << val(b.avgDirectNorm) << ","
-      << val(a.avgDirectNorm) << "," << val(b.stepMeanUs * 1e-6) << "," << val(r.outputs.learning.wallTimeS) << ","
+      << val(a.avgDirectNorm) << "," << val(b.stepMeanUs * 1e-6) << "," << val(r.outputs.before.wallTimeS) << ","
+      << val(r.outputs.learning.wallTimeS) << ","
       << val(r.outputs.learning.P0) << "," << val(r.outputs.learning.PStar) << "," << r.outputs.learning.evaluations.size()
       << "\n";
   }
@@ -107,10 +108,11 @@ std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowRes
   s << "# " << study.name << "\n\n";
   if (!study.description.empty()) s << study.description << "\n\n";
   s << "Each cell: ours / the paper's. RMSE in m; forces in N (direct actuation in N or N m); controller time: "
-       "mean per control step; net time: the whole learning run (ours: wall time on this machine).\n\n";
+       "mean per control step; net time: one whole run of the trajectory (ours: wall time on this machine, "
+       "including the simulated plant); learning: the whole learning run.\n\n";
   s << "| Robot | Trajectory | RMSE before (x, y, z) | RMSE after (x, y, z) | Cable force before | Cable force after | "
-       "Direct before | Direct after | Controller time (s) | Net time (s) |\n";
-  s << "|---|---|---|---|---|---|---|---|---|---|\n";
+       "Direct before | Direct after | Controller time (s) | Net time (s) | Learning (s) |\n";
+  s << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     const RunResult& before = r.outputs.before;
     const RunResult& after = r.outputs.after;
@@ -135,7 +137,8 @@ std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowRes
       << (direct ? num(before, before.metrics.avgDirectNorm, r.row.paper.directBefore, r.row.paper.failedBefore) : "- / -")
       << " | " << (direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -") << " | "
       << fmt(before.metrics.stepMeanUs * 1e-6, 2) << " / " << fmtOpt(r.row.paper.controllerTime) << " | "
-      << fmt(r.outputs.learning.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " |\n";
+      << fmt(before.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " | "
+      << fmt(r.outputs.learning.wallTimeS, 3, false) << " |\n";
   }
   s << "\nLearning: P(theta0) -> P(theta*) per row (lower is better; evaluations):\n\n";
   for (const auto& r : rows)
