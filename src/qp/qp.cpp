@@ -343,6 +343,25 @@ void Solver::dropConstraint(int position) noexcept {
   --q_;
 }
 
+// x <- R^-1 x and x <- R^-T x for the leading q x q triangle of R, by columns of R (contiguous):
+// at these sizes plain loops beat the general triangular solvers.
+void Solver::solveR(double* x, int q) const noexcept {
+  for (int j = q - 1; j >= 0; --j) {
+    const double* col = R_.col(j).data();
+    const double xj = x[j] /= col[j];
+    for (int i = 0; i < j; ++i) x[i] -= xj * col[i];
+  }
+}
+
+void Solver::solveRTransposed(double* x, int q) const noexcept {
+  for (int j = 0; j < q; ++j) {
+    const double* col = R_.col(j).data();
+    double s = x[j];
+    for (int i = 0; i < j; ++i) s -= col[i] * x[i];
+    x[j] = s / col[j];
+  }
+}
+
 // With the current factorisation, solves H x - N_A mu = -g, N_A^T x = bA_ (first q_ entries) for
 // (x, mu). In the coordinates y = J^-1 x the problem reads min 1/2 y^T y + (J^T g)^T y subject to
 // [R^T 0] y = b, so y1 = R^-T b, y2 = -(J^T g)_2 and mu = R^-1 (y1 + (J^T g)_1).
@@ -352,12 +371,12 @@ void Solver::kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::Vecto
   t0_.noalias() = J_.transpose() * g;
   auto y1 = y_.head(q);
   y1 = bA_.head(q);
-  R_.topLeftCorner(q, q).transpose().triangularView<Eigen::Lower>().solveInPlace(y1);
+  solveRTransposed(y1.data(), q);
   y_.tail(m) = -t0_.tail(m);
   x.noalias() = J_ * y_;
   auto muq = mu.head(q);
   muq = y1 + t0_.head(q);
-  R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(muq);
+  solveR(muq.data(), q);
 }
 
 void Solver::solveOnActiveSet(const Problem& p) noexcept {
@@ -572,7 +591,7 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
       // Dual direction r = R^-1 d1; the partial step t1 keeps the active multipliers >= 0.
       auto r = r_.head(q);
       r = d_.head(q);
-      R_.topLeftCorner(q, q).triangularView<Eigen::Upper>().solveInPlace(r);
+      solveR(r.data(), q);
       double t1 = kInf;
       int drop = -1;
       for (int j = 0; j < q; ++j)

@@ -122,6 +122,8 @@ class Solver {
   bool buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept;
   bool warmStillApplies(const Problem& p, int id) const noexcept;
   void dropConstraint(int position) noexcept;
+  void solveR(double* x, int q) const noexcept;
+  void solveRTransposed(double* x, int q) const noexcept;
   void kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept;
   void solveOnActiveSet(const Problem& p) noexcept;
   void refine(const Problem& p) noexcept;
