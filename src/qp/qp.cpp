@@ -27,6 +27,11 @@ constexpr double kSymmetryTol = 1e-10;
 // Times the iterations may resume after the final recomputation of z finds a violation.
 constexpr int kPolishRounds = 3;
 
+// A constraint dependent on the active ones (or a redundant equality) violated by at most
+// kVertexRounding times the feasibility tolerance (relative) is rounding at an ill-conditioned
+// vertex, not infeasibility.
+constexpr double kVertexRounding = 100;
+
 // Multipliers above -kDualRounding * max(1, max |u|) count as nonnegative.
 constexpr double kDualRounding = 1e-14;
 
@@ -133,9 +138,11 @@ Solver::Solver(int nv, int neq, int ninCapacity, Settings settings)
   active_.setZero(nv);
   u_.setZero(nv);
   isActive_.setConstant(ncon_, false);
+  tolerated_.setConstant(ncon_, false);
   redundant_.setConstant(neq, false);
   warm_.setZero(nv);
   jRow_.setZero(nv);
+  jScale_.setZero(nv);
   D_.setZero(nv, neq);
   for (Eigen::VectorXd* v : {&z_, &d_, &v_, &w_, &step_, &r_, &y_, &t0_, &t1_, &bA_})
     v->setZero(nv);
@@ -279,7 +286,6 @@ bool Solver::addConstraint(int id, int pendingFrom) noexcept {
     if (last != 0) {
       J_.col(q).swap(J_.col(q + last));
       std::swap(d2[0], d2[last]);
-      std::swap(jRow_[q], jRow_[q + last]);
       const int pending = neq_ - pendingFrom;
       if (pendingFrom >= 0 && pending > 0)
         D_.row(q).tail(pending).swap(D_.row(q + last).tail(pending));
@@ -299,7 +305,6 @@ bool Solver::addConstraint(int id, int pendingFrom) noexcept {
       auto col = D_.col(j).tail(m);
       col -= (beta * v.dot(col)) * v;
     }
-    jSparse_ = false;
     delta = alpha;
   }
   R_.col(q).head(q) = d_.head(q);
@@ -307,6 +312,7 @@ bool Solver::addConstraint(int id, int pendingFrom) noexcept {
   active_[q] = id;
   isActive_[id] = true;
   ++q_;
+  jSparse_ = false;  // J's sparsity is only tracked by buildActiveSet's bounds
   return true;
 }
 
@@ -427,18 +433,18 @@ int Solver::findMostViolated(const Problem& p) const noexcept {
   for (int k = 0; k < nv_; ++k) {
     const double lo = p.lb[k], hi = p.ub[k], zk = z_[k];
     if (lo == hi) continue;  // a fixed variable is an equality, handled with them
-    if (lo > -kInf && !isActive_[lowerId(k)]) {
+    if (lo > -kInf && !isActive_[lowerId(k)] && !tolerated_[lowerId(k)]) {
       const double s = zk - lo;
       if (s < -tol * std::max(1.0, std::abs(lo)) && s < bestScore) bestScore = s, best = lowerId(k);
     }
-    if (hi < kInf && !isActive_[upperId(k)]) {
+    if (hi < kInf && !isActive_[upperId(k)] && !tolerated_[upperId(k)]) {
       const double s = hi - zk;
       if (s < -tol * std::max(1.0, std::abs(hi)) && s < bestScore) bestScore = s, best = upperId(k);
     }
   }
   for (int i = 0; i < p.nin; ++i) {
     const int id = inequalityId(i);
-    if (isActive_[id]) continue;
+    if (isActive_[id] || tolerated_[id]) continue;
     const double s = p.bin[i] - p.Ain.row(i).dot(z_);
     if (s < -tol * std::max({1.0, std::abs(p.bin[i]), rowNorm1_[i] * zMax})) {
       const double score = rowNorm2_[i] > 0 ? s / rowNorm2_[i] : -kInf;
@@ -466,25 +472,49 @@ bool Solver::warmStillApplies(const Problem& p, int id) const noexcept {
 // first they shrink the equalities' work. Returns whether an equality row was found dependent.
 bool Solver::buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept {
   q_ = 0;
-  J_ = J0_;
-  jSparse_ = j0Diagonal_;
-  for (int c = 0; c < nv_; ++c) jRow_[c] = c;
   isActive_.setConstant(false);
   redundant_.setConstant(false);
-  for (int k = 0; k < nv_; ++k) {
-    if (p.lb[k] != p.ub[k]) continue;
-    computeD(p, lowerId(k));
-    addConstraint(lowerId(k));  // distinct unit vectors: never dependent
+  // With a diagonal H, J stays a scaled permutation until the first reflection: column c is
+  // jScale_[c] e_{jRow_[c]}. Adding the bound n = +-e_k then only moves the column holding row k
+  // to position q (d = J^T n has that single entry), so J is written out after the bounds.
+  jSparse_ = j0Diagonal_;
+  if (jSparse_) {
+    for (int c = 0; c < nv_; ++c) jRow_[c] = c, jScale_[c] = J0_(c, c);
+  } else {
+    J_ = J0_;
   }
+  auto addBound = [&](int id) {
+    if (!jSparse_) {
+      computeD(p, id);
+      addConstraint(id);
+      return;
+    }
+    const bool lower = id < neq_ + nv_;
+    const int k = lower ? id - neq_ : id - neq_ - nv_;
+    int c = q_;
+    while (c < nv_ && jRow_[c] != k) ++c;
+    if (c == nv_) return;  // its variable is already in the active set: dependent
+    std::swap(jRow_[c], jRow_[q_]);
+    std::swap(jScale_[c], jScale_[q_]);
+    R_.col(q_).head(q_).setZero();
+    R_(q_, q_) = lower ? jScale_[q_] : -jScale_[q_];
+    active_[q_] = id;
+    isActive_[id] = true;
+    ++q_;
+  };
+  for (int k = 0; k < nv_; ++k)
+    if (p.lb[k] == p.ub[k]) addBound(lowerId(k));  // distinct unit vectors: never dependent
   auto addWarmBounds = [&]() {
     for (int i = 0; i < nWarm_; ++i) {
       const int id = warm_[i];
-      if (id >= neq_ + 2 * nv_ || !warmStillApplies(p, id)) continue;
-      computeD(p, id);
-      addConstraint(id);
+      if (id < neq_ + 2 * nv_ && warmStillApplies(p, id)) addBound(id);
     }
   };
   if (warmStart && boundsFirst) addWarmBounds();
+  if (jSparse_) {
+    J_.setZero();
+    for (int c = 0; c < nv_; ++c) J_(jRow_[c], c) = jScale_[c];
+  }
   bool dependent = false;
   if (neq_ > 0) {
     // D = J^T Aeq^T; while J is a scaled permutation (diagonal H, only swaps so far) it is a
@@ -508,6 +538,7 @@ bool Solver::buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) 
 // warm set, cut down to a dual-feasible part). Returns Optimal when the iterations may go on.
 Status Solver::start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept {
   iterations = 0;
+  tolerated_.setConstant(false);
   for (int i = 0; i < p.nin; ++i) {
     rowNorm1_[i] = p.Ain.row(i).lpNorm<1>();
     rowNorm2_[i] = p.Ain.row(i).norm();
@@ -529,11 +560,13 @@ Status Solver::start(const Problem& p, bool warmStart, int& iterations, const ch
   }
   solveOnActiveSet(p);
 
-  // A dependent row of Aeq was skipped: it must agree with the others.
+  // A dependent row of Aeq was skipped: it must agree with the others (up to the rounding of the
+  // point they determine, which may be an ill-conditioned vertex).
   if (dependent) {
     const double zMax = z_.lpNorm<Eigen::Infinity>();
     for (int i = 0; i < neq_; ++i)
-      if (redundant_[i] && std::abs(slack(p, i)) > settings_.feasibilityTol * scaleOf(p, i, zMax)) {
+      if (redundant_[i] &&
+          std::abs(slack(p, i)) > kVertexRounding * settings_.feasibilityTol * scaleOf(p, i, zMax)) {
         detail = "the equality constraints contradict each other (or a fixed variable)";
         return Status::Infeasible;
       }
@@ -551,13 +584,19 @@ Status Solver::start(const Problem& p, bool warmStart, int& iterations, const ch
 // Drops the active inequality with the most negative multiplier, re-solving on the active set,
 // until none is negative (beyond rounding): the equalities alone always qualify. This makes a
 // dual-feasible pair of a warm set, or of a pair recomputed from the factorisation.
+// The active inequality with the most negative multiplier below -relTol * max(1, max |u|); -1 if
+// there is none.
+int Solver::mostNegativeMultiplier(const Problem& p, double relTol) const noexcept {
+  int worst = -1;
+  double worstU = -relTol * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
+  for (int j = 0; j < q_; ++j)
+    if (u_[j] < worstU && !isEqualityLike(p, active_[j])) worstU = u_[j], worst = j;
+  return worst;
+}
+
 Status Solver::dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept {
   for (;;) {
-    const double threshold = -kDualRounding * std::max(1.0, u_.head(q_).lpNorm<Eigen::Infinity>());
-    int worst = -1;
-    double worstU = threshold;
-    for (int j = 0; j < q_; ++j)
-      if (u_[j] < worstU && !isEqualityLike(p, active_[j])) worstU = u_[j], worst = j;
+    const int worst = mostNegativeMultiplier(p, kDualRounding);
     if (worst < 0) return Status::Optimal;
     if (iterations >= settings_.maxIterations) {
       detail = "iteration limit reached";
@@ -608,13 +647,16 @@ Status Solver::iterate(const Problem& p, int& iterations, const char*& detail) n
         // on an ill-conditioned problem at a degenerate vertex that alone can fake the violation.
         // On the active set the slack of np is fixed by the data (np is a combination of active
         // rows), so decide it at z recomputed from the factorisation.
-        if (!fresh_) {
-          solveOnActiveSet(p);
-          if (slack(p, np) >= -settings_.feasibilityTol * scaleOf(p, np, z_.lpNorm<Eigen::Infinity>())) {
-            const Status s = dropNegativeMultipliers(p, iterations, detail);
-            if (s != Status::Optimal) return s;
-            break;
-          }
+        // A violation below kVertexRounding times the tolerance is what rounding at an
+        // ill-conditioned vertex leaves (cond(H) 1e8 and a degenerate vertex give ~1e-10): np is
+        // then taken as satisfied for the rest of this solve.
+        if (!fresh_) solveOnActiveSet(p);
+        const double violation = -slack(p, np) / scaleOf(p, np, z_.lpNorm<Eigen::Infinity>());
+        if (violation <= kVertexRounding * settings_.feasibilityTol) {
+          tolerated_[np] = true;
+          const Status s = dropNegativeMultipliers(p, iterations, detail);
+          if (s != Status::Optimal) return s;
+          break;
         }
         detail = "a violated constraint depends linearly on active ones that cannot be dropped";
         return Status::Infeasible;
@@ -710,21 +752,24 @@ Status Solver::solve(const Problem& p, Result& r, bool warmStart) noexcept {
   Status status = start(p, warmStart && nWarm_ > 0, iterations, detail);
   if (status == Status::Optimal) status = iterate(p, iterations, detail);
   // The iterates carry the rounding of many updates: recompute z and u from the final
-  // factorisation (unless no step was taken since). On an ill-conditioned problem that may move z past the tolerance of a
-  // degenerate inactive constraint; the iterations then go on from the recomputed pair.
+  // factorisation (unless no step was taken since) and refine them. On an ill-conditioned or
+  // nearly degenerate problem that may move z past the tolerance of an inactive constraint, or a
+  // multiplier below zero; the iterations then go on from the recomputed pair.
   for (int round = 0;; ++round) {
-    if (!fresh_) {
-      solveOnActiveSet(p);
-      if (status == Status::Optimal) status = dropNegativeMultipliers(p, iterations, detail);
-    }
+    if (!fresh_) solveOnActiveSet(p);
     for (int s = 0; s < settings_.refinementSteps; ++s) refine(p);
-    if (status != Status::Optimal || findMostViolated(p) < 0) break;
+    // Refinement moves multipliers by rounding too: only a sign error above the feasibility
+    // tolerance is worth another round (below, dropping and re-adding would only cycle).
+    if (status != Status::Optimal ||
+        (mostNegativeMultiplier(p, settings_.feasibilityTol) < 0 && findMostViolated(p) < 0))
+      break;
     if (round == kPolishRounds) {
       status = Status::MaxIterations;
       detail = "the recomputed solution keeps violating a constraint (ill-conditioned problem)";
       break;
     }
-    status = iterate(p, iterations, detail);
+    status = dropNegativeMultipliers(p, iterations, detail);
+    if (status == Status::Optimal) status = iterate(p, iterations, detail);
   }
   r.iterations = iterations;
   writeResult(p, r, status, detail);

@@ -131,6 +131,7 @@ class Solver {
   double scaleOf(const Problem& p, int id, double zMax) const noexcept;
   Status start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept;
   Status iterate(const Problem& p, int& iterations, const char*& detail) noexcept;
+  int mostNegativeMultiplier(const Problem& p, double relTol) const noexcept;
   Status dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept;
   bool isEqualityLike(const Problem& p, int id) const noexcept;
   int findMostViolated(const Problem& p) const noexcept;
@@ -152,12 +153,14 @@ class Solver {
   bool fresh_ = false;  // z_, u_ solved from the factorisation, no step taken since
   Eigen::VectorXi active_;    // id of the constraint at each active position (size nv)
   Eigen::VectorXd u_;         // Goldfarb-Idnani multiplier at each active position (size nv)
-  // While building: J is a scaled permutation (jSparse_), column c nonzero in row jRow_[c] only;
+  // While building: J is a scaled permutation (jSparse_), column c = jScale_[c] e_{jRow_[c]};
   // D_ = J^T Aeq^T for the equalities not yet added.
   bool jSparse_ = false;
   Eigen::VectorXi jRow_;
+  Eigen::VectorXd jScale_;
   Eigen::MatrixXd D_;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> isActive_;  // per constraint id
+  Eigen::Matrix<bool, Eigen::Dynamic, 1> tolerated_;  // per constraint id: accepted as satisfied
   Eigen::Matrix<bool, Eigen::Dynamic, 1> redundant_;  // per equality row: dependent, skipped
 
   // Warm start: active inequality-like ids at the end of the previous solve.
