@@ -107,7 +107,7 @@ GeneratorOptions randomOptions(Rng& rng) {
 }
 
 TEST(qpRandom, KktHoldsOnFeasibleProblems) {
-  constexpr int kProblems = 3000;
+  constexpr int kProblems = 10000;
   constexpr double kTol = 1e-8;
   Rng rng(20240601);
   Tally all, illConditioned, degenerate;

@@ -106,7 +106,7 @@ TEST(qpInfeasible, FixedVariableContradictsEquality) {
 TEST(qpInfeasible, RandomInfeasibleProblemsAreNeverOptimal) {
   Rng rng(77);
   int count = 0;
-  for (int t = 0; t < 600; ++t) {
+  for (int t = 0; t < 2000; ++t) {
     GeneratorOptions o;
     o.nv = rng.integer(1, 30);
     o.neq = rng.integer(0, o.nv / 2);
