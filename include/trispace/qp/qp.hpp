@@ -34,6 +34,8 @@ struct Settings {
   int maxIterations = 1000;
   // A constraint counts as violated when its slack is below -feasibilityTol * scale, where scale
   // is max(1, |b_i|, ||a_i||_1 ||z||_inf) for a row a_i z <= b_i and max(1, |bound|) for a bound.
+  // Redundant equalities, and constraints dependent on the active ones, get 100 times it (the
+  // rounding of an ill-conditioned vertex). Also the tolerance of the final multiplier-sign check.
   double feasibilityTol = 1e-10;
   // A constraint is taken as linearly dependent on the active ones when the part of L^-1 a that
   // lies outside their span is below dependencyTol times ||L^-1 a|| (H = L L^T).
@@ -41,7 +43,8 @@ struct Settings {
   // H is rejected (InvalidInput) when a Cholesky pivot falls below pdTol * max_i H_ii, i.e. when
   // its condition number is above about 1 / pdTol: semidefinite H is not regularised.
   double pdTol = 1e-14;
-  // Steps of iterative refinement of the final KKT system on the active set.
+  // Steps of iterative refinement of the final KKT system on the active set: stationarity to
+  // ~1e-15 (relative) instead of ~1e-11, for about 15% of a warm solve.
   int refinementSteps = 1;
 };
 
