@@ -34,6 +34,8 @@ struct Settings {
   int maxIterations = 1000;
   // A constraint counts as violated when its slack is below -feasibilityTol * scale, where scale
   // is max(1, |b_i|, ||a_i||_1 ||z||_inf) for a row a_i z <= b_i and max(1, |bound|) for a bound.
+  // Redundant equalities, and constraints dependent on the active ones, get 100 times it (the
+  // rounding of an ill-conditioned vertex). Also the tolerance of the final multiplier-sign check.
   double feasibilityTol = 1e-10;
   // A constraint is taken as linearly dependent on the active ones when the part of L^-1 a that
   // lies outside their span is below dependencyTol times ||L^-1 a|| (H = L L^T).
@@ -41,7 +43,8 @@ struct Settings {
   // H is rejected (InvalidInput) when a Cholesky pivot falls below pdTol * max_i H_ii, i.e. when
   // its condition number is above about 1 / pdTol: semidefinite H is not regularised.
   double pdTol = 1e-14;
-  // Steps of iterative refinement of the final KKT system on the active set.
+  // Steps of iterative refinement of the final KKT system on the active set: stationarity to
+  // ~1e-15 (relative) instead of ~1e-11, for about 15% of a warm solve.
   int refinementSteps = 1;
 };
 
@@ -122,6 +125,8 @@ class Solver {
   bool buildActiveSet(const Problem& p, bool warmStart, bool boundsFirst) noexcept;
   bool warmStillApplies(const Problem& p, int id) const noexcept;
   void dropConstraint(int position) noexcept;
+  void solveR(double* x, int q) const noexcept;
+  void solveRTransposed(double* x, int q) const noexcept;
   void kktSolve(const Eigen::VectorXd& g, Eigen::VectorXd& x, Eigen::VectorXd& mu) noexcept;
   void solveOnActiveSet(const Problem& p) noexcept;
   void refine(const Problem& p) noexcept;
@@ -129,6 +134,7 @@ class Solver {
   double scaleOf(const Problem& p, int id, double zMax) const noexcept;
   Status start(const Problem& p, bool warmStart, int& iterations, const char*& detail) noexcept;
   Status iterate(const Problem& p, int& iterations, const char*& detail) noexcept;
+  int mostNegativeMultiplier(const Problem& p, double relTol) const noexcept;
   Status dropNegativeMultipliers(const Problem& p, int& iterations, const char*& detail) noexcept;
   bool isEqualityLike(const Problem& p, int id) const noexcept;
   int findMostViolated(const Problem& p) const noexcept;
@@ -150,12 +156,14 @@ class Solver {
   bool fresh_ = false;  // z_, u_ solved from the factorisation, no step taken since
   Eigen::VectorXi active_;    // id of the constraint at each active position (size nv)
   Eigen::VectorXd u_;         // Goldfarb-Idnani multiplier at each active position (size nv)
-  // While building: J is a scaled permutation (jSparse_), column c nonzero in row jRow_[c] only;
+  // While building: J is a scaled permutation (jSparse_), column c = jScale_[c] e_{jRow_[c]};
   // D_ = J^T Aeq^T for the equalities not yet added.
   bool jSparse_ = false;
   Eigen::VectorXi jRow_;
+  Eigen::VectorXd jScale_;
   Eigen::MatrixXd D_;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> isActive_;  // per constraint id
+  Eigen::Matrix<bool, Eigen::Dynamic, 1> tolerated_;  // per constraint id: accepted as satisfied
   Eigen::Matrix<bool, Eigen::Dynamic, 1> redundant_;  // per equality row: dependent, skipped
 
   // Warm start: active inequality-like ids at the end of the previous solve.
