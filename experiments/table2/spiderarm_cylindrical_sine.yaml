@@ -1,5 +1,6 @@
 # Table II: SpiderArm, cylindrical sine wave, with sensor noise, before and after learning (pattern search, 15
-# iterations of 29 evaluations). Controller as in Table I row 4 (Section VIII-B).
+# iterations of 29 evaluations) from theta0 = [0, ..., 0, ln 1e-6, ln 1e-2] (Section VIII-B2);
+# otherwise the controller of Table I row 4.
 name: spiderarm_cylindrical_sine
 description: SpiderArm cylindrical sine wave (Table II)
 model: ../../models/spiderarm.yaml
@@ -21,8 +22,8 @@ control:
   kp: [40, 40, 40, 5, 5, 5]
   kd: [12.6, 12.6, 12.6, 4.5, 4.5, 4.5]
   alpha: 1.0e-6
-  beta: 0.2
-  manipulability: {k1: 0.01}
+  beta: 0.01                # theta0 of the paper's SpiderArm learning: [0, ..., 0, ln 1e-6, ln 1e-2]
+  manipulability: {k1: 3}   # the paper gives no k1; see docs/reproduction.md
   interference:
     links: [shoulder, upper_arm, forearm, wrist1, wrist2, wrist3]   # x 8 cables = 48 pairs
     buffer: 0.2

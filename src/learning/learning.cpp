@@ -227,7 +227,10 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
 }  // namespace
 
 double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s) {
-  if (!e.success) return kInf;
+  if (!e.success) {
+    const double done = e.plannedSteps > 0 ? std::min(1.0, double(e.metrics.steps) / e.plannedSteps) : 0.0;
+    return kFailurePenalty * (2.0 - done);
+  }
   double p = 0.0;
   auto term = [&](double rho, double value, double star) {
     if (rho == 0.0) return;
@@ -273,6 +276,7 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
       e.success = r.success;
       e.failureReason = r.failureReason;
       e.metrics = r.metrics;
+      e.plannedSteps = sim.steps();
       e.PE = r.metrics.PE;
       e.PC = r.metrics.PC;
       e.PD = r.metrics.PD;
@@ -372,7 +376,7 @@ LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, cons
   const Evaluation* bestEvaluation = nullptr;
   for (const auto& e : result.evaluations)
     if (!bestEvaluation || e.P < bestEvaluation->P) bestEvaluation = &e;
-  result.thetaStar = bestEvaluation->P < kInf ? bestEvaluation->theta : outcome.best.theta;
+  result.thetaStar = bestEvaluation->theta;
   result.PStar = bestEvaluation->P;
   const VecX initial = project(theta0, search.lower, search.upper);
   for (const auto& e : result.evaluations) {

@@ -78,7 +78,7 @@ TEST(Searches, KeepThetaInsideTheBoxAndSurviveFailedRuns) {
       EXPECT_TRUE((e.theta.array() >= lower.array()).all() && (e.theta.array() <= upper.array()).all());
       if (!e.success) {
         ++failed;
-        EXPECT_TRUE(std::isinf(e.P));
+        EXPECT_GE(e.P, kFailurePenalty);
       }
     }
     EXPECT_GT(failed, 0) << "the test needs failed runs";
@@ -86,6 +86,31 @@ TEST(Searches, KeepThetaInsideTheBoxAndSurviveFailedRuns) {
     EXPECT_NEAR(r.thetaStar[0], 1.0, 1e-9);  // the corner nearest the minimum
     EXPECT_NEAR(r.thetaStar[1], -1.0, 1e-9);
   }
+}
+
+TEST(Searches, ClimbOutOfARegionWhereEveryRunFails) {
+  // Runs fail unless theta[0] > 2; a failed run gets as far as theta[0] allows.
+  const BatchFunction partial = [](const std::vector<VecX>& thetas, int iteration) {
+    std::vector<Evaluation> out;
+    for (const auto& t : thetas) {
+      Evaluation e;
+      e.iteration = iteration;
+      e.theta = t;
+      e.plannedSteps = 100;
+      e.success = t[0] > 2.0;
+      e.metrics.steps = e.success ? 100 : static_cast<int>(std::clamp(50.0 + 20.0 * t[0], 0.0, 99.0));
+      e.PE = 1.0 + (t[0] - 3.0) * (t[0] - 3.0) + t[1] * t[1];
+      out.push_back(e);
+    }
+    return out;
+  };
+  LearningSettings s = trackingOnly(LearningSettings::Method::PatternSearch);
+  s.normalisation = LearningSettings::Normalisation::RunningBest;
+  s.iterations = 20;
+  const LearningResult r = optimiseTheta(s, VecX::Zero(2), VecX::Constant(2, -5), VecX::Constant(2, 5), false, 1, partial);
+  EXPECT_GE(r.P0, kFailurePenalty);
+  EXPECT_LT(r.PStar, kFailurePenalty);
+  EXPECT_GT(r.thetaStar[0], 2.0);
 }
 
 TEST(Searches, AreDeterministicForAFixedSeed) {

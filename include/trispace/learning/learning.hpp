@@ -25,16 +25,22 @@ struct Evaluation {
   double PE = 0, PC = 0, PD = 0;  // eqs (40)-(42)
   double P = 0;                    // eq (43) with the normalisers in force when it was compared
   RunMetrics metrics;
+  int plannedSteps = 0;  // steps of a complete run (metrics.steps is how far it got)
   double wallTimeS = 0;
 };
+
+// The score of a failed run: kFailurePenalty (2 - completed fraction), so that every successful
+// run beats every failed one, and a failed run that got further beats one that failed earlier
+// (the search can climb out of a region where every run fails).
+constexpr double kFailurePenalty = 1e6;
 
 // The normalisers P_E*, P_C*, P_D* of eq (43).
 struct Normalisers {
   double E = 1, C = 1, D = 1;
 };
 
-// P = rho_e P_E / P_E* + rho_c P_C / P_C* + rho_d P_D / P_D*; +inf for a failed run. Terms whose
-// normaliser is 0 (no direct actuation: P_D = P_D* = 0) are left out.
+// P = rho_e P_E / P_E* + rho_c P_C / P_C* + rho_d P_D / P_D*; the failure penalty for a failed run.
+// Terms whose normaliser is 0 (no direct actuation: P_D = P_D* = 0) are left out.
 double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s);
 
 // Runs batches of thetas on `jobs` threads, each with its own Simulation.
