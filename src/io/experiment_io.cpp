@@ -97,10 +97,30 @@ std::shared_ptr<const Trajectory> readSpline(const YamlNode& node, int dim) {
   }
 }
 
+// One key of a shape's parameters: a real or an integer member of its params struct.
+template <typename Params>
+struct ShapeField {
+  const char* key;
+  double Params::*real = nullptr;
+  int Params::*integer = nullptr;
+  ShapeField(const char* k, double Params::*m) : key(k), real(m) {}
+  ShapeField(const char* k, int Params::*m) : key(k), integer(m) {}
+};
+
+// A parametric shape: its frame, its duration and its own fields, each defaulting to the
+// params struct's documented default.
 template <typename Shape, typename Params>
-std::shared_ptr<const Trajectory> makeShape(const YamlNode& node, const Params& params) {
+std::shared_ptr<const Trajectory> readShape(const YamlNode& node, std::initializer_list<ShapeField<Params>> fields) {
+  Params p;
+  p.frame = readFrame(node);
+  if (node.has("duration")) p.duration = node["duration"].asDouble();
+  for (const auto& f : fields) {
+    if (!node.has(f.key)) continue;
+    if (f.real) p.*f.real = node[f.key].asDouble();
+    else p.*f.integer = node[f.key].asInt();
+  }
   try {
-    return std::make_shared<Shape>(params);
+    return std::make_shared<Shape>(p);
   } catch (const ConfigError& e) {
     node.fail(e.message());
   }
@@ -108,8 +128,6 @@ std::shared_ptr<const Trajectory> makeShape(const YamlNode& node, const Params& 
 
 std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, const std::string& baseDir, int dim) {
   const std::string type = node["type"].asString();
-  auto num = [&](const char* key, double fallback) { return node.has(key) ? node[key].asDouble() : fallback; };
-  auto integer = [&](const char* key, int fallback) { return node.has(key) ? node[key].asInt() : fallback; };
   // Only the keys this type reads: a 'duration' on a spline or 'laps' on a spherical helix would
   // otherwise be ignored without a word. Shapes also take a frame and a duration.
   auto allow = [&](std::initializer_list<const char*> own, bool shape) {
@@ -143,66 +161,40 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
   if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
   if (type == "star") {
     allow({"radius", "first_vertex_angle", "laps"}, true);
-    StarParams p;
-    p.frame = readFrame(node);
-    p.radius = num("radius", p.radius);
-    p.firstVertexAngle = num("first_vertex_angle", p.firstVertexAngle);
-    p.duration = num("duration", p.duration);
-    p.laps = integer("laps", p.laps);
-    return makeShape<Star>(node, p);
+    return readShape<Star, StarParams>(node, {{"radius", &StarParams::radius},
+                                               {"first_vertex_angle", &StarParams::firstVertexAngle},
+                                               {"laps", &StarParams::laps}});
   }
   if (type == "rectangle") {
     allow({"width", "height", "laps"}, true);
-    RectangleParams p;
-    p.frame = readFrame(node);
-    p.width = num("width", p.width);
-    p.height = num("height", p.height);
-    p.duration = num("duration", p.duration);
-    p.laps = integer("laps", p.laps);
-    return makeShape<Rectangle>(node, p);
+    return readShape<Rectangle, RectangleParams>(
+        node, {{"width", &RectangleParams::width}, {"height", &RectangleParams::height}, {"laps", &RectangleParams::laps}});
   }
   if (type == "toroidal") {
     allow({"major_radius", "minor_radius", "turns", "laps"}, true);
-    ToroidalParams p;
-    p.frame = readFrame(node);
-    p.majorRadius = num("major_radius", p.majorRadius);
-    p.minorRadius = num("minor_radius", p.minorRadius);
-    p.turns = integer("turns", p.turns);
-    p.laps = integer("laps", p.laps);
-    p.duration = num("duration", p.duration);
-    return makeShape<Toroidal>(node, p);
+    return readShape<Toroidal, ToroidalParams>(node, {{"major_radius", &ToroidalParams::majorRadius},
+                                                      {"minor_radius", &ToroidalParams::minorRadius},
+                                                      {"turns", &ToroidalParams::turns},
+                                                      {"laps", &ToroidalParams::laps}});
   }
   if (type == "spherical_helix") {
     allow({"radius", "turns", "polar_start", "polar_end"}, true);
-    SphericalHelixParams p;
-    p.frame = readFrame(node);
-    p.radius = num("radius", p.radius);
-    p.turns = num("turns", p.turns);
-    p.polarStart = num("polar_start", p.polarStart);
-    p.polarEnd = num("polar_end", p.polarEnd);
-    p.duration = num("duration", p.duration);
-    return makeShape<SphericalHelix>(node, p);
+    return readShape<SphericalHelix, SphericalHelixParams>(node, {{"radius", &SphericalHelixParams::radius},
+                                                                  {"turns", &SphericalHelixParams::turns},
+                                                                  {"polar_start", &SphericalHelixParams::polarStart},
+                                                                  {"polar_end", &SphericalHelixParams::polarEnd}});
   }
   if (type == "rose") {
     allow({"amplitude", "k", "laps"}, true);
-    RoseParams p;
-    p.frame = readFrame(node);
-    p.amplitude = num("amplitude", p.amplitude);
-    p.k = integer("k", p.k);
-    p.laps = integer("laps", p.laps);
-    p.duration = num("duration", p.duration);
-    return makeShape<Rose>(node, p);
+    return readShape<Rose, RoseParams>(
+        node, {{"amplitude", &RoseParams::amplitude}, {"k", &RoseParams::k}, {"laps", &RoseParams::laps}});
   }
   if (type == "cylindrical_sine") {
     allow({"radius", "amplitude", "waves", "laps"}, true);
-    CylindricalSineParams p;
-    p.frame = readFrame(node);
-    p.radius = num("radius", p.radius);
-    p.amplitude = num("amplitude", p.amplitude);
-    p.waves = integer("waves", p.waves);
-    p.laps = integer("laps", p.laps);
-    p.duration = num("duration", p.duration);
-    return makeShape<CylindricalSine>(node, p);
+    return readShape<CylindricalSine, CylindricalSineParams>(node, {{"radius", &CylindricalSineParams::radius},
+                                                                    {"amplitude", &CylindricalSineParams::amplitude},
+                                                                    {"waves", &CylindricalSineParams::waves},
+                                                                    {"laps", &CylindricalSineParams::laps}});
   }
   node["type"].fail("unknown trajectory type '" + type +
                     "' (expected spline, bmarm_star, caspr, star, rectangle, toroidal, spherical_helix, rose or "
