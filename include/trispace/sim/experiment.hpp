@@ -25,7 +25,7 @@ struct LearningSettings {
   VecX thetaMin, thetaMax;
   // Performance function (eq 43).
   double rhoE = 1.0, rhoC = 1.0, rhoD = 1.0;
-  enum class Normalisation { RunningBest, Separate, Initial } normalisation = Normalisation::Initial;
+  enum class Normalisation { RunningBest, Separate, Initial } normalisation = Normalisation::RunningBest;
   // Sensor noise across evaluations: the same stream for every evaluation (common: P is then a
   // fixed function of theta, as Algorithm 1 assumes), one stream per iteration (the candidates of
   // an iteration are compared on the same noise, repetitions differ), or one per evaluation.
