@@ -6,6 +6,19 @@
 
 namespace trispace::cli {
 
+void addModelOptions(CLI::App* cmd, ModelOptions& options) {
+  cmd->add_option("--model-format", options.format, "yaml, caspr or auto (a directory is CASPR)");
+  cmd->add_option("--cable-set", options.caspr.cableSet, "CASPR models: the cable set (default: the file's default)");
+  cmd->add_option("--opspace-set", options.caspr.opSet,
+                  "CASPR models: the operational set (default: the file's default)");
+  cmd->add_option("--effort-bound", options.caspr.defaultEffortBound,
+                  "CASPR models: effort bound of every actuated joint (N or N m)");
+}
+
+Model loadModelWith(const std::string& path, const ModelOptions& options) {
+  return loadModel(path, options.format, options.caspr);
+}
+
 Eigen::VectorXd parseVectorOption(const std::string& text, const std::string& option, int expectedSize) {
   std::vector<double> values;
   std::stringstream in(text);

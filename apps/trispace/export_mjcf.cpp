@@ -2,6 +2,7 @@
 // checking our dynamics against it (docs/mjcf.md).
 #include <iostream>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "trispace/io/mjcf.hpp"
 #include "trispace/io/model_io.hpp"
@@ -12,7 +13,7 @@ namespace {
 
 struct ExportMjcfOptions {
   std::string model;
-  std::string format = "auto";
+  ModelOptions modelOptions;
   std::string output;
   MjcfOptions mjcf;
   bool noGeoms = false;
@@ -24,7 +25,7 @@ void registerExportMjcf(CLI::App& app) {
   auto opts = std::make_shared<ExportMjcfOptions>();
   auto* cmd = app.add_subcommand("export-mjcf", "Write a model as MuJoCo MJCF (bodies, hinge/slide joints, cables as tendons)");
   cmd->add_option("model", opts->model, "Model file (YAML) or CASPR model directory")->required();
-  cmd->add_option("--model-format", opts->format, "yaml, caspr or auto (a directory is CASPR)");
+  addModelOptions(cmd, opts->modelOptions);
   cmd->add_option("-o,--output", opts->output, "Write to this file instead of standard output");
   cmd->add_option("--integrator", opts->mjcf.integrator, "MuJoCo integrator: Euler, RK4 or implicit")
       ->capture_default_str();
@@ -33,7 +34,7 @@ void registerExportMjcf(CLI::App& app) {
                 "Let MuJoCo enforce q_min/q_max (default: ranges written but limited=\"false\")");
   cmd->add_flag("--no-geoms", opts->noGeoms, "Leave out the capsules drawn for viewing");
   cmd->callback([opts] {
-    const Model model = loadModel(opts->model, opts->format);
+    const Model model = loadModelWith(opts->model, opts->modelOptions);
     opts->mjcf.viewGeoms = !opts->noGeoms;
     if (opts->output.empty())
       std::cout << modelToMjcf(model, opts->mjcf);

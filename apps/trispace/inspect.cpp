@@ -14,7 +14,7 @@ namespace {
 
 struct InspectOptions {
   std::string model;
-  std::string format = "auto";
+  ModelOptions modelOptions;
   std::string q, qdot;
   bool json = false;
 };
@@ -63,12 +63,12 @@ void registerInspect(CLI::App& app) {
   auto opts = std::make_shared<InspectOptions>();
   auto* cmd = app.add_subcommand("inspect", "Print a model's terms (l, L, x, J, Jdot qdot, M, C, G, B) at a state");
   cmd->add_option("model", opts->model, "Model file (YAML) or CASPR model directory")->required();
-  cmd->add_option("--model-format", opts->format, "yaml, caspr or auto (a directory is CASPR)");
+  addModelOptions(cmd, opts->modelOptions);
   cmd->add_option("--q", opts->q, "Joint positions, comma-separated (default: the model's q_initial)");
   cmd->add_option("--qdot", opts->qdot, "Joint velocities, comma-separated (default: zero)");
   cmd->add_flag("--json", opts->json, "Print one JSON object instead of a readable summary");
   cmd->callback([opts] {
-    const Model model = loadModel(opts->model, opts->format);
+    const Model model = loadModelWith(opts->model, opts->modelOptions);
     Data data(model);
     const VecX q = opts->q.empty() ? model.qInitial : parseVectorOption(opts->q, "--q", model.n);
     const VecX qdot = opts->qdot.empty() ? VecX::Zero(model.n) : parseVectorOption(opts->qdot, "--qdot", model.n);

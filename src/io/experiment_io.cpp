@@ -440,7 +440,7 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
 }
 
 Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
-  root.allowKeys({"name", "description", "model", "model_format", "seed", "initial_state", "trajectory", "control",
+  root.allowKeys({"name", "description", "model", "model_format", "model_options", "seed", "initial_state", "trajectory", "control",
                   "plant", "sensing", "failure", "duration", "learning"});
   Experiment ex;
   ex.sourcePath = root.file();
@@ -451,7 +451,15 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   if (format != "auto" && format != "yaml" && format != "caspr")
     root["model_format"].fail("unknown model format '" + format + "' (expected yaml, caspr or auto)");
   try {
-    ex.model = std::make_shared<const Model>(loadModel(resolvePath(baseDir, modelNode.asString()), format));
+    CasprOptions caspr;
+    if (root.has("model_options")) {
+      const YamlNode o = root["model_options"];
+      o.allowKeys({"cable_set", "opspace_set", "effort_bound"});
+      if (o.has("cable_set")) caspr.cableSet = o["cable_set"].asString();
+      if (o.has("opspace_set")) caspr.opSet = o["opspace_set"].asString();
+      if (o.has("effort_bound")) caspr.defaultEffortBound = o["effort_bound"].asPositive();
+    }
+    ex.model = std::make_shared<const Model>(loadModel(resolvePath(baseDir, modelNode.asString()), format, caspr));
   } catch (const ModelError& e) {
     // Keep the model file's own location, and say which experiment line pointed to it.
     modelNode.fail(std::string("cannot load the model: ") + e.what());

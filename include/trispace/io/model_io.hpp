@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "trispace/io/caspr.hpp"
 #include "trispace/model/model.hpp"
 
 namespace trispace {
@@ -18,7 +19,8 @@ std::string modelToYaml(const Model& model);
 void saveModelYaml(const Model& model, const std::string& path);
 
 // Any supported model: format "yaml", "caspr" (a directory of CASPR XML files) or "auto"
-// (a directory is CASPR, anything else YAML).
-Model loadModel(const std::string& path, const std::string& format = "auto");
+// (a directory is CASPR, anything else YAML). caspr: the cable set, operational set and effort
+// bound to use for a CASPR model (ignored for YAML).
+Model loadModel(const std::string& path, const std::string& format = "auto", const CasprOptions& caspr = {});
 
 }  // namespace trispace
