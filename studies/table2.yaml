@@ -31,6 +31,11 @@ rows:
     paper: {rmse_before: [3.57e-3, 1.41e-2, 9.03e-3], rmse_after: [5.05e-4, 1.92e-3, 1.96e-3],
             force_before: 263, force_after: 208, direct_before: 18.4, direct_after: 18.8,
             controller_time: 0.014, net_time: 5.83}
+  - name: spiderarm_rose_200hz      # Table I row 4 runs the rose at 100 and 200 Hz; Table II has one rose row
+    robot: SpiderArm
+    trajectory: Rose, 200 Hz
+    experiment: ../experiments/table2/spiderarm_rose.yaml
+    set: [control.frequency=200]
   - name: spiderarm_cylindrical_sine
     robot: SpiderArm
     trajectory: Cylinder sine wave

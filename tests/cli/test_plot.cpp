@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/io_test_util.hpp"
+#include "support/files_and_cli.hpp"
 
 namespace trispace {
 namespace {

@@ -15,6 +15,7 @@
 
 #include <sys/wait.h>
 
+#include "support/files_and_cli.hpp"
 #include "support/random_models.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 
@@ -22,57 +23,6 @@ namespace trispace::test {
 
 inline std::string casprFixtureDir() { return std::string(TRISPACE_TEST_DIR) + "/fixtures/caspr/allkinds"; }
 
-inline std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << "cannot read " << path;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-inline void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  ASSERT_TRUE(out.good()) << "cannot write " << path;
-  out << text;
-}
-
-// An empty directory under the test temp dir, unique per test name.
-inline std::string scratchDir(const std::string& name) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trispace_io_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-inline std::string shellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct CliResult {
-  int exitCode = -1;
-  std::string out, err;
-};
-
-// Runs the trispace CLI with these arguments; stdout and stderr are captured.
-inline CliResult runCli(const std::vector<std::string>& args, const std::string& scratch) {
-  const std::string errPath = scratch + "/stderr.txt";
-  std::string command = shellQuote(TRISPACE_CLI);
-  for (const auto& a : args) command += " " + shellQuote(a);
-  command += " 2>" + shellQuote(errPath);
-  CliResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 4096> buffer{};
-  size_t got = 0;
-  while ((got = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), got);
-  const int status = pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = readFile(errPath);
-  return result;
-}
 
 // Two models that should be the same robot give identical terms at random states and have the
 // same bounds (exactly: the YAML writer prints enough digits to round-trip every double).
