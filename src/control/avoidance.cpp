@@ -128,6 +128,9 @@ void InterferenceTerm::evaluate(const Model& model, const Data& data) noexcept {
 // ---------------------------------------------------------------------------------------------
 JointLimitTerm::JointLimitTerm(const Model& model, const JointLimitSettings& settings)
     : AvoidanceTerm(model, settings.common), settings_(settings), buffer_(VecX::Zero(model.n)) {
+  if (!(settings.bufferFraction >= 0.0 && settings.bufferFraction < 0.5))
+    throw ConfigError("controller.joint_limits.buffer_fraction must be in [0, 0.5): the buffers of a joint's two "
+                      "limits would overlap");
   for (int i = 0; i < model.n; ++i) {
     const double range = model.qMax[i] - model.qMin[i];
     buffer_[i] = std::isfinite(range) ? settings.bufferFraction * range : 0.0;
@@ -140,18 +143,18 @@ void JointLimitTerm::evaluate(const Model& model, const Data& data) noexcept {
   bool inBuffer = false, nearLimit = false;
   for (int i = 0; i < model.n; ++i) {
     const double q = data.q[i];
+    // The hard region is measured from the limit itself, whatever the buffer.
+    nearLimit = nearLimit || q >= model.qMax[i] - settings_.hardMargin || q <= model.qMin[i] + settings_.hardMargin;
     const double upper = q - (model.qMax[i] - buffer_[i]);
     const double lower = (model.qMin[i] + buffer_[i]) - q;
     if (std::isfinite(model.qMax[i]) && upper > 0.0) {
       state_.h -= 0.5 * upper * upper;
       state_.gradient[i] = -upper;
       inBuffer = true;
-      nearLimit = nearLimit || q >= model.qMax[i] - settings_.hardMargin;
     } else if (std::isfinite(model.qMin[i]) && lower > 0.0) {
       state_.h -= 0.5 * lower * lower;
       state_.gradient[i] = lower;
       inBuffer = true;
-      nearLimit = nearLimit || q <= model.qMin[i] + settings_.hardMargin;
     }
   }
   state_.weight = inBuffer ? settings_.weight : 0.0;

@@ -105,6 +105,8 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
       jwjVectors_(model.r, model.r),
       jwjValues_(model.r) {
   if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
+  if (!(settings.pinvEpsilon > 0.0) || !(settings.pinvDamping > 0.0))
+    throw ConfigError("controller.pinv: epsilon and damping must be positive");
   settings_.kp = orDefault(settings.kp, model.r, 200.0, "kp");
   settings_.kd = orDefault(settings.kd, model.r, 28.0, "kd");
   settings_.wq = orDefault(settings.wq, model.n, 1.0, "wq");
@@ -112,6 +114,9 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
   wqInv_ = settings_.wq.cwiseInverse();
 
   if (settings.manipulability.common.enabled) {
+    if (static_cast<int>(manipulability_.cableDofs().size()) >= model.m)
+      throw ConfigError("controller.manipulability: K(q) needs more cables (m = " + std::to_string(model.m) +
+                        ") than cable-driven dofs (" + std::to_string(manipulability_.cableDofs().size()) + ")");
     terms_.push_back(std::make_unique<ManipulabilityTerm>(model, settings.manipulability));
     manipulabilityIsTerm_ = true;
   }
@@ -202,7 +207,13 @@ void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput
     forwardDynamics(model_, data_, out.a, out.qdd);
     if (!out.qdd.allFinite()) out.qdd.setZero();
   } else {
+    // Nothing of this step could be computed: no stale diagnostics either.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     out.qdd.setZero();
+    out.e.setConstant(nan);
+    out.edot.setConstant(nan);
+    out.x.setConstant(nan);
+    out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
   }
 }
 
@@ -221,12 +232,19 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
     return status;
   };
 
+  // An output sized for another model cannot even receive the fallback.
+  if (out.qdd.size() != n || out.a.size() != na || out.e.size() != model.r || out.edot.size() != model.r ||
+      out.x.size() != model.r)
+    return finish(StepStatus::InvalidInput);
   const bool sizesOk = q.size() == n && qdot.size() == n && theta.size() == n + 2 && ref.x.size() == model.r &&
                        ref.xd.size() == model.r && ref.xdd.size() == model.r;
   const bool finite = sizesOk && q.allFinite() && qdot.allFinite() && ref.x.allFinite() && ref.xd.allFinite() &&
                       ref.xdd.allFinite() && theta.head(n + 1).allFinite() && !std::isnan(theta[n + 1]) &&
                       theta[n + 1] < 700.0 && std::isfinite(Ts) && Ts > 0.0;
-  if (!finite) {
+  // alpha must keep H within the QP's conditioning: alpha / (1 + beta) in [1e-12, 1e12].
+  const double alpha = finite ? std::exp(theta[n]) : 0.0;
+  const double beta = finite ? std::exp(theta[n + 1]) : 0.0;  // 0 when ln beta = -inf
+  if (!finite || !(alpha >= 1e-12 * (1.0 + beta) && alpha <= 1e12)) {
     fallback(StepStatus::InvalidInput, false, out);
     return finish(StepStatus::InvalidInput);
   }
@@ -236,8 +254,6 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
     fallback(StepStatus::InvalidInput, false, out);
     return finish(StepStatus::InvalidInput);
   }
-  const double alpha = std::exp(theta[n]);
-  const double beta = std::exp(theta[n + 1]);  // 0 when ln beta = -inf
 
   trackingTarget(ref, theta, out);
 
@@ -252,7 +268,8 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
       tmpN_ = term.common().k1 * st.gradient - data_.qdot;
       qddA_ += (st.weight / Ts) * tmpN_;
     }
-    if (st.hardActive && problem_.nin < problem_.Ain.rows()) {
+    // A hard row needs a direction: with dh/dq = 0 it would read 0 <= -rate, never feasible.
+    if (st.hardActive && problem_.nin < problem_.Ain.rows() && st.gradient.squaredNorm() > 1e-24) {
       const int row = problem_.nin++;
       problem_.Ain.row(row).head(n) = -Ts * st.gradient.transpose();
       problem_.Ain.row(row).tail(na).setZero();

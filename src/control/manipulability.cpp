@@ -7,20 +7,8 @@
 
 namespace trispace {
 
-namespace {
-
-std::vector<int> passiveDofs(const Model& model) {
-  std::vector<int> dofs;
-  for (int i = 0; i < model.n; ++i) {
-    if (std::find(model.activeDofs.begin(), model.activeDofs.end(), i) == model.activeDofs.end()) dofs.push_back(i);
-  }
-  return dofs;
-}
-
-}  // namespace
-
 Manipulability::Manipulability(const Model& model)
-    : dofs_(passiveDofs(model)),
+    : dofs_(model.passiveDofs),
       m_(model.m),
       nm_(static_cast<int>(dofs_.size())),
       gradient_(VecX::Zero(model.n)),

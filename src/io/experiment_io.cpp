@@ -1,5 +1,6 @@
 #include "trispace/io/experiment_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
+#include "trispace/learning/learning.hpp"
 #include "trispace/model/spatial.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/pose.hpp"
@@ -286,7 +288,13 @@ void readInterference(const YamlNode& node, const Model& model, InterferenceSett
     const YamlNode links = node["links"];
     for (size_t i = 0; i < links.size(); ++i) {
       const SegmentOwner link = linkOwner(links.at(i), model);
-      for (int c : cables) s.pairs.push_back({{SegmentOwner::Kind::Cable, c}, link});
+      // A cable attached to the link touches it by construction: its distance is the
+      // attachment's offset, not an interference to avoid, so that pair is left out.
+      for (int c : cables) {
+        const auto& points = model.cables[c].attachments;
+        const bool attached = std::any_of(points.begin(), points.end(), [&](const Attachment& a) { return a.link == link.index; });
+        if (!attached) s.pairs.push_back({{SegmentOwner::Kind::Cable, c}, link});
+      }
     }
   }
   if (node.has("link_pairs")) {
@@ -317,7 +325,7 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
     const YamlNode p = node["pinv"];
     p.allowKeys({"epsilon", "damping"});
     if (p.has("epsilon")) c.pinvEpsilon = p["epsilon"].asPositive();
-    if (p.has("damping")) c.pinvDamping = p["damping"].asNonNegative();
+    if (p.has("damping")) c.pinvDamping = p["damping"].asPositive();  // 0 would leave a singular J undamped
   }
   if (node.has("manipulability")) {
     const YamlNode m = node["manipulability"];
@@ -354,6 +362,12 @@ void readPlant(const YamlNode& node, Experiment& ex) {
     else if (mode == "force") p.mode = ActuationMode::Force;
     else node["mode"].fail("unknown plant mode '" + mode + "' (expected length or force)");
   }
+  if (node.has("predict_from")) {
+    const std::string from = node["predict_from"].asString();
+    if (from == "estimate") p.predictFrom = PredictionStart::Estimate;
+    else if (from == "command") p.predictFrom = PredictionStart::Command;
+    else node["predict_from"].fail("unknown prediction start '" + from + "' (expected estimate or command)");
+  }
   if (node.has("substeps")) p.substeps = readCount(node["substeps"]);
   if (node.has("mass_scale")) p.massScale = node["mass_scale"].asPositive();
   if (node.has("inertia_scale")) p.inertiaScale = node["inertia_scale"].asPositive();
@@ -362,6 +376,14 @@ void readPlant(const YamlNode& node, Experiment& ex) {
     if (p.randomRelative >= 1.0) node["random_relative"].fail("random_relative must be below 1");
   }
   if (node.has("seed")) p.seed = readSeed(node["seed"]);
+  // In length mode the plant goes where the commanded lengths put it: its own inertia plays no
+  // part, so a perturbation there would be silently ignored.
+  if (p.mode == ActuationMode::Length) {
+    for (const char* key : {"mass_scale", "inertia_scale", "random_relative"})
+      if (node.has(key))
+        node[key].fail(std::string(key) + " has no effect in length mode (the plant follows the commanded cable "
+                       "lengths); use mode: force to simulate a plant heavier or lighter than the model");
+  }
 }
 
 void readSensing(const YamlNode& node, Experiment& ex) {
@@ -485,9 +507,14 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   }
   if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
   if (root.has("learning")) readLearning(root["learning"], model, ex);
-  // Catch what only the assembled pieces can tell (sizes, settings the controller rejects).
+  // Catch what only the assembled pieces can tell (sizes, settings the controller rejects, a
+  // theta0 outside the learning box).
   try {
     (void)ex.makeSimulation();
+    if (ex.hasLearning) {
+      VecX lower, upper;
+      learningBounds(ex, lower, upper);
+    }
   } catch (const ConfigError& e) {
     root.fail(e.message());
   }

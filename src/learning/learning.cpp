@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -89,13 +90,13 @@ struct SearchOutcome {
   std::string stopReason;
 };
 
+// `initial`: theta0's evaluation when it has been made already (it is not run again).
 SearchOutcome patternSearch(Search& search, Scorer& scorer, const VecX& theta0, int iterationBase,
-                            int plannedEvaluations) {
+                            int plannedEvaluations, const Evaluation* initial = nullptr) {
   const LearningSettings& s = search.s;
   SearchOutcome out;
-  std::vector<Evaluation> first = search.run({project(theta0, search.lower, search.upper)}, iterationBase);
-  scorer.observe(first[0]);
-  Evaluation incumbent = first[0];
+  Evaluation incumbent = initial ? *initial : search.run({theta0}, iterationBase)[0];
+  scorer.observe(incumbent);
   double delta = s.step;
   std::vector<int> free;
   for (Eigen::Index j = 0; j < theta0.size(); ++j)
@@ -159,7 +160,8 @@ SearchOutcome patternSearch(Search& search, Scorer& scorer, const VecX& theta0, 
   return out;
 }
 
-SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, int plannedEvaluations) {
+SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, int iterationBase,
+                            int plannedEvaluations) {
   const LearningSettings& s = search.s;
   const int dim = static_cast<int>(theta0.size());
   std::mt19937_64 rng(splitmix(search.seed ^ 0x5053'4f00ull));  // "PSO"
@@ -182,7 +184,7 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
   SearchOutcome out;
   out.stopReason = "iteration budget";
   for (int i = 1; i <= s.iterations; ++i) {
-    std::vector<Evaluation> batch = search.run(x, i);
+    std::vector<Evaluation> batch = search.run(x, iterationBase + i);
     const auto t0 = Clock::now();
     for (const auto& e : batch) scorer.observe(e);
     for (int k = 0; k < s.particles; ++k) {
@@ -212,8 +214,8 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
     out.iterations = i;
     if (search.progress) {
       LearningProgress pr;
-      pr.iteration = i;
-      pr.iterations = s.iterations;
+      pr.iteration = iterationBase + i;
+      pr.iterations = iterationBase + s.iterations;
       pr.evaluations = static_cast<int>(search.all.size());
       pr.plannedEvaluations = plannedEvaluations;
       pr.bestP = scorer.P(global);
@@ -234,8 +236,10 @@ double performance(const Evaluation& e, const Normalisers& n, const LearningSett
   double p = 0.0;
   auto term = [&](double rho, double value, double star) {
     if (rho == 0.0) return;
+    // A normaliser of 0 with a nonzero value (every other run had P_D = 0, say): large, finite,
+    // and still below the failure penalty.
     if (star > 0.0) p += rho * value / star;
-    else if (value > 0.0) p += kInf;  // a normaliser of 0 with a nonzero value: cannot compare
+    else if (value > 0.0) p += 1e3 * rho;
   };
   term(s.rhoE, e.PE, n.E);
   term(s.rhoC, e.PC, n.C);
@@ -315,9 +319,14 @@ void learningBounds(const Experiment& ex, VecX& lower, VecX& upper) {
   }
   // beta = 0 (avoidance off) stays off: ln beta is fixed at -inf.
   if (std::isinf(t0[n + 1]) && t0[n + 1] < 0) lower[n + 1] = upper[n + 1] = -kInf;
-  for (int j = 0; j < n + 2; ++j)
+  for (int j = 0; j < n + 2; ++j) {
     if (lower[j] > upper[j])
       throw ConfigError("learning: theta_min[" + std::to_string(j) + "] is above theta_max[" + std::to_string(j) + "]");
+    if (lower[j] != upper[j] && (t0[j] < lower[j] || t0[j] > upper[j]))
+      throw ConfigError("learning: theta0[" + std::to_string(j) + "] = " + std::to_string(t0[j]) +
+                        " lies outside [theta_min, theta_max] = [" + std::to_string(lower[j]) + ", " +
+                        std::to_string(upper[j]) + "] (ln alpha and ln beta are logarithms)");
+  }
 }
 
 LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, const VecX& lower, const VecX& upper,
@@ -331,41 +340,53 @@ LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, cons
   const bool pso = s.method == LearningSettings::Method::ParticleSwarm;
   const int free = static_cast<int>((search.lower.array() != search.upper.array()).count());
   const int perIteration = pso ? s.particles : 2 * free + 1;
+  const VecX start0 = project(theta0, search.lower, search.upper);
+  result.theta0 = start0;  // a coordinate fixed by the box takes its fixed value
   int planned = pso ? s.particles * s.iterations : 1 + perIteration * s.iterations;
 
   const bool running = s.normalisation == LearningSettings::Normalisation::RunningBest;
   Scorer scorer(s, running);
   int iterationBase = 0;
+  std::optional<Evaluation> initial;
   if (s.normalisation == LearningSettings::Normalisation::Initial) {
     // The initial run sets the scale: P(theta0) = rho_e + rho_c + rho_d.
-    std::vector<Evaluation> first = search.run({project(theta0, search.lower, search.upper)}, 0);
-    if (!first[0].success)
-      throw ConfigError("learning: the run with the initial theta fails (" + first[0].failureReason +
+    initial = search.run({start0}, 0)[0];
+    if (!initial->success)
+      throw ConfigError("learning: the run with the initial theta fails (" + initial->failureReason +
                         "); 'initial' normalisation needs it to succeed");
-    scorer.setFixed({first[0].PE, first[0].PC, first[0].PD});
+    scorer.setFixed({initial->PE, initial->PC, initial->PD});
   } else if (s.normalisation == LearningSettings::Normalisation::Separate) {
-    // The paper's Section VI-B: find P_E*, P_C*, P_D* first by a search on each alone.
-    planned *= hasDirectActuation ? 4 : 3;
+    // The paper's Section VI-B: P_E*, P_C*, P_D* are the minima found first by a pattern search
+    // on each index alone.
+    const int searches = hasDirectActuation ? 3 : 2;
+    planned += searches * (1 + (2 * free + 1) * s.iterations);
     Normalisers found;
-    for (int c = 0; c < 3; ++c) {
-      if (c == 2 && !hasDirectActuation) {
-        found.D = 0.0;
-        continue;
-      }
+    for (int c = 0; c < searches; ++c) {
       LearningSettings single = s;
       single.rhoE = c == 0 ? 1.0 : 0.0;
       single.rhoC = c == 1 ? 1.0 : 0.0;
       single.rhoD = c == 2 ? 1.0 : 0.0;
       Search sub{evaluate, single, seed, search.lower, search.upper, progress, result.evaluations};
       Scorer plain(single, false);  // normalisers 1: the raw index
-      const SearchOutcome o = patternSearch(sub, plain, theta0, iterationBase, planned);
-      (c == 0 ? found.E : c == 1 ? found.C : found.D) = c == 0 ? o.best.PE : c == 1 ? o.best.PC : o.best.PD;
-      iterationBase += o.iterations;
+      const size_t firstOfSearch = result.evaluations.size();
+      const SearchOutcome o = patternSearch(sub, plain, start0, iterationBase, planned);
+      double best = kInf;
+      for (size_t k = firstOfSearch; k < result.evaluations.size(); ++k) {
+        const Evaluation& e = result.evaluations[k];
+        if (e.success) best = std::min(best, c == 0 ? e.PE : c == 1 ? e.PC : e.PD);
+      }
+      if (!std::isfinite(best))
+        throw ConfigError("learning: no successful run in the search for the normaliser of " +
+                          std::string(c == 0 ? "P_E" : c == 1 ? "P_C" : "P_D"));
+      (c == 0 ? found.E : c == 1 ? found.C : found.D) = best;
+      iterationBase += o.iterations + 1;
     }
+    if (!hasDirectActuation) found.D = 0.0;
     scorer.setFixed(found);
   }
-  const SearchOutcome outcome = pso ? particleSwarm(search, scorer, theta0, planned)
-                                    : patternSearch(search, scorer, theta0, iterationBase, planned);
+  const SearchOutcome outcome =
+      pso ? particleSwarm(search, scorer, start0, iterationBase, planned)
+          : patternSearch(search, scorer, start0, iterationBase, planned, initial ? &*initial : nullptr);
 
   // Report every P with the final normalisers, so that the history is one function of theta:
   // the best P after iteration i is the smallest P among the evaluations made by then.
@@ -378,9 +399,8 @@ LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, cons
     if (!bestEvaluation || e.P < bestEvaluation->P) bestEvaluation = &e;
   result.thetaStar = bestEvaluation->theta;
   result.PStar = bestEvaluation->P;
-  const VecX initial = project(theta0, search.lower, search.upper);
   for (const auto& e : result.evaluations) {
-    if (e.theta == initial) {
+    if (e.theta == start0) {
       result.P0 = e.P;
       break;
     }

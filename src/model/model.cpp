@@ -203,6 +203,10 @@ void Model::finalize() {
     dof += nd;
   }
 
+  passiveDofs.clear();
+  for (int i = 0; i < n; ++i)
+    if (std::find(activeDofs.begin(), activeDofs.end(), i) == activeDofs.end()) passiveDofs.push_back(i);
+
   linkSupport.assign(links.size(), {});
   for (size_t k = 0; k < links.size(); ++k) {
     std::vector<int> support;

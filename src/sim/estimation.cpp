@@ -7,22 +7,11 @@
 
 namespace trispace {
 
-namespace {
-
-std::vector<int> passiveDofsOf(const Model& model) {
-  std::vector<int> dofs;
-  for (int i = 0; i < model.n; ++i)
-    if (std::find(model.activeDofs.begin(), model.activeDofs.end(), i) == model.activeDofs.end()) dofs.push_back(i);
-  return dofs;
-}
-
-}  // namespace
-
 ForwardKinematicsSolver::ForwardKinematicsSolver(const Model& model, const ForwardKinematicsSettings& settings)
     : model_(model),
       settings_(settings),
       data_(model),
-      passive_(passiveDofsOf(model)),
+      passive_(model.passiveDofs),
       Jp_(model.m, static_cast<int>(passive_.size())),
       JtJ_(static_cast<int>(passive_.size()), static_cast<int>(passive_.size())),
       residual_(model.m),
@@ -80,6 +69,10 @@ FkResult ForwardKinematicsSolver::solve(const VecX& lengths, const VecX& activeV
         result.converged = true;
         break;
       }
+    } else if (step_.norm() <= settings_.stepTolerance || trialCost - cost <= 1e-12 * cost) {
+      // The step is rejected only by rounding: q already minimises the residual.
+      result.converged = true;
+      break;
     } else {
       mu *= 10.0;
       rebuild = false;  // J^T J and J^T r at the accepted q are still valid

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
+#include <array>
 
 #include "support/alloc_counter.hpp"
 #include "support/random_models.hpp"
@@ -220,18 +221,80 @@ TEST(Controller, InfeasibleQpReturnsTheLastFeasibleActuation) {
   VecX theta = ReactiveController::defaultTheta(model, 1e-6, 1e-2);
   ASSERT_EQ(controller.step(model.qInitial, VecX::Zero(4), ref, theta, 0.01, out), StepStatus::Ok);
   EXPECT_EQ(out.hardRows, 1);
-  const VecX good = out.a;
-  // ...and with an impossible rate (K must grow by 1e9 per second) it cannot be met.
+  // ...and with an impossible rate (K must grow by 1e9 per second) it cannot be met. Before any
+  // success the fallback is the resting actuation (smallest forces); after one, the last
+  // feasible actuation.
   ControllerSettings impossible = s;
   impossible.manipulability.common.hardRate = 1e9;
   ReactiveController failing(model, impossible);
   ASSERT_EQ(failing.step(model.qInitial, VecX::Zero(4), ref, theta, 0.01, out), StepStatus::QpInfeasible);
-  EXPECT_TRUE(out.a.allFinite());
-  EXPECT_TRUE((out.a.array() >= model.aMin.array()).all() && (out.a.array() <= model.aMax.array()).all());
+  EXPECT_EQ(out.a, model.aMin);
   // The equations of motion still hold for the returned pair.
   const Data& d = failing.data();
   EXPECT_LT((d.M * out.qdd + d.C + d.G - d.B * out.a).norm(), 1e-9 * (1.0 + d.G.norm()));
-  (void)good;
+  // A controller that has succeeded returns its last feasible actuation on a failure.
+  ReactiveController recovering(model, s);
+  ASSERT_EQ(recovering.step(model.qInitial, VecX::Zero(4), ref, theta, 0.01, out), StepStatus::Ok);
+  const VecX good = out.a;
+  VecX twisted = model.qInitial;
+  twisted[3] = std::numeric_limits<double>::infinity();
+  ASSERT_EQ(recovering.step(twisted, VecX::Zero(4), ref, theta, 0.01, out), StepStatus::InvalidInput);
+  EXPECT_EQ(out.a, good);
+  EXPECT_TRUE(std::isnan(out.manipulability));  // no stale diagnostics
+}
+
+TEST(Controller, FailurePathsAllocateNothing) {
+  const Model model = shipped("bmarm");
+  ControllerSettings s;
+  s.manipulability.common.enabled = true;
+  s.manipulability.common.hard = true;
+  s.manipulability.hardMin = 2.0;
+  s.manipulability.common.hardRate = 1e9;  // every QP infeasible: the fallback path
+  ReactiveController failing(model, s);
+  StepOutput out(model);
+  std::mt19937 rng(59);
+  const Reference ref = nearbyReference(model, model.qInitial, rng);
+  const VecX theta = ReactiveController::defaultTheta(model, 1e-6, 1e-2);
+  VecX bad = model.qInitial;
+  bad[0] = std::numeric_limits<double>::quiet_NaN();
+  failing.step(model.qInitial, VecX::Zero(4), ref, theta, 0.01, out);
+  const VecX rest = VecX::Zero(4);
+  std::array<StepStatus, 20> status{};
+  test::AllocationScope scope;
+  for (int k = 0; k < 10; ++k) {
+    status[2 * k] = failing.step(model.qInitial, rest, ref, theta, 0.01, out);
+    status[2 * k + 1] = failing.step(bad, rest, ref, theta, 0.01, out);
+  }
+  EXPECT_EQ(scope.count(), 0u);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_EQ(status[2 * k], StepStatus::QpInfeasible);
+    EXPECT_EQ(status[2 * k + 1], StepStatus::InvalidInput);
+  }
+}
+
+TEST(Controller, RejectsAnOutputOfTheWrongSize) {
+  const Model model = shipped("bmarm");
+  ReactiveController controller(model, ControllerSettings{});
+  StepOutput unsized;
+  std::mt19937 rng(60);
+  const Reference ref = nearbyReference(model, model.qInitial, rng);
+  EXPECT_EQ(controller.step(model.qInitial, VecX::Zero(4), ref, ReactiveController::defaultTheta(model, 1e-6, 0.0), 0.01,
+                            unsized),
+            StepStatus::InvalidInput);
+}
+
+TEST(Controller, RejectsAlphaOutsideTheQpRange) {
+  const Model model = shipped("bmarm");
+  ReactiveController controller(model, ControllerSettings{});
+  StepOutput out(model);
+  std::mt19937 rng(61);
+  const Reference ref = nearbyReference(model, model.qInitial, rng);
+  EXPECT_EQ(controller.step(model.qInitial, VecX::Zero(4), ref, ReactiveController::defaultTheta(model, 1e-20, 0.0),
+                            0.01, out),
+            StepStatus::InvalidInput);
+  EXPECT_EQ(controller.step(model.qInitial, VecX::Zero(4), ref, ReactiveController::defaultTheta(model, 1e20, 0.0),
+                            0.01, out),
+            StepStatus::InvalidInput);
 }
 
 TEST(Controller, RejectsInconsistentSettings) {

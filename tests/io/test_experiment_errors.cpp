@@ -282,6 +282,21 @@ TEST(ExperimentOverrides, BadValueIsCheckedLikeTheFile) {
   expectOverrideError("control.interference.links[0]=forearm", "'forearm' is not a link of the model");
 }
 
+TEST(ExperimentFile, PerturbationInLengthModeIsAnError) {
+  // In length mode the plant follows the commanded lengths; its inertia plays no part.
+  const std::string message = parseError(kGood, {"plant.mode=length", "plant.mass_scale=1.2"});
+  EXPECT_NE(message.find("mass_scale has no effect in length mode"), std::string::npos) << message;
+}
+
+TEST(ExperimentFile, PredictionStartIsRead) {
+  EXPECT_EQ(parseExperiment(kGood, kSource, baseDir(), {"plant.predict_from=command"}).plant.predictFrom,
+            PredictionStart::Command);
+  EXPECT_EQ(parseExperiment(kGood, kSource, baseDir(), {"plant.predict_from=estimate"}).plant.predictFrom,
+            PredictionStart::Estimate);
+  const std::string message = parseError(kGood, {"plant.predict_from=banana"});
+  EXPECT_NE(message.find("unknown prediction start 'banana'"), std::string::npos) << message;
+}
+
 TEST(ExperimentOverrides, ErrorOutsideTheOverriddenPathKeepsItsFileLocation) {
   // A typo 'kpx' in the file is not blamed on --set control.kp (a key that merely starts alike).
   int line = 0;
@@ -292,7 +307,7 @@ TEST(ExperimentOverrides, ErrorOutsideTheOverriddenPathKeepsItsFileLocation) {
 TEST(ExperimentOverrides, ValidSetChangesTheValue) {
   const Experiment ex = parseExperiment(kGood, kSource, baseDir(),
                                         {"control.kp=150", "control.kd=[20, 21, 22]", "initial_state.q[1]=0.2",
-                                         "trajectory.radius=0.04", "plant.random_relative=0.1",
+                                         "trajectory.radius=0.04", "plant.mode=force", "plant.random_relative=0.1",
                                          "control.joint_limits={k1: 5}", "learning.method=pso", "seed=7"});
   EXPECT_EQ(ex.controller.kp, VecX::Constant(3, 150.0));
   EXPECT_EQ(ex.controller.kd, (VecX(3) << 20, 21, 22).finished());

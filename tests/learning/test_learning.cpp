@@ -49,7 +49,7 @@ TEST(PatternSearch, FindsTheMinimumOfASmoothFunction) {
   EXPECT_LT(r.PStar, r.P0);
   expectMonotone(r.PHistory);
   // Each iteration tries +-delta on every coordinate and the incumbent: 2 (n + 2) + 1 with n + 2 = 4.
-  EXPECT_EQ(r.evaluations.size(), 1u + 9u * static_cast<size_t>(r.iterationsRun) + 1u);
+  EXPECT_EQ(r.evaluations.size(), 1u + 9u * static_cast<size_t>(r.iterationsRun));  // theta0 once
 }
 
 TEST(ParticleSwarm, FindsTheMinimumOfASmoothFunction) {

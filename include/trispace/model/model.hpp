@@ -120,6 +120,7 @@ class Model {
   std::vector<int> dofLink;                     // per dof: 0-based link index
   std::vector<DofPrimitive> dofPrimitive;       // per dof
   std::vector<int> activeDofs;                  // p entries: dof index of each active effort
+  std::vector<int> passiveDofs;                 // n - p entries: the dofs only the cables drive
   std::vector<std::vector<int>> linkSupport;    // per link: all dofs that move it, ascending
   std::vector<int> opRowStart;                  // per operational space: first row in x
 

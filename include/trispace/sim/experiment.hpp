@@ -21,7 +21,7 @@ struct LearningSettings {
   // Particle swarm.
   int particles = 6;
   double inertia = 0.73, phiP = 1.5, phiG = 1.5;
-  // The box Theta (n + 2 each; empty: d in [-2, 2], ln alpha and ln beta within +-3 of theta0).
+  // The box Theta (n + 2 each; empty: d in [-5, 5], ln alpha and ln beta within +-5 of theta0).
   VecX thetaMin, thetaMax;
   // Performance function (eq 43).
   double rhoE = 1.0, rhoC = 1.0, rhoD = 1.0;
