@@ -90,6 +90,24 @@ struct SearchOutcome {
   std::string stopReason;
 };
 
+// What every search records after iteration i: the incumbent, the evaluations so far, progress.
+void endIteration(Search& search, SearchOutcome& out, int i, int iterationBase, const VecX& incumbent, double bestP,
+                  int plannedEvaluations) {
+  ++search.updates;
+  out.thetaHistory.push_back(incumbent);
+  out.evaluationsAfterIteration.push_back(static_cast<int>(search.all.size()));
+  out.iterations = i;
+  if (search.progress) {
+    LearningProgress pr;
+    pr.iteration = iterationBase + i;
+    pr.iterations = iterationBase + search.s.iterations;
+    pr.evaluations = static_cast<int>(search.all.size());
+    pr.plannedEvaluations = plannedEvaluations;
+    pr.bestP = bestP;
+    search.progress(pr);
+  }
+}
+
 // `initial`: theta0's evaluation when it has been made already (it is not run again).
 SearchOutcome patternSearch(Search& search, Scorer& scorer, const VecX& theta0, int iterationBase,
                             int plannedEvaluations, const Evaluation* initial = nullptr) {
@@ -138,19 +156,7 @@ SearchOutcome patternSearch(Search& search, Scorer& scorer, const VecX& theta0, 
       delta *= 0.5;
     }
     search.updateTimeTotalUs += std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
-    ++search.updates;
-    out.thetaHistory.push_back(incumbent.theta);
-    out.evaluationsAfterIteration.push_back(static_cast<int>(search.all.size()));
-    out.iterations = i;
-    if (search.progress) {
-      LearningProgress pr;
-      pr.iteration = iterationBase + i;
-      pr.iterations = iterationBase + s.iterations;
-      pr.evaluations = static_cast<int>(search.all.size());
-      pr.plannedEvaluations = plannedEvaluations;
-      pr.bestP = scorer.P(incumbent);
-      search.progress(pr);
-    }
+    endIteration(search, out, i, iterationBase, incumbent.theta, scorer.P(incumbent), plannedEvaluations);
     if (delta < s.minStep) {
       out.stopReason = "step below min_step";
       break;
@@ -208,19 +214,7 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
       x[k] = project(x[k], search.lower, search.upper);
     }
     search.updateTimeTotalUs += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
-    ++search.updates;
-    out.thetaHistory.push_back(global.theta);
-    out.evaluationsAfterIteration.push_back(static_cast<int>(search.all.size()));
-    out.iterations = i;
-    if (search.progress) {
-      LearningProgress pr;
-      pr.iteration = iterationBase + i;
-      pr.iterations = iterationBase + s.iterations;
-      pr.evaluations = static_cast<int>(search.all.size());
-      pr.plannedEvaluations = plannedEvaluations;
-      pr.bestP = scorer.P(global);
-      search.progress(pr);
-    }
+    endIteration(search, out, i, iterationBase, global.theta, scorer.P(global), plannedEvaluations);
   }
   out.best = global;
   return out;
