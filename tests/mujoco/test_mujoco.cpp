@@ -88,24 +88,6 @@ bool physicalInertia(const Mat3& inertia) {
   return e[0] + e[1] >= e[2] * (1.0 + 1e-9);
 }
 
-// test::randomInertia gives any positive definite matrix; swap those that no rigid body has for
-// the inertia of a random box of the link's mass, rotated at random. Counts the swaps.
-Model withPhysicalInertias(const Model& model, std::mt19937& rng, int& swapped) {
-  Model copy = rebuilt(model);
-  std::uniform_real_distribution<double> size(0.05, 0.5);
-  for (Link& link : copy.links) {
-    if (physicalInertia(link.inertia)) continue;
-    const double x = size(rng), y = size(rng), z = size(rng);
-    const Vec3 principal = link.mass / 12.0 * Vec3(y * y + z * z, x * x + z * z, x * x + y * y);
-    const Mat3 rot = eulerXYZToRotation(test::randomVector(rng, 3, 3.0));
-    link.inertia = rot * principal.asDiagonal() * rot.transpose();
-    link.inertia = 0.5 * (link.inertia + link.inertia.transpose());
-    ++swapped;
-  }
-  copy.finalize();
-  return copy;
-}
-
 // Worst relative difference per quantity over all states of one model.
 class Comparison {
  public:
@@ -333,19 +315,17 @@ TEST(MujocoCheck, ShippedRobots) {
 
 TEST(MujocoCheck, RandomModelsWithEveryJointType) {
   std::mt19937 rng(11);
-  int swapped = 0, links = 0, permuted = 0;
+  int permuted = 0;
   auto run = [&](const Model& model, const std::string& label) {
-    links += model.numLinks();
+    for (const Link& link : model.links) EXPECT_TRUE(physicalInertia(link.inertia)) << label;
     const auto dofs = mjcfLayout(model).mujocoDof;
     for (int i = 0; i < model.n; ++i) permuted += dofs[i] != i;
     compareWithMujoco(model, label, rng);
   };
   for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type)
-    run(withPhysicalInertias(test::randomModel(rng, 3, type), rng, swapped),
-        std::string("random ") + jointTypeName(static_cast<JointType>(type)));
-  for (int i = 0; i < 6; ++i) run(withPhysicalInertias(test::randomModel(rng, 6), rng, swapped), "random tree " + std::to_string(i));
-  std::cout << "[ mujoco   ] " << swapped << " of " << links << " random inertias had no rigid body and were replaced; "
-            << permuted << " dofs sit elsewhere in MuJoCo's qpos\n";
+    run(test::randomModel(rng, 3, type), std::string("random ") + jointTypeName(static_cast<JointType>(type)));
+  for (int i = 0; i < 6; ++i) run(test::randomModel(rng, 6), "random tree " + std::to_string(i));
+  std::cout << "[ mujoco   ] " << permuted << " dofs sit elsewhere in MuJoCo's qpos\n";
   // Some trees must have a link order that is not MuJoCo's depth-first body order, or the dof
   // permutation would go untested.
   EXPECT_GT(permuted, 0);
@@ -367,8 +347,7 @@ TEST(MujocoCheck, NonPhysicalInertiaIsRejectedNotBalanced) {
 // operational space, still give a model with every element where the layout says.
 TEST(MujocoCheck, NamesAreSanitisedAndUnique) {
   std::mt19937 rng(5);
-  int swapped = 0;
-  Model model = rebuilt(withPhysicalInertias(test::randomModel(rng, 3, 11), rng, swapped));
+  Model model = rebuilt(test::randomModel(rng, 3, 11));
   model.name = "odd <\"&'> model";
   model.links[0].name = "world";
   model.links[1].name = "a b<c>";

@@ -1,6 +1,7 @@
 #pragma once
 // Random robot models and states for tests: every joint type, branching trees, cables that span
 // several links, and operational spaces of every kind.
+#include <Eigen/Geometry>
 #include <random>
 #include <string>
 
@@ -9,11 +10,17 @@
 
 namespace trispace::test {
 
-inline Mat3 randomInertia(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Mat3 a;
-  for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = u(rng);
-  return 0.05 * (a * a.transpose() + 0.2 * Mat3::Identity());
+// The inertia of a random box of mass `mass`, rotated at random: positive definite, and physical
+// (its principal moments satisfy A + B >= C, which MuJoCo checks).
+inline Mat3 randomInertia(std::mt19937& rng, double mass) {
+  std::uniform_real_distribution<double> size(0.05, 0.5), angle(-3.0, 3.0);
+  const double x = size(rng), y = size(rng), z = size(rng);
+  const Vec3 principal = mass / 12.0 * Vec3(y * y + z * z, x * x + z * z, x * x + y * y);
+  const Mat3 rot = (Eigen::AngleAxisd(angle(rng), Vec3::UnitX()) * Eigen::AngleAxisd(angle(rng), Vec3::UnitY()) *
+                    Eigen::AngleAxisd(angle(rng), Vec3::UnitZ()))
+                       .toRotationMatrix();
+  const Mat3 inertia = rot * principal.asDiagonal() * rot.transpose();
+  return 0.5 * (inertia + inertia.transpose());
 }
 
 inline Vec3 randomVec3(std::mt19937& rng, double scale) {
@@ -39,7 +46,7 @@ inline Model randomModel(std::mt19937& rng, int numLinks, int firstJointType = -
     link.joint.qMax = VecX::Constant(nd, 3.0);
     link.mass = 0.2 + 2.0 * u01(rng);
     link.com = randomVec3(rng, 0.3);
-    link.inertia = randomInertia(rng);
+    link.inertia = randomInertia(rng, link.mass);
     link.end = randomVec3(rng, 0.5);
     if (u01(rng) < 0.3) {
       link.joint.actuated = true;
