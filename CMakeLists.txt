@@ -29,7 +29,6 @@ target_link_libraries(trispace
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
 target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
-target_compile_definitions(trispace PUBLIC TRISPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_subdirectory(apps/trispace)
 

@@ -13,10 +13,10 @@ foreach(area ${TEST_AREAS})
       add_executable(${target} ${area_sources})
       target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_link_libraries(${target} PRIVATE trispace::trispace GTest::gtest GTest::gtest_main)
-      target_compile_definitions(${target} PRIVATE
-        TRISPACE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        TRISPACE_CLI="$<TARGET_FILE:trispace_cli>")
-      gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800)
+      # Paths come from the environment at run time (support/paths.hpp), not compiled in.
+      target_compile_options(${target} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/support/paths.hpp)
+      gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+        PROPERTIES TIMEOUT 1800 ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
     endif()
   endif()
 endforeach()
