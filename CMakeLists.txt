@@ -30,6 +30,24 @@ target_link_libraries(trispace
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
 target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
 
+# Optional adapters: found or skipped, with a message; the core above never depends on them.
+option(TRISPACE_WITH_ROS "Build the ROS 1 adapter when ROS is found" ON)
+set(TRISPACE_ROS_FOUND OFF)
+if(TRISPACE_WITH_ROS)
+  find_package(roscpp CONFIG QUIET)
+  # The message packages are headers only (their CMake configs need catkin, which we do not use).
+  find_path(TRISPACE_ROS_MSG_INCLUDE sensor_msgs/JointState.h)
+  find_path(TRISPACE_ROS_VIS_INCLUDE visualization_msgs/MarkerArray.h)
+  find_path(TRISPACE_ROS_TF_INCLUDE tf2_msgs/TFMessage.h)
+  if(roscpp_FOUND AND TRISPACE_ROS_MSG_INCLUDE AND TRISPACE_ROS_VIS_INCLUDE AND TRISPACE_ROS_TF_INCLUDE)
+    set(TRISPACE_ROS_FOUND ON)
+    message(STATUS "trispace: ROS 1 found (roscpp ${roscpp_VERSION}): building the ROS adapter, run --robot ros and virtual-robot")
+    add_subdirectory(ros)
+  else()
+    message(STATUS "trispace: ROS 1 not found (Debian: ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev): building without run --robot ros and virtual-robot")
+  endif()
+endif()
+
 add_subdirectory(apps/trispace)
 
 if(TRISPACE_BUILD_TESTS)

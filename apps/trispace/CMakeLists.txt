@@ -4,6 +4,10 @@ add_executable(trispace_cli ${TRISPACE_APP_SOURCES})
 set_target_properties(trispace_cli PROPERTIES OUTPUT_NAME trispace)
 target_link_libraries(trispace_cli PRIVATE trispace::trispace CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(trispace_cli PRIVATE -Wall -Wextra)
+if(TRISPACE_ROS_FOUND)
+  target_link_libraries(trispace_cli PRIVATE trispace::ros)
+  target_compile_definitions(trispace_cli PRIVATE TRISPACE_WITH_ROS)
+endif()
 # plot.cpp finds tools/plot.py in the source tree when it is not installed beside the binary.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/plot.cpp PROPERTIES
   COMPILE_DEFINITIONS TRISPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

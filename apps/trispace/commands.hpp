@@ -9,6 +9,8 @@ namespace trispace::cli {
 
 void registerInspect(CLI::App& app);
 void registerSimulate(CLI::App& app);
+void registerRun(CLI::App& app);
+void registerVirtualRobot(CLI::App& app);
 void registerLearn(CLI::App& app);
 void registerStudy(CLI::App& app);
 

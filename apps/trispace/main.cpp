@@ -9,6 +9,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   trispace::cli::registerInspect(app);
   trispace::cli::registerSimulate(app);
+  trispace::cli::registerRun(app);
+  trispace::cli::registerVirtualRobot(app);
   trispace::cli::registerLearn(app);
   trispace::cli::registerStudy(app);
   trispace::cli::registerExportMjcf(app);

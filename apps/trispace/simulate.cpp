@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trispace/io/experiment_io.hpp"
+#include "trispace/io/log_writer.hpp"
 #include "trispace/io/run_io.hpp"
 
 namespace trispace::cli {
@@ -48,11 +49,16 @@ void registerSimulate(CLI::App& app) {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
     const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
     Simulation sim = ex.makeSimulation();
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
+    // The log streams to disk as the run goes: memory stays flat however long the run.
+    CsvLogWriter log(dir + "/log.csv", ex);
     ProgressBar bar("simulate " + ex.name, !opts->quiet && sim.steps() >= 1000);
     const RunResult result =
-        sim.run(ex.theta0, ex.seed, true, [&](int done, int total) { bar.update(done, total); });
+        sim.run(ex.theta0, ex.seed, &log, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
-    writeRunOutputs(dir, ex, ex.theta0, result);
+    writeJson(dir + "/summary.json", runSummary(ex, ex.theta0, result));
     printRunSummary(ex, result, std::cout);
     std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
   });

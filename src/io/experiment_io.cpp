@@ -403,6 +403,25 @@ void readSensing(const YamlNode& node, Experiment& ex) {
   }
 }
 
+void readRobot(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"rate"});
+  if (node.has("rate")) ex.robot.rate = node["rate"].asPositive();
+}
+
+void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
+  node.allowKeys({"max_feedback_age_periods", "startup_timeout", "length_min", "length_max", "joint_margin"});
+  WatchdogSettings& w = ex.watchdog;
+  if (node.has("max_feedback_age_periods")) w.maxAgePeriods = node["max_feedback_age_periods"].asPositive();
+  if (node.has("startup_timeout")) w.startupTimeout = node["startup_timeout"].asPositive();
+  if (node.has("length_min")) w.lengthMin = node["length_min"].isScalar()
+                                               ? VecX::Constant(model.m, node["length_min"].asNonNegative())
+                                               : node["length_min"].asVector(model.m);
+  if (node.has("length_max")) w.lengthMax = node["length_max"].isScalar()
+                                               ? VecX::Constant(model.m, node["length_max"].asPositive())
+                                               : node["length_max"].asVector(model.m);
+  if (node.has("joint_margin")) w.jointMargin = node["joint_margin"].asNonNegative();
+}
+
 VecX readBound(const YamlNode& node, int size) {
   if (node.isScalar()) return VecX::Constant(size, node.asDouble());
   return node.asVector(size);
@@ -463,7 +482,7 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
 
 Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   root.allowKeys({"name", "description", "model", "model_format", "model_options", "seed", "initial_state", "trajectory", "control",
-                  "plant", "sensing", "failure", "duration", "learning"});
+                  "plant", "sensing", "failure", "duration", "learning", "robot", "online"});
   Experiment ex;
   ex.sourcePath = root.file();
   ex.name = root.has("name") ? root["name"].asString() : fs::path(root.file()).stem().string();
@@ -506,6 +525,8 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = readCount(f["max_qp_failures"]);
   }
   if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
+  if (root.has("robot")) readRobot(root["robot"], ex);
+  if (root.has("online")) readOnline(root["online"], model, ex);
   if (root.has("learning")) readLearning(root["learning"], model, ex);
   // Catch what only the assembled pieces can tell (sizes, settings the controller rejects, a
   // theta0 outside the learning box).

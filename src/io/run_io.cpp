@@ -1,5 +1,7 @@
 #include "trispace/io/run_io.hpp"
 
+#include "trispace/io/log_writer.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -13,13 +15,6 @@ std::ofstream openForWriting(const std::string& path) {
   if (!out) throw ConfigError(SourceLocation{path, 0, 0, ""}, "cannot write file");
   out << std::setprecision(10);
   return out;
-}
-
-std::string interferenceLabel(const Model& model, const std::pair<SegmentOwner, SegmentOwner>& pair) {
-  auto name = [&](const SegmentOwner& o) {
-    return o.kind == SegmentOwner::Kind::Cable ? model.cables[o.index].name : model.linkName(o.index);
-  };
-  return name(pair.first) + "|" + name(pair.second);
 }
 
 }  // namespace
@@ -87,44 +82,39 @@ void writeJson(const std::string& path, const nlohmann::json& value) {
 }
 
 void writeLogCsv(const std::string& path, const Experiment& experiment, const RunResult& result) {
-  const Model& model = *experiment.model;
   const RunLog& log = result.log;
-  std::ofstream out = openForWriting(path);
-  const auto labels = operationalLabels(model);
-  std::vector<std::string> header = {"t"};
-  for (const char* group : {"xd_", "x_", "e_"})
-    for (const auto& l : labels) header.push_back(group + l);
-  for (const char* group : {"q", "qdot", "qest", "qdd"})
-    for (int i = 0; i < model.n; ++i) header.push_back(std::string(group) + std::to_string(i + 1));
-  for (const auto& c : model.cables) header.push_back("f_" + c.name);
-  for (int j = 0; j < model.p; ++j) header.push_back("tau" + std::to_string(model.activeDofs[j] + 1));
-  header.push_back("K");
-  header.push_back("dmin");
-  header.push_back("status");
-  header.push_back("step_us");
-  const InterferenceSettings& inter = experiment.controller.interference;
-  const bool pairs = inter.common.enabled && log.pairDistance.cols() > 0;
-  if (pairs)
-    for (const auto& pair : inter.pairs) header.push_back("d_" + interferenceLabel(model, pair));
-  for (size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << header[i];
-  out << "\n";
-  auto row = [&](const MatX& m, int k) {
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out << "," << m(k, j);
-  };
+  CsvLogWriter writer(path, experiment);
+  writer.begin(log.rows);
+  VecX xd, x, e, q, qdot, qEst, qdd, a, pairs;
+  StepRecord rec;
+  rec.xd = &xd;
+  rec.x = &x;
+  rec.e = &e;
+  rec.q = &q;
+  rec.qdot = &qdot;
+  rec.qEst = &qEst;
+  rec.qdd = &qdd;
+  rec.a = &a;
+  rec.pairDistances = log.pairDistance.cols() > 0 ? &pairs : nullptr;
   for (int k = 0; k < log.rows; ++k) {
-    out << log.t[k];
-    row(log.xd, k);
-    row(log.x, k);
-    row(log.e, k);
-    row(log.q, k);
-    row(log.qdot, k);
-    row(log.qEst, k);
-    row(log.qdd, k);
-    row(log.a, k);
-    out << "," << log.K[k] << "," << log.dmin[k] << "," << stepStatusName(log.status[k]) << "," << log.stepTimeUs[k];
-    if (pairs) row(log.pairDistance, k);
-    out << "\n";
+    rec.k = k;
+    rec.t = log.t[k];
+    xd = log.xd.row(k).transpose();
+    x = log.x.row(k).transpose();
+    e = log.e.row(k).transpose();
+    q = log.q.row(k).transpose();
+    qdot = log.qdot.row(k).transpose();
+    qEst = log.qEst.row(k).transpose();
+    qdd = log.qdd.row(k).transpose();
+    a = log.a.row(k).transpose();
+    if (rec.pairDistances) pairs = log.pairDistance.row(k).transpose();
+    rec.K = log.K[k];
+    rec.dmin = log.dmin[k];
+    rec.status = log.status[k];
+    rec.stepTimeUs = log.stepTimeUs[k];
+    writer.record(rec);
   }
+  writer.end(log.rows);
 }
 
 void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,

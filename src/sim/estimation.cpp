@@ -82,46 +82,52 @@ FkResult ForwardKinematicsSolver::solve(const VecX& lengths, const VecX& activeV
   return result;
 }
 
-StateEstimator::StateEstimator(const Model& model, const SensingSettings& settings)
-    : model_(model),
-      settings_(settings),
-      data_(model),
-      fk_(model, settings.fk),
-      q_(model.qInitial),
-      qdot_(VecX::Zero(model.n)),
-      qPrev_(model.qInitial),
-      lengths_(VecX::Zero(model.m)),
-      active_(VecX::Zero(model.p)) {}
+Sensor::Sensor(const Model& model, const SensingSettings& settings)
+    : model_(model), settings_(settings), data_(model) {}
 
-void StateEstimator::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
-  q_ = q0;
-  qPrev_ = q0;
-  qdot_ = qdot0;
+void Sensor::reset(std::uint64_t seed) {
   rng_.seed(seed);
   normal_.reset();
 }
 
-bool StateEstimator::update(const VecX& qTrue, const VecX& qdotTrue, double Ts) noexcept {
-  if (settings_.perfect) {
-    q_ = qTrue;
-    qdot_ = qdotTrue;
-    return true;
-  }
+void Sensor::measure(const VecX& qTrue, VecX& lengths, VecX& active) noexcept {
   updateCableKinematics(model_, data_, qTrue);
-  lengths_ = data_.l;
-  for (int c = 0; c < model_.m; ++c) lengths_[c] += settings_.lengthNoiseStd * normal_(rng_);
+  lengths = data_.l;
+  for (int c = 0; c < model_.m; ++c) lengths[c] += settings_.lengthNoiseStd * normal_(rng_);
   for (int j = 0; j < model_.p; ++j)
-    active_[j] = qTrue[model_.activeDofs[j]] + settings_.encoderNoiseStd * normal_(rng_);
+    active[j] = qTrue[model_.activeDofs[j]] + settings_.encoderNoiseStd * normal_(rng_);
+}
+
+StateEstimator::StateEstimator(const Model& model, const SensingSettings& settings)
+    : settings_(settings),
+      fk_(model, settings.fk),
+      q_(model.qInitial),
+      qdot_(VecX::Zero(model.n)),
+      qPrev_(model.qInitial) {}
+
+void StateEstimator::reset(const VecX& q0, const VecX& qdot0) {
+  q_ = q0;
+  qPrev_ = q0;
+  qdot_ = qdot0;
+  fkResult_ = FkResult{};
+}
+
+void StateEstimator::setExact(const VecX& q, const VecX& qdot) {
+  q_ = q;
+  qdot_ = qdot;
+}
+
+bool StateEstimator::estimate(const VecX& lengths, const VecX& active, double dt) noexcept {
   qPrev_ = q_;
-  fkResult_ = fk_.solve(lengths_, active_, q_);
+  fkResult_ = fk_.solve(lengths, active, q_);
   if (!q_.allFinite()) {
     q_ = qPrev_;
     return false;
   }
   // Velocity: backward difference, first-order low-pass filtered.
   const double gain =
-      settings_.velocityCutoffHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * settings_.velocityCutoffHz * Ts) : 1.0;
-  qdot_ += gain * ((q_ - qPrev_) / Ts - qdot_);
+      settings_.velocityCutoffHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * settings_.velocityCutoffHz * dt) : 1.0;
+  qdot_ += gain * ((q_ - qPrev_) / dt - qdot_);
   return fkResult_.converged || fkResult_.residual < 1e-6;
 }
 

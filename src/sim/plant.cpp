@@ -53,50 +53,78 @@ bool Integrator::integrate(const Model& model, Data& data, VecX& q, VecX& qdot, 
   return true;
 }
 
-Plant::Plant(const Model& controllerModel, const PlantSettings& settings)
-    : controllerModel_(controllerModel),
+LengthCommander::LengthCommander(const Model& model, const PlantSettings& settings)
+    : model_(model),
       settings_(settings),
+      data_(model),
+      integrator_(model),
+      qPred_(model.qInitial),
+      qdotPred_(VecX::Zero(model.n)),
+      qTrial_(model.qInitial),
+      qdotTrial_(VecX::Zero(model.n)),
+      lengths_(VecX::Zero(model.m)),
+      rates_(VecX::Zero(model.m)),
+      active_(VecX::Zero(model.p)),
+      activeRates_(VecX::Zero(model.p)) {}
+
+void LengthCommander::reset(const VecX& q0, const VecX& qdot0) {
+  qPred_ = q0;
+  qdotPred_ = qdot0;
+  updateCableKinematics(model_, data_, q0);
+  lengths_ = data_.l;
+  rates_.noalias() = data_.L * qdot0;
+  for (int j = 0; j < model_.p; ++j) {
+    active_[j] = q0[model_.activeDofs[j]];
+    activeRates_[j] = qdot0[model_.activeDofs[j]];
+  }
+}
+
+bool LengthCommander::command(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst) noexcept {
+  // From the estimate (noise becomes commanded motion) or from the previous prediction (the
+  // smooth commanded motion the length-controlled robot follows).
+  qTrial_ = settings_.predictFrom == PredictionStart::Estimate ? qEst : qPred_;
+  qdotTrial_ = settings_.predictFrom == PredictionStart::Estimate ? qdotEst : qdotPred_;
+  if (!integrator_.integrate(model_, data_, qTrial_, qdotTrial_, a, Ts, settings_.substeps)) return false;
+  qPred_ = qTrial_;
+  qdotPred_ = qdotTrial_;
+  updateCableKinematics(model_, data_, qPred_);
+  lengths_ = data_.l;
+  rates_.noalias() = data_.L * qdotPred_;
+  for (int j = 0; j < model_.p; ++j) {
+    active_[j] = qPred_[model_.activeDofs[j]];
+    activeRates_[j] = qdotPred_[model_.activeDofs[j]];
+  }
+  return true;
+}
+
+Plant::Plant(const Model& controllerModel, const PlantSettings& settings)
+    : settings_(settings),
       truth_(std::make_unique<Model>(perturbedModel(controllerModel, settings))),
       truthData_(*truth_),
-      predictData_(controllerModel),
       integrator_(controllerModel),
+      commander_(controllerModel, settings),
       fk_(std::make_unique<ForwardKinematicsSolver>(*truth_)),
       q_(controllerModel.qInitial),
-      qdot_(VecX::Zero(controllerModel.n)),
-      qPred_(VecX::Zero(controllerModel.n)),
-      qdotPred_(VecX::Zero(controllerModel.n)),
-      lengthCommand_(VecX::Zero(controllerModel.m)),
-      activeCommand_(VecX::Zero(controllerModel.p)) {}
+      qdot_(VecX::Zero(controllerModel.n)) {}
 
 Plant::~Plant() = default;
 
 void Plant::reset(const VecX& q0, const VecX& qdot0) {
   q_ = q0;
   qdot_ = qdot0;
+  commander_.reset(q0, qdot0);
 }
 
 bool Plant::step(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst) noexcept {
   if (settings_.mode == ActuationMode::Force) {
     return integrator_.integrate(*truth_, truthData_, q_, qdot_, a, Ts, settings_.substeps);
   }
-  // Length mode: predict with the controller's model over one period, from the last command (the
-  // smooth commanded motion the length-controlled robot follows) or from the state estimate.
-  if (settings_.predictFrom == PredictionStart::Estimate) {
-    qPred_ = qEst;
-    qdotPred_ = qdotEst;
-  } else {
-    qPred_ = q_;
-    qdotPred_ = qdot_;
-  }
-  if (!integrator_.integrate(controllerModel_, predictData_, qPred_, qdotPred_, a, Ts, settings_.substeps)) return false;
-  updateCableKinematics(controllerModel_, predictData_, qPred_);
-  lengthCommand_ = predictData_.l;
-  for (int j = 0; j < controllerModel_.p; ++j) activeCommand_[j] = qPred_[controllerModel_.activeDofs[j]];
-  // The plant's pose: forward kinematics of the commanded lengths, from its current pose.
-  VecX& q = q_;
-  q = qPred_;  // the prediction is the natural starting guess (exact when the kinematics agree)
-  const FkResult fk = fk_->solve(lengthCommand_, activeCommand_, q);
-  qdot_ = qdotPred_;
+  if (!commander_.command(a, Ts, qEst, qdotEst)) return false;
+  // The plant's pose: forward kinematics of the commanded lengths, started at the prediction
+  // (exact when the kinematics agree).
+  q_ = commander_.qPredicted();
+  const FkResult fk = fk_->solve(commander_.lengths(), commander_.active(), q_);
+  qdot_ = commander_.qdotPredicted();
   return fk.converged && q_.allFinite() && qdot_.allFinite();
 }
 

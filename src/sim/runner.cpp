@@ -14,14 +14,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double percentile(VecX& sorted, double p) {
-  if (sorted.size() == 0) return kNaN;
-  const double pos = p * static_cast<double>(sorted.size() - 1);
-  const auto lo = static_cast<Eigen::Index>(std::floor(pos));
-  const auto hi = std::min<Eigen::Index>(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
 int stepsFor(const Trajectory& trajectory, const RunSettings& run) {
   const double duration = run.duration > 0.0 ? run.duration : trajectory.duration();
   const double steps = duration * run.frequency;
@@ -33,42 +25,6 @@ int stepsFor(const Trajectory& trajectory, const RunSettings& run) {
 
 }  // namespace
 
-void RunLog::resize(int steps, int r, int n, int na, int pairs) {
-  rows = steps;
-  t.setZero(steps);
-  xd.setZero(steps, r);
-  x.setZero(steps, r);
-  e.setZero(steps, r);
-  q.setZero(steps, n);
-  qdot.setZero(steps, n);
-  qEst.setZero(steps, n);
-  qdd.setZero(steps, n);
-  a.setZero(steps, na);
-  K.setZero(steps);
-  dmin.setZero(steps);
-  pairDistance.setZero(steps, pairs);
-  status.assign(steps, StepStatus::Ok);
-  stepTimeUs.setZero(steps);
-}
-
-void RunLog::truncate(int steps) {
-  rows = steps;
-  t.conservativeResize(steps);
-  xd.conservativeResize(steps, Eigen::NoChange);
-  x.conservativeResize(steps, Eigen::NoChange);
-  e.conservativeResize(steps, Eigen::NoChange);
-  q.conservativeResize(steps, Eigen::NoChange);
-  qdot.conservativeResize(steps, Eigen::NoChange);
-  qEst.conservativeResize(steps, Eigen::NoChange);
-  qdd.conservativeResize(steps, Eigen::NoChange);
-  a.conservativeResize(steps, Eigen::NoChange);
-  K.conservativeResize(steps);
-  dmin.conservativeResize(steps);
-  pairDistance.conservativeResize(steps, Eigen::NoChange);
-  status.resize(steps);
-  stepTimeUs.conservativeResize(steps);
-}
-
 Simulation::Simulation(std::shared_ptr<const Model> model, std::shared_ptr<const Trajectory> trajectory,
                        const ControllerSettings& controller, const PlantSettings& plant, const SensingSettings& sensing,
                        const RunSettings& run)
@@ -76,13 +32,17 @@ Simulation::Simulation(std::shared_ptr<const Model> model, std::shared_ptr<const
       trajectory_(std::move(trajectory)),
       controller_(*model_, controller),
       plant_(*model_, plant),
+      sensing_(sensing),
+      sensor_(*model_, sensing),
       estimator_(*model_, sensing),
       run_(run),
       truthData_(*model_),
       ref_(model_->r),
       out_(*model_),
       eTrue_(VecX::Zero(model_->r)),
-      sqErr_(VecX::Zero(model_->r)) {
+      lengths_(VecX::Zero(model_->m)),
+      active_(VecX::Zero(model_->p)),
+      metrics_(*model_, controller_.interference() != nullptr) {
   if (!trajectory_) throw ConfigError("simulation: no trajectory");
   if (trajectory_->dim() != model_->r)
     throw ConfigError("simulation: the trajectory has " + std::to_string(trajectory_->dim()) +
@@ -94,38 +54,57 @@ Simulation::Simulation(std::shared_ptr<const Model> model, std::shared_ptr<const
   if (run_.q0.size() != model_->n || run_.qdot0.size() != model_->n)
     throw ConfigError("simulation: the initial state needs n = " + std::to_string(model_->n) + " values");
   steps_ = stepsFor(*trajectory_, run_);
-  stepTimes_.setZero(steps_);
 }
 
 RunResult Simulation::run(const VecX& theta, std::uint64_t seed, bool keepLog, const ProgressCallback& progress) {
+  const int pairs = controller_.interference() ? static_cast<int>(controller_.interference()->pairDistances().size()) : 0;
+  RunLog log(model_->r, model_->n, model_->m + model_->p, pairs);
+  RunResult result = run(theta, seed, keepLog ? &log : nullptr, progress);
+  if (keepLog) result.log = std::move(log);
+  return result;
+}
+
+RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* recorder,
+                          const ProgressCallback& progress) {
   const auto wallStart = std::chrono::steady_clock::now();
   const Model& model = *model_;
-  const int n = model.n, m = model.m, na = model.m + model.p;
   const double Ts = 1.0 / run_.frequency;
-  const int pairs = controller_.interference() ? static_cast<int>(controller_.interference()->pairDistances().size()) : 0;
+  const SensingSettings& sensing = sensing_;
+  const VecX* pairDistances = controller_.interference() ? &controller_.interference()->pairDistances() : nullptr;
 
   RunResult result;
-  RunLog& log = result.log;
-  if (keepLog) log.resize(steps_, model.r, n, na, pairs);
-
+  if (recorder) recorder->begin(steps_);
   controller_.reset();
   plant_.reset(run_.q0, run_.qdot0);
-  estimator_.reset(run_.q0, run_.qdot0, seed);
-  sqErr_.setZero();
-  RunMetrics& mt = result.metrics;
-  double forceNormSum = 0.0, directNormSum = 0.0, pc2 = 0.0, pd2 = 0.0;
-  mt.minManipulability = std::numeric_limits<double>::infinity();
-  mt.minDistance = pairs > 0 ? std::numeric_limits<double>::infinity() : kNaN;
+  sensor_.reset(seed);
+  estimator_.reset(run_.q0, run_.qdot0);
+  metrics_.reset();
   int consecutiveFailures = 0;
   int done = 0;
   const int progressEvery = std::max(1, steps_ / 100);
   std::string failure;
+  StepRecord rec;
+  rec.xd = &ref_.x;
+  rec.x = &truthData_.x;
+  rec.e = &eTrue_;
+  rec.q = &plant_.q();
+  rec.qdot = &plant_.qdot();
+  rec.qEst = &estimator_.q();
+  rec.qdd = &out_.qdd;
+  rec.a = &out_.a;
+  rec.pairDistances = pairDistances;
 
   for (int k = 0; k < steps_; ++k) {
     const double t = k * Ts;
     // Sensing and estimation (the first step starts from the known initial state).
-    if (k > 0 && !estimator_.update(plant_.q(), plant_.qdot(), Ts)) {
-      failure = "state estimation: forward kinematics from the cable lengths did not converge";
+    if (k > 0) {
+      if (sensing.perfect) {
+        estimator_.setExact(plant_.q(), plant_.qdot());
+      } else {
+        sensor_.measure(plant_.q(), lengths_, active_);
+        if (!estimator_.estimate(lengths_, active_, Ts))
+          failure = "state estimation: forward kinematics from the cable lengths did not converge";
+      }
     }
     trajectory_->evaluate(t, ref_.x, ref_.xd, ref_.xdd);
     controller_.step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
@@ -134,51 +113,22 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, bool keepLog, c
     linkPoses(model, truthData_, plant_.q());
     operationalPose(model, truthData_);
     operationalError(model, truthData_, ref_.x, eTrue_);
-    sqErr_ += eTrue_.cwiseAbs2();
-    const double forceNorm = out_.a.head(m).norm();
-    const double directNorm = out_.a.tail(model.p).norm();
-    forceNormSum += forceNorm;
-    directNormSum += directNorm;
-    pc2 += forceNorm * forceNorm;
-    pd2 += directNorm * directNorm;
-    if (std::isfinite(out_.manipulability)) mt.minManipulability = std::min(mt.minManipulability, out_.manipulability);
-    if (pairs > 0 && std::isfinite(out_.minDistance)) mt.minDistance = std::min(mt.minDistance, out_.minDistance);
-    stepTimes_[k] = out_.stepTimeUs;
-    if (out_.status != StepStatus::Ok) ++mt.qpFailures;
-
-    if (keepLog) {
-      log.t[k] = t;
-      log.xd.row(k) = ref_.x.transpose();
-      log.x.row(k) = truthData_.x.transpose();
-      log.e.row(k) = eTrue_.transpose();
-      log.q.row(k) = plant_.q().transpose();
-      log.qdot.row(k) = plant_.qdot().transpose();
-      log.qEst.row(k) = estimator_.q().transpose();
-      log.qdd.row(k) = out_.qdd.transpose();
-      log.a.row(k) = out_.a.transpose();
-      log.K[k] = out_.manipulability;
-      log.dmin[k] = pairs > 0 ? out_.minDistance : kNaN;
-      if (pairs > 0) log.pairDistance.row(k) = controller_.interference()->pairDistances().transpose();
-      log.status[k] = out_.status;
-      log.stepTimeUs[k] = out_.stepTimeUs;
+    const double dmin = pairDistances ? out_.minDistance : kNaN;
+    metrics_.add(eTrue_, out_.a, out_.manipulability, dmin, out_.status, out_.stepTimeUs);
+    if (recorder) {
+      rec.k = k;
+      rec.t = t;
+      rec.K = out_.manipulability;
+      rec.dmin = dmin;
+      rec.status = out_.status;
+      rec.stepTimeUs = out_.stepTimeUs;
+      recorder->record(rec);
     }
     done = k + 1;
 
     // Failure detection.
     consecutiveFailures = out_.status == StepStatus::Ok ? 0 : consecutiveFailures + 1;
-    const double errorNorm = eTrue_.norm();
-    if (failure.empty()) {
-      if (!plant_.q().allFinite() || !plant_.qdot().allFinite()) {
-        failure = "the state became non-finite";
-      } else if (!(errorNorm <= run_.failure.maxError)) {
-        std::ostringstream s;
-        s << "tracking error " << errorNorm << " passed the bound " << run_.failure.maxError;
-        failure = s.str();
-      } else if (consecutiveFailures >= run_.failure.maxQpFailures) {
-        failure = "the QP failed for " + std::to_string(consecutiveFailures) + " consecutive steps (" +
-                  stepStatusName(out_.status) + ")";
-      }
-    }
+    if (failure.empty()) failure = runFailure(run_.failure, plant_.q(), plant_.qdot(), eTrue_, consecutiveFailures, out_.status);
     if (failure.empty() && k + 1 < steps_ && !plant_.step(out_.a, Ts, estimator_.q(), estimator_.qdot())) {
       failure = plant_.settings().mode == ActuationMode::Length
                     ? "plant: the commanded cable lengths could not be reached, or the state became non-finite"
@@ -191,28 +141,29 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, bool keepLog, c
     if (progress && (k % progressEvery == 0)) progress(k, steps_);
   }
   if (progress) progress(done, steps_);
+  if (recorder) recorder->end(done);
 
   result.success = failure.empty();
   result.failureReason = failure;
   if (result.success) result.failureTime = kNaN;
-  if (keepLog && done < steps_) log.truncate(done);
-
-  mt.steps = done;
-  mt.rmse = (sqErr_ / std::max(1, done)).cwiseSqrt();
-  mt.avgCableForceNorm = forceNormSum / std::max(1, done);
-  mt.avgDirectNorm = model.p > 0 ? directNormSum / std::max(1, done) : kNaN;
-  mt.PE = std::sqrt(sqErr_.sum());
-  mt.PC = std::sqrt(pc2);
-  mt.PD = std::sqrt(pd2);
-  if (!std::isfinite(mt.minManipulability)) mt.minManipulability = kNaN;
-  VecX times = stepTimes_.head(done);
-  std::sort(times.data(), times.data() + times.size());
-  mt.stepMeanUs = done > 0 ? times.mean() : kNaN;
-  mt.stepP50Us = percentile(times, 0.5);
-  mt.stepP99Us = percentile(times, 0.99);
-  mt.stepMaxUs = done > 0 ? times[done - 1] : kNaN;
+  result.metrics = metrics_.finish();
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   return result;
+}
+
+std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                       int consecutiveQpFailures, StepStatus status) {
+  if (!q.allFinite() || !qdot.allFinite()) return "the state became non-finite";
+  const double errorNorm = e.norm();
+  if (!(errorNorm <= settings.maxError)) {
+    std::ostringstream s;
+    s << "tracking error " << errorNorm << " passed the bound " << settings.maxError;
+    return s.str();
+  }
+  if (consecutiveQpFailures >= settings.maxQpFailures)
+    return "the QP failed for " + std::to_string(consecutiveQpFailures) + " consecutive steps (" +
+           stepStatusName(status) + ")";
+  return {};
 }
 
 }  // namespace trispace

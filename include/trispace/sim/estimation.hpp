@@ -52,28 +52,44 @@ struct SensingSettings {
   ForwardKinematicsSettings fk;
 };
 
-class StateEstimator {
+// The sensors of a robot: cable lengths with additive white Gaussian noise and active-joint
+// encoders with their own, drawn from one stream (lengths first, then encoders, every sample).
+class Sensor {
  public:
-  StateEstimator(const Model& model, const SensingSettings& settings);
-  // Starts a run at the known initial state, with the noise stream `seed`.
-  void reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed);
-  // Measures the true state (cable lengths with noise, encoders) and estimates q and qdot.
-  // Returns false when forward kinematics did not converge (the estimate is then kept finite).
-  bool update(const VecX& qTrue, const VecX& qdotTrue, double Ts) noexcept;
-
-  const VecX& q() const { return q_; }
-  const VecX& qdot() const { return qdot_; }
-  const VecX& measuredLengths() const { return lengths_; }
-  const FkResult& lastFk() const { return fkResult_; }
+  Sensor(const Model& model, const SensingSettings& settings);
+  void reset(std::uint64_t seed);
+  // A sample at the true state qTrue: m lengths and p active-joint values.
+  void measure(const VecX& qTrue, VecX& lengths, VecX& active) noexcept;
 
  private:
   const Model& model_;
   SensingSettings settings_;
   Data data_;
-  ForwardKinematicsSolver fk_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  VecX q_, qdot_, qPrev_, lengths_, active_;
+};
+
+// q from measured cable lengths and encoders (forward kinematics, warm-started at the last
+// estimate) and qdot by differencing, optionally low-pass filtered.
+class StateEstimator {
+ public:
+  StateEstimator(const Model& model, const SensingSettings& settings);
+  // Starts a run at the known initial state.
+  void reset(const VecX& q0, const VecX& qdot0);
+  // A new sample taken dt after the previous one. Returns false when forward kinematics did not
+  // converge (the estimate is then kept finite).
+  bool estimate(const VecX& lengths, const VecX& active, double dt) noexcept;
+  // Perfect sensing: the estimate is the true state.
+  void setExact(const VecX& q, const VecX& qdot);
+
+  const VecX& q() const { return q_; }
+  const VecX& qdot() const { return qdot_; }
+  const FkResult& lastFk() const { return fkResult_; }
+
+ private:
+  SensingSettings settings_;
+  ForwardKinematicsSolver fk_;
+  VecX q_, qdot_, qPrev_;
   FkResult fkResult_;
 };
 

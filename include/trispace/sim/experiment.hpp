@@ -33,6 +33,14 @@ struct LearningSettings {
   enum class Noise { Common, PerIteration, PerEvaluation } noise = Noise::Common;
 };
 
+// What the online runner accepts from a robot (online/watchdog.hpp; the experiment's `online:`).
+struct WatchdogSettings {
+  double maxAgePeriods = 2.0;     // feedback older than this many control periods is stale
+  double startupTimeout = 5.0;    // s: how long to wait for the first valid sample
+  VecX lengthMin, lengthMax;      // m per cable (empty: 0 and the longest the cable can be)
+  double jointMargin = 0.1;       // active joints: accepted within their range widened by this fraction
+};
+
 struct Experiment {
   std::string name;
   std::string description;
@@ -44,6 +52,8 @@ struct Experiment {
   PlantSettings plant;
   SensingSettings sensing;
   RunSettings run;
+  RobotSettings robot;        // the simulated robot behind the online seam (`robot:`)
+  WatchdogSettings watchdog;  // `online:`
   std::uint64_t seed = 1;
   bool hasLearning = false;
   LearningSettings learning;

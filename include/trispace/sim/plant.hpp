@@ -34,6 +34,11 @@ struct PlantSettings {
   std::uint64_t seed = 1;
 };
 
+// The simulated robot of the online path (online/sim_robot.hpp; an experiment's `robot:`).
+struct RobotSettings {
+  double rate = 1000.0;  // Hz: the robot's own loop (plant ticks and sensor samples)
+};
+
 // A copy of the model with the plant's inertial parameters (identical when nothing is perturbed).
 Model perturbedModel(const Model& model, const PlantSettings& settings);
 
@@ -54,6 +59,33 @@ class Integrator {
 
 class ForwardKinematicsSolver;
 
+// The controller's side of length mode (the paper's hardware mode, Section IV-D, Fig. 2): the
+// controller's model integrates its forward dynamics over one period from a*, starting at the
+// state estimate (or at the previous prediction, settings.predictFrom); the predicted pose gives
+// the cable-length commands l = s1(q_pred), their rates L(q_pred) qdot_pred, and position
+// commands for the active joints. Allocation-free after construction.
+class LengthCommander {
+ public:
+  LengthCommander(const Model& model, const PlantSettings& settings);
+  void reset(const VecX& q0, const VecX& qdot0);
+  // Returns false when the prediction became non-finite (the commands are then the last ones).
+  bool command(const VecX& a, double Ts, const VecX& qEst, const VecX& qdotEst) noexcept;
+
+  const VecX& lengths() const { return lengths_; }
+  const VecX& rates() const { return rates_; }
+  const VecX& active() const { return active_; }           // p: active-joint positions
+  const VecX& activeRates() const { return activeRates_; }  // p
+  const VecX& qPredicted() const { return qPred_; }
+  const VecX& qdotPredicted() const { return qdotPred_; }
+
+ private:
+  const Model& model_;
+  PlantSettings settings_;
+  Data data_;
+  Integrator integrator_;
+  VecX qPred_, qdotPred_, qTrial_, qdotTrial_, lengths_, rates_, active_, activeRates_;
+};
+
 class Plant {
  public:
   // controllerModel: the model the controller uses (and, in length mode, predicts with).
@@ -69,17 +101,17 @@ class Plant {
   const VecX& q() const { return q_; }
   const VecX& qdot() const { return qdot_; }
   const Model& truth() const { return *truth_; }
-  const VecX& lengthCommand() const { return lengthCommand_; }
+  const VecX& lengthCommand() const { return commander_.lengths(); }
   const PlantSettings& settings() const { return settings_; }
 
  private:
-  const Model& controllerModel_;
   PlantSettings settings_;
   std::unique_ptr<Model> truth_;
-  Data truthData_, predictData_;
+  Data truthData_;
   Integrator integrator_;
+  LengthCommander commander_;
   std::unique_ptr<ForwardKinematicsSolver> fk_;
-  VecX q_, qdot_, qPred_, qdotPred_, lengthCommand_, activeCommand_;
+  VecX q_, qdot_;
 };
 
 }  // namespace trispace

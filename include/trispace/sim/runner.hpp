@@ -14,6 +14,7 @@
 #include "trispace/control/controller.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/plant.hpp"
+#include "trispace/sim/recorder.hpp"
 #include "trispace/trajectory/trajectory.hpp"
 
 namespace trispace {
@@ -23,40 +24,16 @@ struct FailureSettings {
   int maxQpFailures = 5;  // consecutive steps without a QP solution
 };
 
+// Why a run must stop at this step, or empty: a non-finite state, the tracking error past its
+// bound, or too many consecutive QP failures.
+std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                       int consecutiveQpFailures, StepStatus status);
+
 struct RunSettings {
   double frequency = 100.0;  // Hz: the control rate
   double duration = 0.0;     // s; 0 = the trajectory's duration
   VecX q0, qdot0;            // initial state (empty: the model's q_initial, at rest)
   FailureSettings failure;
-};
-
-// Per-step record; row k is control step k at t = k / frequency.
-struct RunLog {
-  int rows = 0;
-  VecX t;
-  MatX xd, x, e;     // r columns: reference, true pose, true error (orientation rows: SO(3))
-  MatX q, qdot;      // n: true state
-  MatX qEst;         // n: the estimate the controller used
-  MatX qdd, a;       // n and m + p: the controller's outputs
-  VecX K, dmin;      // manipulability and smallest interference distance (NaN without the term)
-  MatX pairDistance; // one column per interference pair (empty without the term)
-  std::vector<StepStatus> status;
-  VecX stepTimeUs;
-  void resize(int steps, int r, int n, int na, int pairs);
-  void truncate(int steps);
-};
-
-// The paper's Table II columns and the performance indices of eqs (40)-(42).
-struct RunMetrics {
-  VecX rmse;                         // per operational axis
-  double avgCableForceNorm = 0.0;    // mean_k ||f_k||
-  double avgDirectNorm = 0.0;        // mean_k ||tau_k|| (NaN when p = 0)
-  double minManipulability = 0.0;
-  double minDistance = 0.0;          // NaN without an interference term
-  double stepMeanUs = 0, stepP50Us = 0, stepP99Us = 0, stepMaxUs = 0;
-  int steps = 0;
-  int qpFailures = 0;                // steps whose QP was not solved
-  double PE = 0, PC = 0, PD = 0;     // ||E||_F, ||A_C||_F, ||A_D||_F
 };
 
 struct RunResult {
@@ -78,8 +55,11 @@ class Simulation {
              const ControllerSettings& controller, const PlantSettings& plant, const SensingSettings& sensing,
              const RunSettings& run);
 
-  // Runs the whole trajectory with parameters theta (eq 24) and the noise stream `seed`.
-  // keepLog = false records only the metrics (what learning needs).
+  // Runs the whole trajectory with parameters theta (eq 24) and the noise stream `seed`, handing
+  // every step to `recorder` (none: only the metrics, what learning needs).
+  RunResult run(const VecX& theta, std::uint64_t seed, RunRecorder* recorder,
+                const ProgressCallback& progress = {});
+  // The same with the log kept in memory in RunResult::log (keepLog = false: metrics only).
   RunResult run(const VecX& theta, std::uint64_t seed, bool keepLog = true, const ProgressCallback& progress = {});
 
   const Model& model() const { return *model_; }
@@ -93,13 +73,16 @@ class Simulation {
   std::shared_ptr<const Trajectory> trajectory_;
   ReactiveController controller_;
   Plant plant_;
+  SensingSettings sensing_;
+  Sensor sensor_;
   StateEstimator estimator_;
   RunSettings run_;
   int steps_ = 0;
   Data truthData_;
   Reference ref_;
   StepOutput out_;
-  VecX eTrue_, sqErr_, stepTimes_;
+  VecX eTrue_, lengths_, active_;
+  MetricsAccumulator metrics_;
 };
 
 }  // namespace trispace

@@ -1,0 +1,143 @@
+// trispace run EXPERIMENT --robot sim|ros [--ns NAME] [-o DIR] [--duration S]
+//   [--realtime|--as-fast-as-possible] [--set ...]: the controller online against a robot.
+#include <csignal>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "progress.hpp"
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/io/log_writer.hpp"
+#include "trispace/io/online_io.hpp"
+#include "trispace/io/run_io.hpp"
+#include "trispace/online/async_recorder.hpp"
+#include "trispace/online/sim_robot.hpp"
+#ifdef TRISPACE_WITH_ROS
+#include "trispace/ros/ros_robot.hpp"
+#endif
+
+namespace trispace::cli {
+
+namespace {
+
+std::atomic<int> gStopSignal{0};
+
+extern "C" void onStopSignal(int signal) { gStopSignal.store(signal); }
+
+struct RunOptions {
+  std::string experiment, output, robot = "sim", ns = "/trispace";
+  std::vector<std::string> overrides;
+  double duration = 0.0;
+  bool realtime = false, asFast = false, quiet = false, noPriority = false;
+  double maxAge = 0.0;
+};
+
+// Exit codes: 0 success; 4 a safe stop (lost feedback, a failed run); 130 / 143 stopped by SIGINT / SIGTERM.
+int exitCodeFor(const OnlineResult& r) {
+  if (!r.safeStop.triggered) return 0;
+  if (gStopSignal.load() == SIGINT) return 130;
+  if (gStopSignal.load() == SIGTERM) return 143;
+  return 4;
+}
+
+}  // namespace
+
+std::unique_ptr<Robot> makeRobot(const Experiment& ex, const std::string& kind, const std::string& ns) {
+  if (kind == "sim") {
+    auto robot = std::make_unique<SimulatedRobot>(*ex.model, ex.plant, ex.sensing, ex.robot);
+    robot->reset(ex.run.q0.size() ? ex.run.q0 : ex.model->qInitial,
+                 ex.run.qdot0.size() ? ex.run.qdot0 : VecX::Zero(ex.model->n), ex.seed);
+    return robot;
+  }
+  if (kind == "ros") {
+#ifdef TRISPACE_WITH_ROS
+    return std::make_unique<RosRobot>(*ex.model, ns);
+#else
+    (void)ns;
+    throw ConfigError("--robot ros: this trispace was built without ROS (install Debian's ros-core, libroscpp-dev "
+                      "and libsensor-msgs-dev, then rebuild)");
+#endif
+  }
+  throw ConfigError("--robot " + kind + ": expected sim or ros");
+}
+
+void registerRun(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("run", "Run an experiment online against a robot (simulated or through ROS)");
+  cmd->add_option("experiment", opts->experiment, "Experiment file (YAML)")->required();
+  cmd->add_option("--robot", opts->robot, "sim (in this process) or ros (topics under --ns)")
+      ->check(CLI::IsMember({"sim", "ros"}));
+  cmd->add_option("--ns", opts->ns, "ROS namespace of the robot's topics (default /trispace)");
+  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>-run)");
+  cmd->add_option("--duration", opts->duration, "Seconds to run (default: the experiment's)")
+      ->check(CLI::PositiveNumber);
+  auto* rt = cmd->add_flag("--realtime", opts->realtime, "Pace the loop to the wall clock (default for --robot ros)");
+  cmd->add_flag("--as-fast-as-possible", opts->asFast, "Do not pace (the simulated robot only; default for sim)")
+      ->excludes(rt);
+  cmd->add_flag("--no-realtime-priority", opts->noPriority, "Do not ask for SCHED_FIFO and locked memory");
+  cmd->add_option("--max-feedback-age", opts->maxAge, "Watchdog limit in control periods (default: the experiment's, 2)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
+  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  cmd->callback([opts] {
+    const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
+    const std::string dir = opts->output.empty() ? "results/" + ex.name + "-run" : opts->output;
+    OnlineSettings settings;
+    settings.realtime = opts->robot == "ros" ? !opts->asFast : opts->realtime;
+    if (opts->robot == "ros" && opts->asFast)
+      throw ConfigError("--as-fast-as-possible: a ROS robot runs on the wall clock; use --robot sim");
+    settings.duration = opts->duration;
+    settings.watchdog = ex.watchdog;
+    if (opts->maxAge > 0) settings.watchdog.maxAgePeriods = opts->maxAge;
+    settings.lockMemory = settings.realtimeScheduling = !opts->noPriority;
+    settings.stopSignal = &gStopSignal;
+
+    // The threads the robot starts (ROS's I/O, the publisher) inherit a real-time class ten levels
+    // below the control loop's, so a loaded machine does not starve them either.
+    RealtimeStatus ioPriority;
+    if (settings.realtime && settings.realtimeScheduling)
+      ioPriority = enterRealtime(false, true, settings.priority - 10);
+    std::unique_ptr<Robot> robot = makeRobot(ex, opts->robot, opts->ns);
+    OnlineRunner runner(ex, *robot, settings);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
+    CsvLogWriter log(dir + "/log.csv", ex, true);
+    const int pairs = ex.controller.interference.common.enabled
+                          ? static_cast<int>(ex.controller.interference.pairs.size()) : 0;
+    AsyncRecorder recorder(log, *ex.model, pairs);
+
+    std::signal(SIGINT, onStopSignal);
+    std::signal(SIGTERM, onStopSignal);
+    ProgressBar bar("run " + ex.name + " (" + opts->robot + ")", !opts->quiet && runner.steps() >= 100);
+    const int every = std::max(1, runner.steps() / 100);
+    OnlineResult result = runner.run(ex.theta0, &recorder, [&](int done, int total) {
+      if (done % every == 0 || done == total) bar.update(done, total);
+    });
+    bar.finish();
+    leaveRealtime(ioPriority);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    result.logDropped = recorder.dropped();
+    writeJson(dir + "/summary.json", onlineRunSummary(ex, ex.theta0, result, opts->robot));
+    printRunSummary(ex, result.run, std::cout);
+    const LoopStats& l = result.loop;
+    std::cout << std::setprecision(4) << "  loop: period " << l.periodUs << " us";
+    if (settings.realtime)
+      std::cout << ", jitter p50 " << l.jitterP50Us << " us, p99 " << l.jitterP99Us << " us, max " << l.jitterMaxUs
+                << " us, " << l.deadlineMisses << " deadline misses; SCHED_FIFO "
+                << (l.realtimeScheduling ? "yes" : "no") << ", memory locked " << (l.memoryLocked ? "yes" : "no");
+    std::cout << "\n  feedback: " << result.feedback.samples << " samples, " << result.feedback.rejected
+              << " rejected, " << result.feedback.staleEvents << " stale events\n";
+    if (!recorder.error().empty()) std::cerr << "trispace run: the log could not be written: " << recorder.error() << "\n";
+    if (result.safeStop.triggered)
+      std::cerr << "trispace run: safe stop at t = " << result.safeStop.time << " s: " << result.safeStop.reason
+                << " (holding the last valid cable lengths)\n";
+    std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
+    const int code = exitCodeFor(result);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace trispace::cli

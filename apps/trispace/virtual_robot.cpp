@@ -1,0 +1,66 @@
+// trispace virtual-robot EXPERIMENT [--ns NAME] [--rate HZ] [--duration S] [--stats FILE]:
+// a stand-in for the robot and its low-level control, speaking only ROS (docs/ros.md).
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+
+#include "commands.hpp"
+#include "trispace/io/experiment_io.hpp"
+#ifdef TRISPACE_WITH_ROS
+#include "trispace/ros/virtual_robot.hpp"
+#endif
+
+namespace trispace::cli {
+
+namespace {
+
+std::atomic<int> gVirtualStop{0};
+extern "C" void onVirtualStop(int signal) { gVirtualStop.store(signal); }
+
+struct VirtualRobotCliOptions {
+  std::string experiment, ns = "/trispace", stats;
+  std::vector<std::string> overrides;
+  double rate = 0.0, duration = 0.0;
+};
+
+}  // namespace
+
+void registerVirtualRobot(CLI::App& app) {
+  auto opts = std::make_shared<VirtualRobotCliOptions>();
+  auto* cmd = app.add_subcommand("virtual-robot",
+                                 "Stand in for the robot over ROS: follow cable_commands, publish cable_states");
+  cmd->add_option("experiment", opts->experiment, "Experiment file (YAML): the robot, its start and its sensors")
+      ->required();
+  cmd->add_option("--ns", opts->ns, "ROS namespace of the topics (default /trispace)");
+  cmd->add_option("--rate", opts->rate, "Plant and sensor rate in Hz (default: the experiment's robot.rate, 1000)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--duration", opts->duration, "Stop after this many seconds (default: until SIGINT or SIGTERM)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--stats", opts->stats, "Write tick, command and latency statistics (JSON) here at exit");
+  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
+  cmd->callback([opts] {
+#ifdef TRISPACE_WITH_ROS
+    const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
+    VirtualRobotOptions o;
+    o.ns = opts->ns;
+    o.rate = opts->rate;
+    o.duration = opts->duration;
+    o.statsPath = opts->stats;
+    std::signal(SIGINT, onVirtualStop);
+    std::signal(SIGTERM, onVirtualStop);
+    std::cout << "trispace virtual-robot: " << ex.model->name << " under " << o.ns << " at "
+              << (o.rate > 0 ? o.rate : ex.robot.rate) << " Hz" << std::endl;
+    const VirtualRobotStats s = runVirtualRobot(ex, o, gVirtualStop);
+    std::cout << std::setprecision(4) << "trispace virtual-robot: stopped (" << s.stopReason << ") after " << s.ticks
+              << " ticks, " << s.commands << " commands; feedback -> command latency p50 " << s.latencyP50Us
+              << " us, p99 " << s.latencyP99Us << " us, max " << s.latencyMaxUs << " us; tick jitter p99 "
+              << s.tickJitterP99Us << " us\n";
+    if (s.stopReason.rfind("the plant failed", 0) == 0) throw CLI::RuntimeError(4);
+#else
+    throw ConfigError("virtual-robot: this trispace was built without ROS (install Debian's ros-core, "
+                      "libroscpp-dev, libsensor-msgs-dev, libvisualization-msgs-dev and libtf2-msgs-dev, then rebuild)");
+#endif
+  });
+}
+
+}  // namespace trispace::cli

@@ -1,0 +1,46 @@
+#pragma once
+// Hands the control loop's step records to another recorder on a thread of its own, through a
+// fixed ring of preallocated slots: record() copies and returns (no allocation, no lock, no
+// system call), so writing the log never delays a control period. When the ring is full the
+// record is dropped and counted, never waited for.
+
+#include <atomic>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "trispace/sim/recorder.hpp"
+
+namespace trispace {
+
+class AsyncRecorder : public RunRecorder {
+ public:
+  AsyncRecorder(RunRecorder& inner, const Model& model, int pairs, int capacity = 4096);
+  ~AsyncRecorder() override;
+  void begin(int plannedSteps) override;
+  void record(const StepRecord& step) override;
+  void end(int steps) override;  // drains the ring, then ends the inner recorder
+  long long dropped() const { return dropped_.load(); }
+  // The inner recorder's error (a full disk, say), empty when none; it stops the writing only.
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Slot {
+    StepRecord rec;
+    VecX xd, x, e, q, qdot, qEst, qdd, a, pairs;
+    OnlineStepInfo online;
+    bool hasPairs = false, hasOnline = false;
+  };
+  void drain();
+  void consume();
+
+  RunRecorder& inner_;
+  std::vector<Slot> slots_;
+  std::atomic<long long> head_{0}, tail_{0}, dropped_{0};
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+  std::string error_;
+};
+
+}  // namespace trispace

@@ -1,0 +1,86 @@
+#pragma once
+// The online runner (docs/online.md): the experiment's trajectory through the same controller,
+// estimator and length-mode prediction as `simulate`, against a Robot, on a fixed-rate loop with
+// absolute deadlines. Each period: read the newest feedback, reject what the watchdog refuses,
+// estimate q and qdot from the valid samples, run the reactive controller, send the commands,
+// and hand the step to a recorder. It stops in a safe stop, holding the last valid cable lengths
+// and active joints for the robot, when the feedback is lost, the run fails (tracking error
+// bound, QP failures, estimation), or a stop is requested (SIGINT, SIGTERM).
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "trispace/online/realtime.hpp"
+#include "trispace/online/robot.hpp"
+#include "trispace/online/watchdog.hpp"
+#include "trispace/sim/experiment.hpp"
+
+namespace trispace {
+
+struct OnlineSettings {
+  bool realtime = true;         // pace to the wall clock; false: as fast as possible (simulated robot)
+  double duration = 0.0;        // s; 0 = the experiment's
+  WatchdogSettings watchdog;
+  bool lockMemory = true;       // mlockall, when realtime
+  bool realtimeScheduling = true;
+  int priority = 80;            // SCHED_FIFO priority of the control thread
+  // Set (from a signal handler, say) to stop at the next period; stopReason names why.
+  const std::atomic<int>* stopSignal = nullptr;
+};
+
+struct LoopStats {
+  double periodUs = 0;
+  double jitterP50Us = 0, jitterP99Us = 0, jitterMaxUs = 0;  // wake-up after the deadline
+  int deadlineMisses = 0;      // periods whose work ended after the next deadline
+  bool realtimeScheduling = false, memoryLocked = false;
+  std::string realtimeDetail;  // why not, when not
+  double feedbackAgeP50Us = 0, feedbackAgeMaxUs = 0;
+};
+
+struct FeedbackStats {
+  long long samples = 0;   // new samples seen
+  long long rejected = 0;  // refused by the watchdog
+  int staleEvents = 0;     // times the newest valid sample became older than the limit
+  std::string lastRejection;
+};
+
+struct SafeStopInfo {
+  bool triggered = false;
+  std::string reason;
+  double time = 0.0;                      // s of trajectory time
+  double periodsAfterLastFeedback = 0.0;  // age of the last valid sample then, in periods
+};
+
+struct OnlineResult {
+  RunResult run;                  // outcome and metrics, as simulate's (log not kept)
+  LoopStats loop;
+  FeedbackStats feedback;
+  SafeStopInfo safeStop;
+  bool errorFromGroundTruth = false;  // the pose logged is the robot's true one (simulated robot)
+  long rssStartKb = 0, rssEndKb = 0;  // resident memory after 10 % of the steps and at the end
+  long long logDropped = 0;
+};
+
+// Called every period from the control loop (keep it cheap).
+using OnlineProgress = std::function<void(int step, int total)>;
+
+class OnlineRunner {
+ public:
+  OnlineRunner(const Experiment& experiment, Robot& robot, const OnlineSettings& settings);
+  ~OnlineRunner();
+  // One trajectory with parameters theta. The recorder receives every step from the loop thread;
+  // give it an AsyncRecorder so that writing never delays a period.
+  OnlineResult run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress = {});
+  int steps() const { return steps_; }
+
+ private:
+  struct Impl;
+  const Experiment& experiment_;
+  Robot& robot_;
+  OnlineSettings settings_;
+  int steps_ = 0;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace trispace

@@ -1,0 +1,73 @@
+#pragma once
+// The seam between the controller and a robot (docs/online.md). The online runner reads the
+// latest feedback and writes commands through a Robot; behind it is the in-process simulated
+// robot (sim_robot.hpp) or ROS topics (the ros/ adapter), so a lab swaps the virtual robot for
+// its own without touching the controller. Every call on the control path is noexcept and
+// allocation-free once the buffers are sized (Feedback and Command are sized from the Model).
+
+#include <limits>
+
+#include "trispace/model/model.hpp"
+
+namespace trispace {
+
+// Time on the runner's clock, in seconds since the run began (CLOCK_MONOTONIC minus the origin
+// the runner gives the robot; when not paced to the wall clock, the simulated run time).
+using Seconds = double;
+constexpr Seconds kNoTime = -std::numeric_limits<double>::infinity();
+
+// The latest sample of the robot's sensors.
+struct Feedback {
+  explicit Feedback(const Model& model);
+  Seconds stamp = kNoTime;    // when the robot took the sample (its own stamp, runner clock)
+  Seconds arrival = kNoTime;  // when it reached the runner; staleness is judged on this
+  unsigned long long sequence = 0;  // increases with every sample received (0: none yet)
+  double sourceStamp = 0.0;   // the robot's own stamp, on its own clock (ROS: header.stamp, s)
+  VecX lengths;    // m: cable lengths, m
+  VecX tensions;   // m: measured cable tensions, N (NaN without load cells)
+  bool hasTensions = false;
+  VecX active;     // p: active-joint positions, rad or m
+  Seconds activeStamp = kNoTime;
+};
+
+// What the controller sends each period. Length-controlled cables use lengths and rates (the
+// paper's hardware mode); forces are the controller's a* as feed-forward (or the command itself
+// for a force-controlled robot); active joints get positions and efforts.
+struct Command {
+  explicit Command(const Model& model);
+  Seconds stamp = kNoTime;   // when it was computed
+  Seconds period = 0.0;      // the controller's period: the lengths are for stamp + period
+  VecX lengths, rates;       // m: m and m/s
+  VecX forces;               // m: N
+  VecX activePositions;      // p
+  VecX activeRates;          // p
+  VecX activeEfforts;        // p: N or N m
+  bool hold = false;         // safe stop: hold these lengths and joint positions, no motion
+  double feedbackSourceStamp = 0.0;  // sourceStamp of the feedback it was computed from (latency)
+  // For monitors and visualisation: the estimate and the reference the command was computed at.
+  VecX qEstimate;            // n
+  VecX xDesired;             // r
+};
+
+class Robot {
+ public:
+  virtual ~Robot() = default;
+  virtual const char* kind() const = 0;  // "sim" or "ros"
+  // Copies the newest sample into `out`; false when none has arrived yet.
+  virtual bool latest(Feedback& out) noexcept = 0;
+  virtual void send(const Command& command) noexcept = 0;
+  // Lets a robot that lives in this process run until time `now` (the simulated robot integrates
+  // its plant; a remote robot runs by itself and ignores it).
+  virtual void advanceTo(Seconds now) noexcept { (void)now; }
+  // The CLOCK_MONOTONIC time (s) the runner's clock counts from; a robot that stamps arrivals
+  // itself (ROS) subtracts it.
+  virtual void setClockOrigin(Seconds monotonicOrigin) noexcept { (void)monotonicOrigin; }
+  // The true pose, where the robot knows it (the simulated robot); false otherwise.
+  virtual bool groundTruth(VecX& q, VecX& qdot) const noexcept {
+    (void)q;
+    (void)qdot;
+    return false;
+  }
+};
+
+}  // namespace trispace

@@ -1,0 +1,36 @@
+#pragma once
+// One writer thread hands the newest value to one reader thread with neither ever waiting for
+// the other: three slots, one owned by each side and one in the middle, swapped atomically.
+// A lock would let a low-priority writer, preempted while holding it, stall the real-time reader
+// (priority inversion); this cannot.
+
+#include <atomic>
+
+namespace trispace {
+
+template <class T>
+class TripleBuffer {
+ public:
+  // Every slot starts as a copy of `prototype` (sized buffers: no allocation afterwards).
+  explicit TripleBuffer(const T& prototype) : slots_{prototype, prototype, prototype} {}
+
+  // Writer: fill this slot, then publish().
+  T& writeSlot() { return slots_[back_]; }
+  void publish() { back_ = middle_.exchange(back_ | kFresh, std::memory_order_acq_rel) & kIndex; }
+
+  // Reader: true when a value newer than the last one read was published; read it in readSlot().
+  bool update() {
+    if (!(middle_.load(std::memory_order_acquire) & kFresh)) return false;
+    front_ = middle_.exchange(front_, std::memory_order_acq_rel) & kIndex;
+    return true;
+  }
+  const T& readSlot() const { return slots_[front_]; }
+
+ private:
+  static constexpr int kIndex = 3, kFresh = 4;
+  T slots_[3];
+  int back_ = 0, front_ = 2;
+  std::atomic<int> middle_{1};
+};
+
+}  // namespace trispace

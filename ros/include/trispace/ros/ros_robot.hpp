@@ -1,0 +1,50 @@
+#pragma once
+// The Robot seam over ROS 1 topics (docs/ros.md). Under the namespace NS:
+//   NS/cable_states   sensor_msgs/JointState  in:  name = cable names, position = lengths (m),
+//                                                   effort = tensions (N) when load cells exist
+//   NS/joint_states   sensor_msgs/JointState  in:  the active joints of an HCDR (rad or m)
+//   NS/cable_commands sensor_msgs/JointState  out: position = lengths, velocity = rates, effort = a*
+//   NS/joint_commands sensor_msgs/JointState  out: the active joints (position, velocity, effort)
+//   NS/markers        visualization_msgs/MarkerArray out: links, cables coloured by tension, paths
+//   /tf               tf2_msgs/TFMessage      out: the links' frames under NS/base
+// Callbacks run on a spinner thread and publishing on a thread of its own; latest() and send()
+// in the control loop only copy through wait-free triple buffers (online/triple_buffer.hpp) and
+// post a semaphore: no allocation, no lock a lower-priority thread could hold.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trispace/online/robot.hpp"
+
+namespace trispace {
+
+// Names on the topics: cables by their model names; an active joint by its link's name, with
+// "_1", "_2", ... for a joint of several degrees of freedom.
+std::vector<std::string> rosCableNames(const Model& model);
+std::vector<std::string> rosActiveJointNames(const Model& model);
+
+// ros::init once per process (no SIGINT handler of ROS's own: trispace stops cleanly itself);
+// throws ConfigError when the master named by ROS_MASTER_URI cannot be reached in timeoutS.
+void rosInitOnce(const std::string& nodeName, double timeoutS = 5.0);
+
+struct RosRobotSettings {
+  double markerRate = 20.0;  // Hz of NS/markers and /tf (0: none)
+  int pathPoints = 2000;     // points kept of the reference and actual paths
+};
+
+class RosRobot : public Robot {
+ public:
+  RosRobot(const Model& model, const std::string& ns, const RosRobotSettings& settings = {});
+  ~RosRobot() override;
+  const char* kind() const override { return "ros"; }
+  bool latest(Feedback& out) noexcept override;
+  void send(const Command& command) noexcept override;
+  void setClockOrigin(Seconds monotonicOrigin) noexcept override;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace trispace

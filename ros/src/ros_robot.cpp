@@ -1,0 +1,353 @@
+#include "trispace/ros/ros_robot.hpp"
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_msgs/TFMessage.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <Eigen/Geometry>
+#include <semaphore.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <deque>
+#include <thread>
+
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/kinematics/kinematics.hpp"
+#include "trispace/model/data.hpp"
+#include "trispace/online/realtime.hpp"
+#include "trispace/online/triple_buffer.hpp"
+
+namespace trispace {
+
+std::vector<std::string> rosCableNames(const Model& model) {
+  std::vector<std::string> names;
+  for (const Cable& c : model.cables) names.push_back(c.name);
+  return names;
+}
+
+std::vector<std::string> rosActiveJointNames(const Model& model) {
+  std::vector<std::string> names;
+  for (int j = 0; j < model.p; ++j) {
+    const int dof = model.activeDofs[j];
+    const int link = model.dofLink[dof];
+    const std::string& name = model.links[link].name;
+    names.push_back(model.linkNumDofs[link] == 1 ? name
+                                                 : name + "_" + std::to_string(dof - model.linkFirstDof[link] + 1));
+  }
+  return names;
+}
+
+void rosInitOnce(const std::string& nodeName, double timeoutS) {
+  if (!ros::isInitialized()) {
+    int argc = 0;
+    ros::init(argc, nullptr, nodeName, ros::init_options::NoSigintHandler | ros::init_options::AnonymousName);
+  }
+  const Seconds start = monotonicNow();
+  while (!ros::master::check()) {
+    if (monotonicNow() - start > timeoutS)
+      throw ConfigError("ROS: no master at " + ros::master::getURI() +
+                        " (start roscore, or set ROS_MASTER_URI to the robot's master)");
+    sleepUntil(monotonicNow() + 0.1);
+  }
+}
+
+namespace {
+
+// Fills `out` (sized to `names`) from a JointState field by name; entries not in the message are
+// NaN, so an incomplete or malformed message is rejected by the watchdog, not half used.
+void byName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
+            const std::vector<double>& values, VecX& out) {
+  out.setConstant(std::numeric_limits<double>::quiet_NaN());
+  if (msgNames.empty()) {  // no names: the model's order, if the size fits
+    if (values.size() == names.size())
+      for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
+    return;
+  }
+  if (values.size() != msgNames.size()) return;
+  for (size_t i = 0; i < msgNames.size(); ++i)
+    for (size_t k = 0; k < names.size(); ++k)
+      if (msgNames[i] == names[k]) out[static_cast<Eigen::Index>(k)] = values[i];
+}
+
+std_msgs::ColorRGBA tensionColour(double f, double fMin, double fMax) {
+  // Blue near slack, green in the middle, red near saturation.
+  const double s = fMax > fMin ? std::clamp((f - fMin) / (fMax - fMin), 0.0, 1.0) : 0.5;
+  std_msgs::ColorRGBA c;
+  c.r = static_cast<float>(std::clamp(2.0 * s - 1.0, 0.0, 1.0));
+  c.b = static_cast<float>(std::clamp(1.0 - 2.0 * s, 0.0, 1.0));
+  c.g = static_cast<float>(1.0 - c.r - c.b);
+  c.a = 1.0f;
+  return c;
+}
+
+geometry_msgs::Point point(const Vec3& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+}  // namespace
+
+struct RosRobot::Impl {
+  Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
+      : model(m), ns(n), settings(s), feedback(Feedback(m)), scratch(m),
+        activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
+        data(m) {
+    sem_init(&commandPosted, 0, 0);
+  }
+  ~Impl() { sem_destroy(&commandPosted); }
+  const Model& model;
+  std::string ns;
+  RosRobotSettings settings;
+  std::unique_ptr<ros::NodeHandle> nh;
+  ros::Subscriber cableSub, jointSub;
+  ros::Publisher cableCmdPub, jointCmdPub, markerPub, tfPub;
+  std::unique_ptr<ros::AsyncSpinner> spinner;
+  std::vector<std::string> cableNames, jointNames;
+  std::atomic<double> origin{0.0};
+
+  // Spinner thread -> control loop, and control loop -> publisher thread: wait-free both ways.
+  TripleBuffer<Feedback> feedback;
+  bool haveFeedback = false;  // the control loop's own
+  Feedback scratch;           // the spinner thread's own (both callbacks run on it)
+  unsigned long long sequence = 0;
+  VecX activeLatest;
+  Seconds activeStamp = kNoTime;
+
+  TripleBuffer<Command> commands;
+  sem_t commandPosted;
+  std::atomic<bool> stopping{false};
+  std::thread publisher;
+
+  Data data;
+  std::deque<Vec3> desiredPath, actualPath;
+  Seconds lastMarkers = kNoTime;
+
+  void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
+    const Seconds arrival = monotonicNow() - origin.load();
+    byName(cableNames, msg->name, msg->position, scratch.lengths);
+    scratch.hasTensions = !msg->effort.empty();
+    if (scratch.hasTensions) byName(cableNames, msg->name, msg->effort, scratch.tensions);
+    const double stamp = msg->header.stamp.toSec();
+    Feedback& sample = feedback.writeSlot();
+    sample.lengths = scratch.lengths;
+    sample.tensions = scratch.tensions;
+    sample.hasTensions = scratch.hasTensions;
+    sample.active = activeLatest;
+    sample.activeStamp = activeStamp;
+    sample.arrival = arrival;
+    sample.sourceStamp = stamp;
+    sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
+    sample.sequence = ++sequence;
+    feedback.publish();
+  }
+
+  void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
+    byName(jointNames, msg->name, msg->position, activeLatest);
+    activeStamp = monotonicNow() - origin.load();
+  }
+
+  void publish(const Command& c) {
+    const ros::Time stamp = c.feedbackSourceStamp > 0.0 ? ros::Time(c.feedbackSourceStamp) : ros::Time::now();
+    if (model.p > 0) {
+      sensor_msgs::JointState j;
+      j.header.stamp = stamp;
+      j.name = jointNames;
+      j.position.assign(c.activePositions.data(), c.activePositions.data() + model.p);
+      j.velocity.assign(c.activeRates.data(), c.activeRates.data() + model.p);
+      j.effort.assign(c.activeEfforts.data(), c.activeEfforts.data() + model.p);
+      jointCmdPub.publish(j);
+    }
+    sensor_msgs::JointState msg;  // after the joints: a robot may take the cable message as the pair's end
+    msg.header.stamp = stamp;
+    msg.name = cableNames;
+    msg.position.assign(c.lengths.data(), c.lengths.data() + model.m);
+    msg.velocity.assign(c.rates.data(), c.rates.data() + model.m);
+    msg.effort.assign(c.forces.data(), c.forces.data() + model.m);
+    cableCmdPub.publish(msg);
+    const Seconds now = monotonicNow();
+    if (settings.markerRate > 0.0 && (lastMarkers == kNoTime || now - lastMarkers >= 1.0 / settings.markerRate) &&
+        c.qEstimate.size() == model.n && c.qEstimate.allFinite()) {
+      lastMarkers = now;
+      publishMarkers(c);
+    }
+  }
+
+  void publishMarkers(const Command& c) {
+    linkPoses(model, data, c.qEstimate);
+    updateCableKinematics(model, data, c.qEstimate);
+    operationalPose(model, data);
+    const std::string base = ns.empty() || ns == "/" ? "base" : ns.substr(ns.front() == '/' ? 1 : 0) + "/base";
+    const ros::Time stamp = ros::Time::now();
+    visualization_msgs::MarkerArray array;
+    auto marker = [&](int id, int type, double width) {
+      visualization_msgs::Marker m;
+      m.header.frame_id = base;
+      m.header.stamp = stamp;
+      m.ns = "trispace";
+      m.id = id;
+      m.type = type;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.scale.x = m.scale.y = m.scale.z = width;
+      m.color.a = 1.0f;
+      return m;
+    };
+    auto links = marker(0, visualization_msgs::Marker::LINE_LIST, 0.01);
+    links.color.r = links.color.g = links.color.b = 0.6f;
+    auto joints = marker(1, visualization_msgs::Marker::SPHERE_LIST, 0.025);
+    joints.color.r = 1.0f;
+    joints.color.g = 0.6f;
+    for (int k = 0; k < model.numLinks(); ++k) {
+      const Link& link = model.links[k];
+      const Vec3 origin = data.o[k];
+      const Vec3 parentOrigin = link.parent == 0 ? Vec3::Zero() : data.o[link.parent - 1];
+      links.points.push_back(point(parentOrigin));
+      links.points.push_back(point(origin));
+      links.points.push_back(point(origin));
+      links.points.push_back(point(origin + data.R[k] * link.end));
+      joints.points.push_back(point(origin));
+    }
+    auto cables = marker(2, visualization_msgs::Marker::LINE_LIST, 0.004);
+    for (int i = 0; i < model.m; ++i) {
+      const std_msgs::ColorRGBA colour = tensionColour(c.forces[i], model.fMin[i], model.fMax[i]);
+      for (int a = data.cableFirstAttachment[i]; a + 1 < data.cableFirstAttachment[i + 1]; ++a) {
+        cables.points.push_back(point(data.attachmentWorld[a]));
+        cables.points.push_back(point(data.attachmentWorld[a + 1]));
+        cables.colors.push_back(colour);
+        cables.colors.push_back(colour);
+      }
+    }
+    // The paths of the first operational space's position rows.
+    if (!model.opSpaces.empty() && model.opSpaces[0].kind != OpSpaceKind::Orientation && c.xDesired.size() == model.r) {
+      Vec3 desired = Vec3::Zero(), actual = Vec3::Zero();
+      int row = 0;
+      for (int a = 0; a < 3; ++a)
+        if (model.opSpaces[0].axes[a]) {
+          desired[a] = c.xDesired[row];
+          actual[a] = data.x[row];
+          ++row;
+        }
+      desiredPath.push_back(desired);
+      actualPath.push_back(actual);
+      while (static_cast<int>(desiredPath.size()) > settings.pathPoints) desiredPath.pop_front();
+      while (static_cast<int>(actualPath.size()) > settings.pathPoints) actualPath.pop_front();
+    }
+    auto ref = marker(3, visualization_msgs::Marker::LINE_STRIP, 0.003);
+    ref.color.g = 0.8f;
+    ref.color.b = 1.0f;
+    for (const Vec3& p : desiredPath) ref.points.push_back(point(p));
+    auto act = marker(4, visualization_msgs::Marker::LINE_STRIP, 0.003);
+    act.color.r = 1.0f;
+    act.color.g = 0.3f;
+    for (const Vec3& p : actualPath) act.points.push_back(point(p));
+    array.markers = {links, joints, cables};
+    if (ref.points.size() >= 2) array.markers.push_back(ref);
+    if (act.points.size() >= 2) array.markers.push_back(act);
+    markerPub.publish(array);
+
+    tf2_msgs::TFMessage tf;
+    for (int k = 0; k < model.numLinks(); ++k) {
+      geometry_msgs::TransformStamped t;
+      t.header.stamp = stamp;
+      t.header.frame_id = base;
+      t.child_frame_id = (base == "base" ? std::string() : base.substr(0, base.size() - 4)) + model.links[k].name;
+      t.transform.translation.x = data.o[k].x();
+      t.transform.translation.y = data.o[k].y();
+      t.transform.translation.z = data.o[k].z();
+      const Eigen::Quaterniond q(data.R[k]);
+      t.transform.rotation.w = q.w();
+      t.transform.rotation.x = q.x();
+      t.transform.rotation.y = q.y();
+      t.transform.rotation.z = q.z();
+      tf.transforms.push_back(t);
+    }
+    tfPub.publish(tf);
+  }
+
+  void publishLoop() {
+    for (;;) {
+      while (sem_wait(&commandPosted) != 0 && errno == EINTR) {
+      }
+      if (commands.update()) publish(commands.readSlot());
+      if (stopping.load()) return;
+    }
+  }
+};
+
+RosRobot::RosRobot(const Model& model, const std::string& ns, const RosRobotSettings& settings)
+    : impl_(std::make_unique<Impl>(model, ns, settings)) {
+  rosInitOnce("trispace_run");
+  Impl& s = *impl_;
+  s.cableNames = rosCableNames(model);
+  s.jointNames = rosActiveJointNames(model);
+  s.nh = std::make_unique<ros::NodeHandle>(ns);
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  s.cableSub = s.nh->subscribe<sensor_msgs::JointState>(
+      "cable_states", 10, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onCableStates(m); },
+      ros::VoidConstPtr(), hints);
+  if (model.p > 0)
+    s.jointSub = s.nh->subscribe<sensor_msgs::JointState>(
+        "joint_states", 10, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onJointStates(m); },
+        ros::VoidConstPtr(), hints);
+  s.cableCmdPub = s.nh->advertise<sensor_msgs::JointState>("cable_commands", 10);
+  if (model.p > 0) s.jointCmdPub = s.nh->advertise<sensor_msgs::JointState>("joint_commands", 10);
+  s.markerPub = s.nh->advertise<visualization_msgs::MarkerArray>("markers", 2);
+  s.tfPub = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf", 10);
+  s.spinner = std::make_unique<ros::AsyncSpinner>(1);
+  s.spinner->start();
+  s.publisher = std::thread([this] { impl_->publishLoop(); });
+}
+
+RosRobot::~RosRobot() {
+  Impl& s = *impl_;
+  s.stopping = true;
+  sem_post(&s.commandPosted);
+  if (s.publisher.joinable()) s.publisher.join();  // the last command (a hold) is published first
+  ros::Duration(0.05).sleep();                     // let the transport send it before we leave
+  s.spinner->stop();
+  s.nh->shutdown();
+}
+
+bool RosRobot::latest(Feedback& out) noexcept {
+  Impl& s = *impl_;
+  if (s.feedback.update()) s.haveFeedback = true;
+  if (!s.haveFeedback) return false;
+  const Feedback& f = s.feedback.readSlot();
+  out.stamp = f.stamp;
+  out.arrival = f.arrival;
+  out.sequence = f.sequence;
+  out.sourceStamp = f.sourceStamp;
+  out.lengths = f.lengths;
+  out.tensions = f.tensions;
+  out.hasTensions = f.hasTensions;
+  out.active = f.active;
+  out.activeStamp = f.activeStamp;
+  return true;
+}
+
+void RosRobot::send(const Command& c) noexcept {
+  Impl& s = *impl_;
+  Command& slot = s.commands.writeSlot();
+  slot.lengths = c.lengths;
+  slot.rates = c.rates;
+  slot.forces = c.forces;
+  slot.activePositions = c.activePositions;
+  slot.activeRates = c.activeRates;
+  slot.activeEfforts = c.activeEfforts;
+  slot.qEstimate = c.qEstimate;
+  slot.xDesired = c.xDesired;
+  slot.feedbackSourceStamp = c.feedbackSourceStamp;
+  slot.hold = c.hold;
+  s.commands.publish();
+  sem_post(&s.commandPosted);
+}
+
+void RosRobot::setClockOrigin(Seconds monotonicOrigin) noexcept { impl_->origin.store(monotonicOrigin); }
+
+}  // namespace trispace

@@ -1,0 +1,66 @@
+#include "trispace/online/watchdog.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace trispace {
+
+VecX cableLengthBound(const Model& model) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // radius[k]: bound of |origin of link k| over all poses (link 0 = base, at the origin).
+  std::vector<double> radius(model.links.size() + 1, 0.0);
+  for (size_t k = 0; k < model.links.size(); ++k) {
+    const Link& link = model.links[k];
+    double travel = 0.0;
+    const int first = model.linkFirstDof[k];
+    for (int d = 0; d < model.linkNumDofs[k]; ++d) {
+      if (model.dofPrimitive[first + d].revolute) continue;
+      travel += std::max(std::abs(model.qMin[first + d]), std::abs(model.qMax[first + d]));
+    }
+    radius[k + 1] = radius[link.parent] + link.joint.location.norm() + travel;
+  }
+  VecX bound(model.m);
+  for (int c = 0; c < model.m; ++c) {
+    const auto& att = model.cables[c].attachments;
+    double sum = 0.0;
+    for (size_t i = 0; i + 1 < att.size(); ++i)
+      sum += radius[att[i].link] + att[i].location.norm() + radius[att[i + 1].link] + att[i + 1].location.norm();
+    bound[c] = std::isfinite(sum) ? sum : inf;
+  }
+  return bound;
+}
+
+const char* feedbackVerdictName(FeedbackVerdict verdict) {
+  switch (verdict) {
+    case FeedbackVerdict::Valid: return "valid";
+    case FeedbackVerdict::NonFinite: return "non-finite value";
+    case FeedbackVerdict::LengthOutOfRange: return "cable length outside its possible range";
+    case FeedbackVerdict::JointOutOfRange: return "active joint outside its range";
+  }
+  return "unknown";
+}
+
+Watchdog::Watchdog(const Model& model, const WatchdogSettings& settings)
+    : model_(model), settings_(settings), activeMin_(model.p), activeMax_(model.p) {
+  lengthMin_ = settings.lengthMin.size() == model.m ? settings.lengthMin : VecX::Zero(model.m);
+  lengthMax_ = settings.lengthMax.size() == model.m ? settings.lengthMax : cableLengthBound(model);
+  for (int j = 0; j < model.p; ++j) {
+    const int d = model.activeDofs[j];
+    const double span = model.qMax[d] - model.qMin[d];
+    const double margin = std::isfinite(span) ? settings.jointMargin * span : 0.0;
+    activeMin_[j] = model.qMin[d] - margin;
+    activeMax_[j] = model.qMax[d] + margin;
+  }
+}
+
+FeedbackVerdict Watchdog::check(const Feedback& f) const noexcept {
+  if (!f.lengths.allFinite() || !f.active.allFinite() || !std::isfinite(f.stamp) || !std::isfinite(f.arrival))
+    return FeedbackVerdict::NonFinite;
+  for (int c = 0; c < model_.m; ++c)
+    if (!(f.lengths[c] >= lengthMin_[c] && f.lengths[c] <= lengthMax_[c])) return FeedbackVerdict::LengthOutOfRange;
+  for (int j = 0; j < model_.p; ++j)
+    if (!(f.active[j] >= activeMin_[j] && f.active[j] <= activeMax_[j])) return FeedbackVerdict::JointOutOfRange;
+  return FeedbackVerdict::Valid;
+}
+
+}  // namespace trispace
