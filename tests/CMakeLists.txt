@@ -29,3 +29,15 @@ if(TARGET test_qp)
   target_include_directories(test_qp PRIVATE ${ALGLIB_INCLUDE_DIRS})
   target_link_libraries(test_qp PRIVATE ${ALGLIB_LIB})
 endif()
+
+# The online runner through ROS against the virtual robot (pytest; each test starts its own
+# roscore on a free loopback port). Serial: the loops are paced to the wall clock.
+find_program(TRISPACE_ROSCORE roscore)
+if(TRISPACE_ROS_FOUND AND TRISPACE_ROSCORE)
+  add_test(NAME ros.online
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_online.py)
+  set_tests_properties(ros.online PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+    ENVIRONMENT "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
+endif()

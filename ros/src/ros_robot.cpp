@@ -18,6 +18,7 @@
 #include "trispace/kinematics/kinematics.hpp"
 #include "trispace/model/data.hpp"
 #include "trispace/online/realtime.hpp"
+#include "trispace/online/spsc_ring.hpp"
 #include "trispace/online/triple_buffer.hpp"
 
 namespace trispace {
@@ -95,7 +96,7 @@ geometry_msgs::Point point(const Vec3& v) {
 
 struct RosRobot::Impl {
   Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
-      : model(m), ns(n), settings(s), feedback(Feedback(m)), scratch(m),
+      : model(m), ns(n), settings(s), feedback(Feedback(m), 512), scratch(m),
         activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
         data(m) {
     sem_init(&commandPosted, 0, 0);
@@ -111,9 +112,9 @@ struct RosRobot::Impl {
   std::vector<std::string> cableNames, jointNames;
   std::atomic<double> origin{0.0};
 
-  // Spinner thread -> control loop, and control loop -> publisher thread: wait-free both ways.
-  TripleBuffer<Feedback> feedback;
-  bool haveFeedback = false;  // the control loop's own
+  // Spinner thread -> control loop (every sample, in order), and control loop -> publisher
+  // thread (the newest command): wait-free both ways.
+  SpscRing<Feedback> feedback;
   Feedback scratch;           // the spinner thread's own (both callbacks run on it)
   unsigned long long sequence = 0;
   VecX activeLatest;
@@ -134,7 +135,9 @@ struct RosRobot::Impl {
     scratch.hasTensions = !msg->effort.empty();
     if (scratch.hasTensions) byName(cableNames, msg->name, msg->effort, scratch.tensions);
     const double stamp = msg->header.stamp.toSec();
-    Feedback& sample = feedback.writeSlot();
+    Feedback* slot = feedback.claim();
+    if (!slot) return;  // the control loop has not read the last 512: dropped
+    Feedback& sample = *slot;
     sample.lengths = scratch.lengths;
     sample.tensions = scratch.tensions;
     sample.hasTensions = scratch.hasTensions;
@@ -144,7 +147,7 @@ struct RosRobot::Impl {
     sample.sourceStamp = stamp;
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
     sample.sequence = ++sequence;
-    feedback.publish();
+    feedback.commit();
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -289,11 +292,11 @@ RosRobot::RosRobot(const Model& model, const std::string& ns, const RosRobotSett
   s.nh = std::make_unique<ros::NodeHandle>(ns);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   s.cableSub = s.nh->subscribe<sensor_msgs::JointState>(
-      "cable_states", 10, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onCableStates(m); },
+      "cable_states", 200, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onCableStates(m); },
       ros::VoidConstPtr(), hints);
   if (model.p > 0)
     s.jointSub = s.nh->subscribe<sensor_msgs::JointState>(
-        "joint_states", 10, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onJointStates(m); },
+        "joint_states", 200, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onJointStates(m); },
         ros::VoidConstPtr(), hints);
   s.cableCmdPub = s.nh->advertise<sensor_msgs::JointState>("cable_commands", 10);
   if (model.p > 0) s.jointCmdPub = s.nh->advertise<sensor_msgs::JointState>("joint_commands", 10);
@@ -314,11 +317,11 @@ RosRobot::~RosRobot() {
   s.nh->shutdown();
 }
 
-bool RosRobot::latest(Feedback& out) noexcept {
+bool RosRobot::next(Feedback& out) noexcept {
   Impl& s = *impl_;
-  if (s.feedback.update()) s.haveFeedback = true;
-  if (!s.haveFeedback) return false;
-  const Feedback& f = s.feedback.readSlot();
+  const Feedback* sample = s.feedback.peek();
+  if (!sample) return false;
+  const Feedback& f = *sample;
   out.stamp = f.stamp;
   out.arrival = f.arrival;
   out.sequence = f.sequence;
@@ -328,6 +331,7 @@ bool RosRobot::latest(Feedback& out) noexcept {
   out.hasTensions = f.hasTensions;
   out.active = f.active;
   out.activeStamp = f.activeStamp;
+  s.feedback.release();
   return true;
 }
 

@@ -31,6 +31,7 @@ struct OnlineRunner::Impl {
         watchdog(*ex.model, watchdogSettings),
         data(*ex.model),
         feedback(*ex.model),
+        candidate(*ex.model),
         lastValid(*ex.model),
         command(*ex.model),
         ref(ex.model->r),
@@ -44,7 +45,7 @@ struct OnlineRunner::Impl {
   LengthCommander commander;
   Watchdog watchdog;
   Data data;
-  Feedback feedback, lastValid;
+  Feedback feedback, candidate, lastValid;
   Command command;
   Reference ref;
   StepOutput out;
@@ -98,33 +99,42 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
   result.loop.realtimeDetail = realtime ? rt.detail : "not real-time paced (--as-fast-as-possible)";
 
   std::string failure;  // the safe stop's reason; empty while running
-  unsigned long long lastSequence = 0;
   Seconds lastValidStamp = kNoTime, lastValidArrival = kNoTime;
   bool haveValid = false, stale = false;
   const auto wallStart = std::chrono::steady_clock::now();
 
-  // Accepts the newest sample if it is new and valid; true when the estimate moved.
+  // Reads every sample that arrived since the last period, rejecting (and counting) those the
+  // watchdog refuses, and estimates from the newest valid one; true when the estimate moved.
   auto takeFeedback = [&]() -> bool {
-    if (!robot_.latest(s.feedback) || s.feedback.sequence == lastSequence) return false;
-    lastSequence = s.feedback.sequence;
-    ++result.feedback.samples;
-    const FeedbackVerdict verdict = s.watchdog.check(s.feedback);
-    if (verdict != FeedbackVerdict::Valid) {
-      ++result.feedback.rejected;
-      result.feedback.lastRejection = feedbackVerdictName(verdict);
-      return false;
+    bool valid = false;
+    while (robot_.next(s.feedback)) {
+      ++result.feedback.samples;
+      const FeedbackVerdict verdict = s.watchdog.check(s.feedback);
+      if (verdict != FeedbackVerdict::Valid) {
+        ++result.feedback.rejected;
+        result.feedback.lastRejection = feedbackVerdictName(verdict);
+        continue;
+      }
+      s.candidate.stamp = s.feedback.stamp;
+      s.candidate.arrival = s.feedback.arrival;
+      s.candidate.sourceStamp = s.feedback.sourceStamp;
+      s.candidate.lengths = s.feedback.lengths;
+      s.candidate.active = s.feedback.active;
+      valid = true;
     }
-    const double dt = haveValid && s.feedback.stamp > lastValidStamp ? s.feedback.stamp - lastValidStamp : Ts;
+    if (!valid) return false;
+    const Feedback& f = s.candidate;
+    const double dt = haveValid && f.stamp > lastValidStamp ? f.stamp - lastValidStamp : Ts;
     const bool first = !haveValid;
-    const bool converged = s.estimator.estimate(s.feedback.lengths, s.feedback.active, dt);
+    const bool converged = s.estimator.estimate(f.lengths, f.active, dt);
     if (first) s.estimator.setExact(s.estimator.q(), qdot0);  // no velocity from a single sample
     if (!converged && failure.empty())
       failure = "state estimation: forward kinematics from the cable lengths did not converge";
-    s.lastValid.lengths = s.feedback.lengths;
-    s.lastValid.active = s.feedback.active;
-    s.lastValid.sourceStamp = s.feedback.sourceStamp;
-    lastValidStamp = s.feedback.stamp;
-    lastValidArrival = s.feedback.arrival;
+    s.lastValid.lengths = f.lengths;
+    s.lastValid.active = f.active;
+    s.lastValid.sourceStamp = f.sourceStamp;
+    lastValidStamp = f.stamp;
+    lastValidArrival = f.arrival;
     haveValid = true;
     stale = false;
     return true;
@@ -140,8 +150,8 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
       robot_.advanceTo(now(0.0));
     }
   }
-  const Seconds t0 = now(0.0);  // trajectory time 0
-  int done = 0, consecutiveQpFailures = 0;
+  Seconds t0 = now(0.0);  // trajectory time 0 (moved on by the periods lost to late wake-ups)
+  int done = 0, periods = 0, consecutiveQpFailures = 0;  // periods run; periods passed (with skipped ones)
   const int tenPercent = std::max(1, steps_ / 10);
   if (!haveValid) failure = "no valid feedback from the robot within the start-up timeout";
 
@@ -158,14 +168,27 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
   rec.pairDistances = pairDistances;
   rec.online = &info;
 
-  for (int k = 0; k < steps_ && failure.empty(); ++k) {
+  int k = 0;  // the period: trajectory time k Ts
+  for (; k < steps_ && failure.empty(); ++k) {
+    const Seconds scheduled = t0 + k * Ts;
+    if (realtime) sleepUntil(origin + scheduled);
+    const Seconds wake = now(scheduled);
+    const double late = wake - scheduled;
+    if (realtime) s.jitter.add(std::max(0.0, late * 1e6));
+    // Woken more than a period late (the system did not run us): the periods in between are
+    // lost. The schedule moves on by them instead of running them back to back, and the
+    // trajectory resumes where it was: the robot held its last command meanwhile, so resuming
+    // the reference there asks for no jump.
+    if (realtime && late >= Ts) {
+      const int lost = static_cast<int>(std::floor(late / Ts));
+      result.loop.skippedPeriods += lost;
+      result.loop.deadlineMisses += lost;
+      t0 += lost * Ts;
+    }
     const double t = k * Ts;
     const Seconds deadline = t0 + t;
-    if (realtime) sleepUntil(origin + deadline);
-    const Seconds wake = now(deadline);
     robot_.advanceTo(wake);
-    info.lateUs = (wake - deadline) * 1e6;
-    if (realtime) s.jitter.add(std::max(0.0, info.lateUs));
+    info.lateUs = late * 1e6;
     if (settings_.stopSignal && settings_.stopSignal->load()) {
       failure = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
       break;
@@ -175,7 +198,9 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
     const double age = wake - lastValidArrival;
     info.feedbackAgeUs = age * 1e6;
     s.feedbackAge.add(std::max(0.0, info.feedbackAgeUs));
-    if (age > maxAge + 1e-9) {
+    // The robot is lost when it has been silent for longer than the limit of our own running
+    // time: a period we were not run for (woken late) does not count against the robot.
+    if (age - std::max(0.0, late) > maxAge + 1e-9) {
       if (!stale) ++result.feedback.staleEvents;
       stale = true;
       std::ostringstream why;
@@ -232,12 +257,16 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
       rec.stepTimeUs = s.out.stepTimeUs;
       recorder->record(rec);
     }
-    done = k + 1;
+    ++done;
+    periods = k + 1;
     consecutiveQpFailures = s.out.status == StepStatus::Ok ? 0 : consecutiveQpFailures + 1;
     if (failure.empty()) failure = runFailure(ex.run.failure, s.qTrue, s.qdotTrue, s.e, consecutiveQpFailures, s.out.status);
-    if (k + 1 == tenPercent) result.rssStartKb = residentMemoryKb();
-    if (realtime && now(deadline) > deadline + Ts) ++result.loop.deadlineMisses;
-    if (progress) progress(done, steps_);
+    if (periods >= tenPercent && result.rssStartKb == 0) result.rssStartKb = residentMemoryKb();
+    if (realtime && now(deadline) > deadline + Ts) {
+      ++result.loop.deadlineMisses;
+      if (late < 0.5 * Ts) ++result.loop.overruns;  // our own work took the period, not a late wake
+    }
+    if (progress) progress(periods, steps_);
   }
 
   if (!failure.empty()) {
@@ -245,11 +274,11 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
     SafeStopInfo& stop = result.safeStop;
     stop.triggered = true;
     stop.reason = failure;
-    stop.time = done * Ts;
-    stop.periodsAfterLastFeedback = haveValid ? (now(t0 + done * Ts) - lastValidArrival) / Ts : kNaN;
+    stop.time = k * Ts;
+    stop.periodsAfterLastFeedback = haveValid ? (now(t0 + k * Ts) - lastValidArrival) / Ts : kNaN;
     Command& c = s.command;
     c.hold = true;
-    c.stamp = now(t0 + done * Ts);
+    c.stamp = now(t0 + k * Ts);
     c.period = Ts;
     c.lengths = haveValid ? s.lastValid.lengths : s.commander.lengths();
     c.activePositions = haveValid ? s.lastValid.active : s.commander.active();
@@ -263,12 +292,12 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
     }
   }
   if (realtime) leaveRealtime(rt);
-  if (recorder) recorder->end(done);
-  if (progress) progress(done, steps_);
+  if (recorder) recorder->end(periods);
+  if (progress) progress(periods, steps_);
 
   run.success = failure.empty();
   run.failureReason = failure;
-  run.failureTime = run.success ? kNaN : done * Ts;
+  run.failureTime = run.success ? kNaN : k * Ts;
   run.metrics = s.metrics.finish();
   run.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
   result.loop.jitterP50Us = realtime ? s.jitter.percentile(0.5) : 0.0;

@@ -3,11 +3,12 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 
@@ -65,12 +66,18 @@ void leaveRealtime(const RealtimeStatus& status) {
 }
 
 long residentMemoryKb() {
-  FILE* f = std::fopen("/proc/self/statm", "r");
-  if (!f) return 0;
-  long size = 0, resident = 0;
-  const int got = std::fscanf(f, "%ld %ld", &size, &resident);
-  std::fclose(f);
-  return got == 2 ? resident * (sysconf(_SC_PAGESIZE) / 1024) : 0;
+  // open/read rather than stdio: called from the control loop, it must not allocate.
+  const int fd = ::open("/proc/self/statm", O_RDONLY);
+  if (fd < 0) return 0;
+  char text[128];
+  const ssize_t got = ::read(fd, text, sizeof(text) - 1);
+  ::close(fd);
+  if (got <= 0) return 0;
+  text[got] = '\0';
+  char* end = nullptr;
+  std::strtol(text, &end, 10);                   // total size
+  const long resident = std::strtol(end, nullptr, 10);
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
 }  // namespace trispace

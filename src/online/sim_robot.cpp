@@ -129,14 +129,13 @@ void SimulatedRobot::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed
   healthy_ = true;
 }
 
-bool SimulatedRobot::latest(Feedback& out) noexcept {
+bool SimulatedRobot::next(Feedback& out) noexcept {
   // A robot whose plant failed sends nothing new (as a crashed driver would): the watchdog sees it.
-  if (healthy_ && sampledAt_ != plant_.time()) {
-    plant_.sample(sample_);
-    sample_.arrival = sample_.stamp;
-    sample_.sequence = ++sequence_;
-    sampledAt_ = plant_.time();
-  }
+  if (!healthy_ || sampledAt_ == plant_.time()) return false;
+  plant_.sample(sample_);
+  sample_.arrival = sample_.stamp;
+  sample_.sequence = ++sequence_;
+  sampledAt_ = plant_.time();
   out.stamp = sample_.stamp;
   out.sourceStamp = sample_.stamp;
   out.arrival = sample_.arrival;

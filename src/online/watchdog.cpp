@@ -7,9 +7,11 @@ namespace trispace {
 
 VecX cableLengthBound(const Model& model) {
   const double inf = std::numeric_limits<double>::infinity();
-  // radius[k]: bound of |origin of link k| over all poses (link 0 = base, at the origin).
-  std::vector<double> radius(model.links.size() + 1, 0.0);
-  for (size_t k = 0; k < model.links.size(); ++k) {
+  // reach[k]: bound of |origin of link k - origin of its parent| over all poses (link 0 = base).
+  const int links = model.numLinks();
+  std::vector<double> reach(links + 1, 0.0);
+  std::vector<int> parent(links + 1, 0), depth(links + 1, 0);
+  for (int k = 0; k < links; ++k) {
     const Link& link = model.links[k];
     double travel = 0.0;
     const int first = model.linkFirstDof[k];
@@ -17,14 +19,31 @@ VecX cableLengthBound(const Model& model) {
       if (model.dofPrimitive[first + d].revolute) continue;
       travel += std::max(std::abs(model.qMin[first + d]), std::abs(model.qMax[first + d]));
     }
-    radius[k + 1] = radius[link.parent] + link.joint.location.norm() + travel;
+    reach[k + 1] = link.joint.location.norm() + travel;
+    parent[k + 1] = link.parent;
+    depth[k + 1] = depth[link.parent] + 1;
   }
+  // |P_a - P_b| <= the reaches from both links up to their lowest common ancestor, plus the
+  // points' distances from their own link origins: the triangle inequality along the chains.
+  auto segmentBound = [&](const Attachment& a, const Attachment& b) {
+    double sum = a.location.norm() + b.location.norm();
+    int i = a.link, j = b.link;
+    while (i != j) {
+      if (depth[i] >= depth[j]) {
+        sum += reach[i];
+        i = parent[i];
+      } else {
+        sum += reach[j];
+        j = parent[j];
+      }
+    }
+    return sum;
+  };
   VecX bound(model.m);
   for (int c = 0; c < model.m; ++c) {
     const auto& att = model.cables[c].attachments;
     double sum = 0.0;
-    for (size_t i = 0; i + 1 < att.size(); ++i)
-      sum += radius[att[i].link] + att[i].location.norm() + radius[att[i + 1].link] + att[i + 1].location.norm();
+    for (size_t i = 0; i + 1 < att.size(); ++i) sum += segmentBound(att[i], att[i + 1]);
     bound[c] = std::isfinite(sum) ? sum : inf;
   }
   return bound;

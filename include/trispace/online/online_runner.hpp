@@ -32,7 +32,9 @@ struct OnlineSettings {
 struct LoopStats {
   double periodUs = 0;
   double jitterP50Us = 0, jitterP99Us = 0, jitterMaxUs = 0;  // wake-up after the deadline
-  int deadlineMisses = 0;      // periods whose work ended after the next deadline
+  int deadlineMisses = 0;      // periods whose work ended after the next deadline, or skipped
+  int overruns = 0;            // of those, periods woken on time whose own work took too long
+  int skippedPeriods = 0;      // periods lost to late wake-ups: the schedule (and the trajectory) waited
   bool realtimeScheduling = false, memoryLocked = false;
   std::string realtimeDetail;  // why not, when not
   double feedbackAgeP50Us = 0, feedbackAgeMaxUs = 0;

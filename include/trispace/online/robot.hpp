@@ -53,8 +53,9 @@ class Robot {
  public:
   virtual ~Robot() = default;
   virtual const char* kind() const = 0;  // "sim" or "ros"
-  // Copies the newest sample into `out`; false when none has arrived yet.
-  virtual bool latest(Feedback& out) noexcept = 0;
+  // Copies the oldest sample not yet read into `out`; false when there is none. The runner reads
+  // every sample that arrived since the last period, so each one is checked by the watchdog.
+  virtual bool next(Feedback& out) noexcept = 0;
   virtual void send(const Command& command) noexcept = 0;
   // Lets a robot that lives in this process run until time `now` (the simulated robot integrates
   // its plant; a remote robot runs by itself and ignores it).

@@ -61,15 +61,16 @@ class RobotPlant {
   VecX lengthsSample_, activeSample_;
 };
 
-// RobotPlant in this process: advanceTo() runs its ticks; latest() samples the sensors once per
-// tick reached (so one read per control period draws the same noise stream as `simulate`).
+// RobotPlant in this process: advanceTo() runs its ticks; next() samples the sensors once when
+// time has advanced since the last sample (so one read per control period draws the same noise
+// stream as `simulate`).
 class SimulatedRobot : public Robot {
  public:
   SimulatedRobot(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
                  const RobotSettings& robot);
   void reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed);
   const char* kind() const override { return "sim"; }
-  bool latest(Feedback& out) noexcept override;
+  bool next(Feedback& out) noexcept override;
   void send(const Command& command) noexcept override;
   void advanceTo(Seconds now) noexcept override;
   bool groundTruth(VecX& q, VecX& qdot) const noexcept override;

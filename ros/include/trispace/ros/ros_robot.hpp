@@ -7,9 +7,10 @@
 //   NS/joint_commands sensor_msgs/JointState  out: the active joints (position, velocity, effort)
 //   NS/markers        visualization_msgs/MarkerArray out: links, cables coloured by tension, paths
 //   /tf               tf2_msgs/TFMessage      out: the links' frames under NS/base
-// Callbacks run on a spinner thread and publishing on a thread of its own; latest() and send()
-// in the control loop only copy through wait-free triple buffers (online/triple_buffer.hpp) and
-// post a semaphore: no allocation, no lock a lower-priority thread could hold.
+// Callbacks run on a spinner thread and publishing on a thread of its own; next() and send() in
+// the control loop only copy through a wait-free ring (every sample, online/spsc_ring.hpp) and
+// triple buffer (the newest command) and post a semaphore: no allocation, no lock a
+// lower-priority thread could hold.
 
 #include <memory>
 #include <string>
@@ -38,7 +39,7 @@ class RosRobot : public Robot {
   RosRobot(const Model& model, const std::string& ns, const RosRobotSettings& settings = {});
   ~RosRobot() override;
   const char* kind() const override { return "ros"; }
-  bool latest(Feedback& out) noexcept override;
+  bool next(Feedback& out) noexcept override;
   void send(const Command& command) noexcept override;
   void setClockOrigin(Seconds monotonicOrigin) noexcept override;
 

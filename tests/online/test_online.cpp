@@ -1,0 +1,380 @@
+// The online runner against the in-process simulated robot: it tracks as `simulate` does, the
+// watchdog rejects what it must and stops safely when the feedback is lost, a stop request ends
+// the run cleanly, and the loop allocates nothing. Plus the pieces: the cable-length bound, the
+// latency histogram, the triple buffer and the asynchronous recorder.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <thread>
+
+#include "support/alloc_counter.hpp"
+#include "support/files_and_cli.hpp"
+#include "support/random_models.hpp"
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/io/json.hpp"
+#include "trispace/online/async_recorder.hpp"
+#include "trispace/online/online_runner.hpp"
+#include "trispace/online/sim_robot.hpp"
+#include "trispace/online/triple_buffer.hpp"
+#include "trispace/online/watchdog.hpp"
+
+namespace trispace {
+namespace {
+
+Experiment experiment(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  return loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml", overrides);
+}
+
+// The experiment's simulated robot, at its start.
+struct SimRobot : SimulatedRobot {
+  explicit SimRobot(const Experiment& ex) : SimulatedRobot(*ex.model, ex.plant, ex.sensing, ex.robot) { start(ex); }
+  void start(const Experiment& ex) {
+    reset(ex.run.q0.size() ? ex.run.q0 : ex.model->qInitial, VecX::Zero(ex.model->n), ex.seed);
+  }
+};
+
+OnlineSettings asFastAsPossible() {
+  OnlineSettings s;
+  s.realtime = false;
+  return s;
+}
+
+// A robot between the runner and the simulated one that misbehaves on purpose, and remembers
+// what it was sent.
+class FaultyRobot : public Robot {
+ public:
+  FaultyRobot(SimulatedRobot& inner, const Model& model) : inner_(inner), last_(model) {}
+  const char* kind() const override { return "faulty"; }
+  bool next(Feedback& out) noexcept override {
+    if (silentAfter_ >= 0 && inner_sequence_ >= silentAfter_) return false;  // nothing new arrives
+    if (!inner_.next(out)) return false;
+    inner_sequence_ = static_cast<long long>(out.sequence);
+    last_ = out;  // what the robot measured, before the corruption below
+    if (corruptEvery_ > 0 && out.sequence % corruptEvery_ == 0) {
+      ++corrupted_;
+      if (out.sequence % (2 * corruptEvery_) == 0)
+        out.lengths[0] = std::numeric_limits<double>::quiet_NaN();
+      else
+        out.lengths[1] = 1e3;  // longer than the cable can be
+    }
+    return true;
+  }
+  void send(const Command& c) noexcept override {
+    inner_.send(c);
+    ++sent_;
+    lastHold_ = c.hold;
+    lastLengths_ = c.lengths;
+    if (!c.lengths.allFinite() || !c.forces.allFinite()) ++nonFinite_;
+  }
+  void advanceTo(Seconds now) noexcept override { inner_.advanceTo(now); }
+  bool groundTruth(VecX& q, VecX& qdot) const noexcept override { return inner_.groundTruth(q, qdot); }
+
+  SimulatedRobot& inner_;
+  Feedback last_;
+  long long inner_sequence_ = 0, silentAfter_ = -1;
+  unsigned long long corruptEvery_ = 0;
+  int corrupted_ = 0, sent_ = 0, nonFinite_ = 0;
+  bool lastHold_ = false;
+  VecX lastLengths_;
+};
+
+TEST(OnlineRunner, TracksAsSimulateDoesOnTheSimulatedRobot) {
+  // The same controller, estimator and prediction; the robot differs only in how it reaches the
+  // commanded lengths (1 kHz ticks) and in the noise draw of the first sample.
+  for (const char* name : {"bmarm_star_row3", "spiderarm_rose", "fastkit_star"}) {
+    const Experiment ex = experiment(name);
+    Simulation sim = ex.makeSimulation();
+    const RunResult offline = sim.run(ex.theta0, ex.seed, false);
+    SimRobot robot(ex);
+    OnlineRunner runner(ex, robot, asFastAsPossible());
+    const OnlineResult online = runner.run(ex.theta0, nullptr);
+    ASSERT_TRUE(offline.success) << name;
+    ASSERT_TRUE(online.run.success) << name << ": " << online.run.failureReason;
+    EXPECT_TRUE(online.errorFromGroundTruth);
+    EXPECT_EQ(online.run.metrics.steps, offline.metrics.steps);
+    for (int i = 0; i < offline.metrics.rmse.size(); ++i)
+      EXPECT_NEAR(online.run.metrics.rmse[i], offline.metrics.rmse[i], 0.1 * offline.metrics.rmse[i] + 2e-4)
+          << name << " axis " << i;
+    EXPECT_NEAR(online.run.metrics.avgCableForceNorm, offline.metrics.avgCableForceNorm,
+                0.05 * offline.metrics.avgCableForceNorm)
+        << name;
+    EXPECT_EQ(online.feedback.rejected, 0);
+    EXPECT_FALSE(online.safeStop.triggered);
+  }
+}
+
+TEST(OnlineRunner, ForceModeTracksToo) {
+  const Experiment ex = experiment("bmarm_star_row1", {"plant.mode=force", "sensing.length_noise_std=0"});
+  Simulation sim = ex.makeSimulation();
+  const RunResult offline = sim.run(ex.theta0, ex.seed, false);
+  SimRobot robot(ex);
+  OnlineRunner runner(ex, robot, asFastAsPossible());
+  const OnlineResult online = runner.run(ex.theta0, nullptr);
+  ASSERT_TRUE(online.run.success) << online.run.failureReason;
+  // The robot integrates at 1 kHz, simulate with 2 RK4 steps per 10 ms period: close, not equal.
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(online.run.metrics.rmse[i], offline.metrics.rmse[i], 0.2 * offline.metrics.rmse[i] + 1e-4);
+}
+
+TEST(OnlineRunner, RejectsNanAndImpossibleFeedbackAndCountsIt) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.corruptEvery_ = 7;
+  // One corrupt sample in seven leaves a valid one in every two periods: within the limit.
+  OnlineRunner runner(ex, robot, asFastAsPossible());
+  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  const OnlineResult r = runner.run(ex.theta0, &log);
+  EXPECT_TRUE(r.run.success) << r.run.failureReason;
+  EXPECT_EQ(r.feedback.rejected, robot.corrupted_);
+  EXPECT_GT(robot.corrupted_, 60);
+  EXPECT_TRUE(log.qEst.allFinite()) << "a rejected sample reached the estimator";
+  EXPECT_EQ(robot.nonFinite_, 0);
+}
+
+TEST(OnlineRunner, LostFeedbackTriggersTheSafeStopWithinTheLimit) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.silentAfter_ = 200;  // the robot goes quiet after its 200th sample (t = 1.99 s)
+  OnlineSettings settings = asFastAsPossible();
+  settings.watchdog.maxAgePeriods = 2;
+  OnlineRunner runner(ex, robot, settings);
+  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  const OnlineResult r = runner.run(ex.theta0, &log);
+  EXPECT_FALSE(r.run.success);
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_NE(r.safeStop.reason.find("no valid feedback"), std::string::npos) << r.safeStop.reason;
+  // Stopped after more than the limit without a sample, but by the first period past it.
+  EXPECT_GT(r.safeStop.periodsAfterLastFeedback, 2.0);
+  EXPECT_LE(r.safeStop.periodsAfterLastFeedback, 3.0 + 1e-9);
+  EXPECT_NEAR(r.safeStop.time, 2.01, 0.011);
+  EXPECT_EQ(r.feedback.staleEvents, 1);
+  // The robot was last told to hold the last valid lengths, and the log ends at the stop.
+  EXPECT_TRUE(robot.lastHold_);
+  EXPECT_LT((robot.lastLengths_ - robot.last_.lengths).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(log.rows, r.run.metrics.steps);
+  EXPECT_NEAR(log.t[log.rows - 1], 2.0, 0.011);
+}
+
+TEST(OnlineRunner, AStopRequestEndsTheRunCleanly) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  SimRobot robot(ex);
+  std::atomic<int> stop{0};
+  OnlineSettings settings = asFastAsPossible();
+  settings.stopSignal = &stop;
+  OnlineRunner runner(ex, robot, settings);
+  const OnlineResult r = runner.run(ex.theta0, nullptr, [&](int done, int) {
+    if (done == 123) stop = 2;  // SIGINT
+  });
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_EQ(r.safeStop.reason, "stopped by SIGINT");
+  EXPECT_EQ(r.run.metrics.steps, 123);
+}
+
+TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
+  class Mute : public Robot {
+   public:
+    const char* kind() const override { return "mute"; }
+    bool next(Feedback&) noexcept override { return false; }
+    void send(const Command&) noexcept override { ++sent; }
+    int sent = 0;
+  };
+  const Experiment ex = experiment("bmarm_star_row3");
+  Mute robot;
+  OnlineRunner runner(ex, robot, asFastAsPossible());
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_NE(r.safeStop.reason.find("start-up"), std::string::npos);
+  EXPECT_EQ(r.run.metrics.steps, 0);
+}
+
+TEST(OnlineRunner, TheLoopAllocatesNothing) {
+  const Experiment ex = experiment("spiderarm_rose", {"duration=2"});
+  SimRobot robot(ex);
+  OnlineRunner runner(ex, robot, asFastAsPossible());
+  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
+  // The whole run, start to end, with a recorder that only counts.
+  struct Counter : RunRecorder {
+    void record(const StepRecord&) override { ++rows; }
+    int rows = 0;
+  } counter;
+  robot.start(ex);
+  size_t allocations = 0;
+  int steps = 0;
+  {
+    test::AllocationScope scope;
+    const OnlineResult r = runner.run(ex.theta0, &counter, [&](int done, int) {
+      if (done == 10) allocations = scope.count();
+      if (done == 190) allocations = scope.count() - allocations;
+      steps = done;
+    });
+    EXPECT_TRUE(r.run.success) << r.run.failureReason;
+  }
+  EXPECT_EQ(steps, 200);
+  EXPECT_EQ(counter.rows, 200);
+  EXPECT_EQ(allocations, 0u) << "allocations in 180 periods of the loop";
+}
+
+TEST(Watchdog, TheCableLengthBoundHoldsOverTheJointRange) {
+  std::mt19937 rng(5);
+  for (const auto& name : test::shippedModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    const VecX bound = cableLengthBound(model);
+    Data data(model);
+    double tightest = 0.0;
+    for (int s = 0; s < 2000; ++s) {
+      VecX q(model.n);
+      for (int i = 0; i < model.n; ++i) {
+        const double lo = std::isfinite(model.qMin[i]) ? model.qMin[i] : -3.0;
+        const double hi = std::isfinite(model.qMax[i]) ? model.qMax[i] : 3.0;
+        q[i] = std::uniform_real_distribution<double>(lo, hi)(rng);
+      }
+      updateCableKinematics(model, data, q);
+      for (int c = 0; c < model.m; ++c) {
+        ASSERT_LE(data.l[c], bound[c]) << name << " cable " << c;
+        tightest = std::max(tightest, data.l[c] / bound[c]);
+      }
+    }
+    // A bound so loose it never rejects anything would be no check at all.
+    EXPECT_GT(tightest, 0.3) << name;
+  }
+}
+
+TEST(Watchdog, SaysWhatIsWrongWithASample) {
+  const Experiment ex = experiment("fastkit_star");
+  const Watchdog w(*ex.model, WatchdogSettings{});
+  Feedback f(*ex.model);
+  Data data(*ex.model);
+  updateCableKinematics(*ex.model, data, ex.run.q0);
+  f.lengths = data.l;
+  for (int j = 0; j < ex.model->p; ++j) f.active[j] = ex.run.q0[ex.model->activeDofs[j]];
+  f.stamp = f.arrival = 1.0;
+  EXPECT_EQ(w.check(f), FeedbackVerdict::Valid);
+  Feedback g = f;
+  g.lengths[2] = -0.1;
+  EXPECT_EQ(w.check(g), FeedbackVerdict::LengthOutOfRange);
+  g = f;
+  g.lengths[0] = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(w.check(g), FeedbackVerdict::NonFinite);
+  g = f;
+  g.active[0] = 1e6;
+  EXPECT_EQ(w.check(g), FeedbackVerdict::JointOutOfRange);
+  g = f;
+  g.stamp = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(w.check(g), FeedbackVerdict::NonFinite);
+}
+
+TEST(LatencyHistogram, PercentilesWithinHalfAPercentOfTheExactOnes) {
+  std::mt19937 rng(3);
+  std::lognormal_distribution<double> dist(2.0, 1.0);
+  LatencyHistogram h;
+  std::vector<double> v;
+  for (int i = 0; i < 20001; ++i) {
+    v.push_back(dist(rng));
+    h.add(v.back());
+  }
+  std::sort(v.begin(), v.end());
+  for (double p : {0.01, 0.5, 0.9, 0.99, 0.999}) {
+    const double exact = v[static_cast<size_t>(p * (v.size() - 1))];
+    EXPECT_NEAR(h.percentile(p), exact, 0.006 * exact) << p;
+  }
+  EXPECT_DOUBLE_EQ(h.max(), v.back());
+  EXPECT_EQ(h.count(), 20001);
+}
+
+TEST(TripleBuffer, TheReaderSeesOnlyWholeValuesAndTheNewest) {
+  struct Pair {
+    long long a = 0, b = 0;
+  };
+  TripleBuffer<Pair> buffer{Pair{}};
+  std::atomic<bool> done{false}, reading{false};
+  std::thread writer([&] {
+    while (!reading.load()) {
+    }
+    for (long long i = 1; i <= 2000000; ++i) {
+      Pair& p = buffer.writeSlot();
+      p.a = i;
+      p.b = -i;
+      buffer.publish();
+    }
+    done = true;
+  });
+  long long last = 0, torn = 0, backwards = 0, updates = 0;
+  reading = true;
+  while (!done.load()) {
+    if (buffer.update()) ++updates;
+    const Pair& p = buffer.readSlot();
+    if (p.a != -p.b) ++torn;
+    if (p.a < last) ++backwards;
+    last = p.a;
+  }
+  writer.join();
+  EXPECT_GT(updates, 0);
+  EXPECT_EQ(torn, 0);
+  EXPECT_EQ(backwards, 0);
+  buffer.update();
+  EXPECT_EQ(buffer.readSlot().a, 2000000);
+}
+
+TEST(AsyncRecorder, DeliversEveryStepInOrder) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  Simulation sim = ex.makeSimulation();
+  RunLog direct(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  RunLog through(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  (void)sim.run(ex.theta0, ex.seed, &direct);
+  {
+    AsyncRecorder async(through, *ex.model, 0);  // the default ring holds more than the 500 steps
+    (void)sim.run(ex.theta0, ex.seed, &async);
+    EXPECT_EQ(async.dropped(), 0);
+  }
+  ASSERT_EQ(through.rows, direct.rows);
+  EXPECT_EQ(through.q, direct.q);
+  EXPECT_EQ(through.a, direct.a);
+  EXPECT_EQ(through.t, direct.t);
+}
+
+TEST(AsyncRecorder, AFullRingDropsAndCountsInsteadOfWaiting) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  Simulation sim = ex.makeSimulation();
+  struct Slow : RunRecorder {
+    void record(const StepRecord& s) override {
+      t.push_back(s.t);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    std::vector<double> t;
+  } slow;
+  AsyncRecorder async(slow, *ex.model, 0, 8);
+  (void)sim.run(ex.theta0, ex.seed, &async);  // 500 steps far faster than 200 us each
+  EXPECT_GT(async.dropped(), 0);
+  EXPECT_EQ(static_cast<long long>(slow.t.size()) + async.dropped(), 500);
+  EXPECT_TRUE(std::is_sorted(slow.t.begin(), slow.t.end()));
+}
+
+}  // namespace
+}  // namespace trispace
+
+namespace trispace {
+namespace {
+
+TEST(OnlineCli, MemoryStaysFlatOverALongRun) {
+  // 60 laps of the star: 30 000 periods. Kept in memory, the log alone would add ~10 MB.
+  const std::string dir = test::scratchDir("online_memory");
+  const auto r = test::runCli({"run", std::string(TRISPACE_SOURCE_DIR) + "/experiments/bmarm_star_row3.yaml",
+                               "--robot", "sim", "-q", "-o", dir, "--set", "trajectory.repeat=60"},
+                              dir);
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto summary = nlohmann::json::parse(test::readFile(dir + "/summary.json"));
+  EXPECT_EQ(summary["steps"], 30000);
+  const long start = summary["memory"]["rss_kb_at_10_percent"], end = summary["memory"]["rss_kb_at_end"];
+  EXPECT_GT(start, 0);
+  EXPECT_LT(end - start, 1024) << "resident memory grew from " << start << " kB to " << end << " kB";
+  // And the log on disk is whole.
+  const std::string log = test::readFile(dir + "/log.csv");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 30001);
+}
+
+}  // namespace
+}  // namespace trispace

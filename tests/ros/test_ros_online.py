@@ -1,0 +1,223 @@
+"""The online runner through ROS 1 against the virtual robot (issue 11's tests).
+
+Each test starts its own roscore on a free loopback port with a private ROS_HOME, the virtual
+robot as a separate process, and `trispace run --robot ros`; everything is stopped afterwards.
+Run by ctest (tests/ros/CMakeLists.txt) with TRISPACE_CLI and TRISPACE_SOURCE_DIR set.
+"""
+import csv
+import json
+import math
+import os
+import signal
+import socket
+import subprocess
+import tempfile
+import time
+
+import pytest
+
+CLI = os.environ.get("TRISPACE_CLI", "build/apps/trispace/trispace")
+SOURCE = os.environ.get("TRISPACE_SOURCE_DIR", ".")
+STAR = os.path.join(SOURCE, "experiments", "bmarm_star_row3.yaml")
+# The watchdog limit of these tests, in control periods. The default (2, 20 ms at 100 Hz) is
+# right for a robot, but the virtual machines these tests run on freeze a virtual CPU for 100 to
+# 155 ms about every 1.5 s, even for a busy-spinning process (measured 2026-12-15; docs/online.md,
+# "Measured"): the virtual robot on a frozen CPU is then silent for that long. The tests whose
+# subject is not the watchdog's default use 25 periods (250 ms), above the longest freeze seen.
+LIMIT = "25"
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def ros_env():
+    """A roscore of our own on loopback; yields the environment for its clients."""
+    port = free_port()
+    home = tempfile.mkdtemp(prefix="trispace_ros_")
+    env = dict(os.environ, ROS_MASTER_URI=f"http://127.0.0.1:{port}", ROS_IP="127.0.0.1",
+               ROS_HOSTNAME="127.0.0.1", ROS_HOME=home, ROS_LOG_DIR=os.path.join(home, "log"))
+    core = subprocess.Popen(["roscore", "-p", str(port)], env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                break
+        time.sleep(0.1)
+    else:
+        os.killpg(core.pid, signal.SIGKILL)
+        pytest.fail("roscore did not start")
+    env["TRISPACE_TEST_HOME"] = home
+    yield env
+    os.killpg(core.pid, signal.SIGTERM)
+    try:
+        core.wait(10)
+    except subprocess.TimeoutExpired:
+        os.killpg(core.pid, signal.SIGKILL)
+
+
+def start_virtual_robot(env, *extra):
+    stats = os.path.join(env["TRISPACE_TEST_HOME"], "virtual_robot.json")
+    proc = subprocess.Popen([CLI, "virtual-robot", STAR, "--stats", stats, *extra], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    # Ready when it has said so (its publishers are then advertised).
+    line = proc.stdout.readline()
+    assert "virtual-robot" in line, line
+    time.sleep(0.5)
+    return proc, stats
+
+
+def stop(proc, sig=signal.SIGINT):
+    if proc.poll() is None:
+        proc.send_signal(sig)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+def run_online(env, out, *extra, **popen):
+    return subprocess.Popen([CLI, "run", STAR, "--robot", "ros", "-o", out, "-q", "--max-feedback-age", LIMIT,
+                             *extra], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
+
+
+def read_log(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
+    robot, stats = start_virtual_robot(ros_env)
+    try:
+        run = run_online(ros_env, str(tmp_path / "ros"), "--set", "trajectory.repeat=2")
+        out, err = run.communicate(timeout=120)
+    finally:
+        stop(robot)
+    assert run.returncode == 0, out + err
+    summary = json.load(open(tmp_path / "ros" / "summary.json"))
+    assert summary["success"] and summary["robot"] == "ros"
+    assert summary["error_from"] == "feedback"
+    steps = summary["steps"]
+    assert steps == 1000
+    # Periods whose own work overran (woken on time): ours to answer for. Late wake-ups and the
+    # periods they skip are the machine's (reported, see docs/online.md).
+    assert summary["loop"]["overruns"] < 0.01 * steps, summary["loop"]
+    print("loop:", summary["loop"])
+    assert summary["feedback"]["rejected"] == 0
+    assert not summary["safe_stop"]["triggered"]
+    # The offline run of the same experiment: its error is the true one, ours is measured through
+    # the noisy lengths (1e-5 m), the robot follows at 1 kHz and the commands arrive ~1 ms late.
+    sim_dir = tmp_path / "sim"
+    subprocess.run([CLI, "simulate", STAR, "-o", str(sim_dir), "-q", "--set", "trajectory.repeat=2"], check=True,
+                   capture_output=True)
+    offline = json.load(open(sim_dir / "summary.json"))
+    # Compared period by period where the machine let both sides run: a CPU freeze (see LIMIT)
+    # stops the robot or the loop for ~100 ms and leaves a transient the controller takes about
+    # 0.3 s to settle (K_p = 200, K_d = 28). Periods within SETTLE of a freeze (feedback older than
+    # 5 ms, or the loop woken 5 ms late) are left out; on the rest, a systematic difference
+    # (latency, a wrong length or name, a sign) would show in the median error.
+    SETTLE = 0.4
+    online_rows, offline_rows = read_log(tmp_path / "ros" / "log.csv"), read_log(sim_dir / "log.csv")
+    norm = lambda r: math.sqrt(sum(float(r[f"e_{a}"]) ** 2 for a in "xyz"))
+    last_freeze, ours, theirs = -1.0, [], []
+    for on, off in zip(online_rows, offline_rows):
+        t = float(on["t"])
+        if float(on["feedback_age_us"]) > 5000 or float(on["late_us"]) > 5000:
+            last_freeze = t
+        if t - last_freeze > SETTLE and last_freeze >= 0 or last_freeze < 0:
+            ours.append(norm(on))
+            theirs.append(norm(off))
+    assert len(ours) >= 0.25 * len(online_rows), f"the machine froze too often: {len(ours)} undisturbed periods"
+    ours_median, theirs_median = sorted(ours)[len(ours) // 2], sorted(theirs)[len(theirs) // 2]
+    print(f"median |e| over {len(ours)} undisturbed periods: online {ours_median:.3e} m, simulate {theirs_median:.3e} m;"
+          f" RMSE online {summary['rmse']}, simulate {offline['rmse']}")
+    assert abs(ours_median - theirs_median) <= 0.25 * theirs_median + 2e-4, (ours_median, theirs_median)
+    assert max(summary["rmse"].values()) < 0.03
+    assert abs(summary["avg_cable_force_norm"] - offline["avg_cable_force_norm"]) < 0.1 * offline["avg_cable_force_norm"]
+    vr = json.load(open(stats))
+    assert vr["commands"] >= steps - 1
+    assert vr["latency_feedback_to_command_us"]["p50"] < 20000
+
+
+def test_killing_the_robot_triggers_the_safe_stop(ros_env, tmp_path):
+    robot, _ = start_virtual_robot(ros_env)
+    run = run_online(ros_env, str(tmp_path / "ros"))
+    time.sleep(2.0)
+    robot.kill()  # SIGKILL: no goodbye, the feedback just stops
+    killed_at = time.time()
+    out, err = run.communicate(timeout=60)
+    robot.wait()
+    assert run.returncode == 4, out + err
+    assert "safe stop" in err
+    summary = json.load(open(tmp_path / "ros" / "summary.json"))
+    stop_info = summary["safe_stop"]
+    assert stop_info["triggered"] and "no valid feedback" in stop_info["reason"]
+    # Stopped after the limit, and at the first period the loop ran after it (a late wake-up of
+    # the loop itself adds its lateness).
+    limit = int(LIMIT)
+    late = summary["loop"]["jitter_max_us"] / 1e4
+    assert limit < stop_info["periods_after_last_feedback"] <= limit + 1.5 + late, summary["loop"]
+    assert summary["feedback"]["stale_events"] == 1
+    # The log is whole up to the stop: every row complete, the last one at the stop.
+    rows = read_log(tmp_path / "ros" / "log.csv")
+    assert len(rows) == summary["steps"] > 100
+    assert all(len(r) == len(rows[0]) and None not in r.values() for r in rows)
+    assert abs(float(rows[-1]["t"]) - stop_info["time"]) <= 0.011
+
+
+def test_nan_and_out_of_range_feedback_is_rejected_and_counted(ros_env, tmp_path):
+    robot, _ = start_virtual_robot(ros_env)
+    names = [f"cable{i}" for i in range(1, 7)]
+    bad = subprocess.Popen(["/usr/bin/python3", "-c", f"""
+import math, rospy
+from sensor_msgs.msg import JointState
+rospy.init_node("bad_feedback", anonymous=True, disable_signals=True)
+pub = rospy.Publisher("/trispace/cable_states", JointState, queue_size=10)
+rospy.sleep(1.0)
+sent = 0
+rate = rospy.Rate(20)
+while sent < 60:
+    m = JointState(); m.header.stamp = rospy.Time.now(); m.name = {names!r}
+    m.position = [math.nan] + [0.3] * 5 if sent % 2 == 0 else [0.3, 1.0e3] + [0.3] * 4
+    pub.publish(m); sent += 1; rate.sleep()
+print(sent, flush=True)
+"""], env=ros_env, stdout=subprocess.PIPE, text=True)
+    try:
+        run = run_online(ros_env, str(tmp_path / "ros"))
+        out, err = run.communicate(timeout=120)
+        bad.wait(60)
+    finally:
+        stop(robot)
+    summary = json.load(open(tmp_path / "ros" / "summary.json"))
+    # The loop checks every sample that arrived since its last period, not only the newest: each
+    # of the 60 bad ones is rejected (a few may be lost in transport if a CPU freezes).
+    assert 50 <= summary["feedback"]["rejected"] <= 60, summary["feedback"]
+    assert summary["success"], out + err
+    rows = read_log(tmp_path / "ros" / "log.csv")
+    assert all(math.isfinite(float(r["qest1"])) for r in rows)
+
+
+def test_sigint_stops_cleanly_with_the_log_flushed(ros_env, tmp_path):
+    robot, _ = start_virtual_robot(ros_env)
+    try:
+        run = run_online(ros_env, str(tmp_path / "ros"))
+        time.sleep(2.5)
+        run.send_signal(signal.SIGINT)
+        out, err = run.communicate(timeout=60)
+    finally:
+        stop(robot)
+    assert run.returncode == 130, out + err
+    summary = json.load(open(tmp_path / "ros" / "summary.json"))
+    assert summary["safe_stop"]["triggered"]
+    assert summary["safe_stop"]["reason"] == "stopped by SIGINT"
+    rows = read_log(tmp_path / "ros" / "log.csv")
+    assert len(rows) == summary["steps"] >= 100
+    times = [float(r["t"]) for r in rows]
+    assert all(b > a for a, b in zip(times, times[1:]))
+    assert abs(times[-1] - summary["safe_stop"]["time"]) <= 0.011
