@@ -20,6 +20,7 @@ int defaultJobs();
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
 void registerPlot(CLI::App& app);
+void registerView(CLI::App& app);
 
 // The short run summary simulate and learn print.
 void printRunSummary(const Experiment& experiment, const RunResult& result, std::ostream& out);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerConvert(app);
   trispace::cli::registerPlot(app);
+  trispace::cli::registerView(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -54,7 +54,7 @@ void registerSimulate(CLI::App& app) {
     bar.finish();
     writeRunOutputs(dir, ex, ex.theta0, result);
     printRunSummary(ex, result, std::cout);
-    std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
+    std::cout << "  wrote " << dir << "/log.csv, summary.json and model.yaml\n";
   });
 }
 

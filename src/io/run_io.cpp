@@ -1,5 +1,7 @@
 #include "trispace/io/run_io.hpp"
 
+#include "trispace/io/model_io.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -127,6 +129,10 @@ void writeLogCsv(const std::string& path, const Experiment& experiment, const Ru
   }
 }
 
+void writeRunModel(const std::string& directory, const Model& model) {
+  saveModelYaml(model, directory + "/model.yaml");
+}
+
 void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
                      const RunResult& result) {
   std::error_code ec;
@@ -134,6 +140,7 @@ void writeRunOutputs(const std::string& directory, const Experiment& experiment,
   if (ec) throw ConfigError(SourceLocation{directory, 0, 0, ""}, "cannot create directory: " + ec.message());
   writeLogCsv(directory + "/log.csv", experiment, result);
   writeJson(directory + "/summary.json", runSummary(experiment, theta, result));
+  writeRunModel(directory, *experiment.model);
 }
 
 }  // namespace trispace

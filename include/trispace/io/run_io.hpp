@@ -1,6 +1,7 @@
 #pragma once
-// What a run writes: log.csv (one row per control step) and summary.json (the paper's Table II
-// columns and the run's outcome). Formats: docs/experiment-format.md.
+// What a run writes: log.csv (one row per control step), summary.json (the paper's Table II
+// columns and the run's outcome) and model.yaml (the robot, for the 3D replay).
+// Formats: docs/experiment-format.md.
 
 #include <string>
 #include <vector>
@@ -19,7 +20,11 @@ nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const
 void writeLogCsv(const std::string& path, const Experiment& experiment, const RunResult& result);
 void writeJson(const std::string& path, const nlohmann::json& value);
 
-// Writes DIR/log.csv and DIR/summary.json (creating DIR).
+// DIR/model.yaml: the run's model, so a run directory alone holds the geometry its replay needs
+// (`trispace view`, docs/viewer.md).
+void writeRunModel(const std::string& directory, const Model& model);
+
+// Writes DIR/log.csv, DIR/summary.json and DIR/model.yaml (creating DIR).
 void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
                      const RunResult& result);
 
