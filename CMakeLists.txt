@@ -39,3 +39,5 @@ endif()
 if(TRISPACE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The 3D replay page (node/npm; skipped with a message without them).
+add_subdirectory(viewer)
