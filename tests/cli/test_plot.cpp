@@ -10,33 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "cli/run_dirs.hpp"
 #include "support/files_and_cli.hpp"
 
 namespace trispace {
 namespace {
 
 namespace fs = std::filesystem;
-
-// An empty directory under the test temp dir; the name has a space so quoting is tested too.
-std::string scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trispace cli " + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-std::string experiment(const std::string& name) {
-  return std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml";
-}
-
-// One second of a shipped experiment, written into dir.
-void simulate(const std::string& name, const std::string& dir, std::vector<std::string> sets,
-              const std::string& work) {
-  std::vector<std::string> args = {"simulate", experiment(name), "-o", dir, "-q", "--set", "duration=1"};
-  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-  const test::CliResult r = test::runCli(args, work);
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-}
+using test::ScopedEnv;
+using test::scratch;
+using test::simulate;
 
 std::uint32_t bigEndian(const std::string& bytes, size_t at) {
   std::uint32_t v = 0;
@@ -67,20 +50,6 @@ void expectFigures(const std::string& dir, const std::vector<std::string>& names
 }
 
 const std::vector<std::string> kRunFigures = {"tracking", "error_norm", "actuation", "manipulability", "joints"};
-
-// Sets an environment variable for one scope (the CLI and the script it runs inherit it).
-class ScopedEnv {
- public:
-  ScopedEnv(const std::string& name, const std::string& value) : name_(name) {
-    if (const char* old = std::getenv(name.c_str())) old_ = old;
-    setenv(name.c_str(), value.c_str(), 1);
-  }
-  ~ScopedEnv() { old_ ? setenv(name_.c_str(), old_->c_str(), 1) : unsetenv(name_.c_str()); }
-
- private:
-  std::string name_;
-  std::optional<std::string> old_;
-};
 
 TEST(Plot, RunDirectoryWithInterferenceGivesEveryFigure) {
   const std::string work = scratch("run");
