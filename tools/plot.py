@@ -337,6 +337,63 @@ def plot_run(directory, out):
     if has_interference(log):
         plot_interference(log, summary, directory, out)
     plot_joints(log, summary, directory, out)
+    plot_path3d({"run": (log, summary)}, run_title(summary, directory, "operational point path in 3D"), out,
+                "path3d")
+
+
+def position_spaces(log):
+    """{space prefix: (xd names, x names)} of every operational space that tracks x, y and z."""
+    spaces = {}
+    for name in log.group("xd_"):
+        *space, axis = name[3:].split(".")
+        spaces.setdefault(".".join(space), {})[axis] = name
+    return {space: ([axes[a] for a in "xyz"], ["x_" + axes[a][3:] for a in "xyz"])
+            for space, axes in spaces.items() if all(a in axes for a in "xyz")}
+
+
+def plot_path3d(runs, title, out, name):
+    """The reference against the actual path of each position space in 3D (the paper's Figs. 4(a), 5(a))."""
+    first = next(iter(runs.values()))[0]
+    spaces = position_spaces(first)
+    if not spaces:
+        return  # no space tracks all of x, y and z: the tracking figure shows what there is
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401  (registers the 3d projection)
+    fig = plt.figure(figsize=(6.4 * min(len(spaces), 2), 5.6), layout="constrained")
+    colours = {"run": AFTER_COLOUR, "before": BEFORE_COLOUR, "after": AFTER_COLOUR}
+    for i, (space, (desired, actual)) in enumerate(spaces.items()):
+        ax = fig.add_subplot(1, len(spaces), i + 1, projection="3d")
+        ref = first.matrix(desired)
+        ax.plot(ref[:, 0], ref[:, 1], ref[:, 2], color="black", linestyle="--", linewidth=1.2, label="reference $x_d$")
+        points = [ref]
+        for which, (log, summary) in runs.items():
+            if not all(n in log.columns for n in actual):
+                continue
+            x = log.matrix(actual)
+            points.append(x)
+            label = {"run": "actual $x$", "before": "before learning (θ0)", "after": "after learning (θ*)"}[which]
+            ax.plot(x[:, 0], x[:, 1], x[:, 2], color=colours[which], linewidth=1.3, label=label, **style_line(log.rows))
+            if log.rows and summary and not summary.get("success", True):
+                ax.scatter([x[-1, 0]], [x[-1, 1]], [x[-1, 2]], color="#b00000", marker="x", s=60,
+                           label="failure" if which == "run" else f"failure ({which})")
+        if first.rows:
+            ax.scatter([ref[0, 0]], [ref[0, 1]], [ref[0, 2]], color="black", marker="o", s=16, label="start")
+        # Equal scale on the three axes, so the star is not stretched.
+        stacked = np.vstack([p for p in points if p.size])
+        lo, hi = np.nanmin(stacked, axis=0), np.nanmax(stacked, axis=0)
+        span = max(float(np.nanmax(hi - lo)), 1e-6)
+        centre = (lo + hi) / 2
+        for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+            setter(c - span / 2, c + span / 2)
+        ax.set_box_aspect((1, 1, 1))
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_zlabel("z (m)")
+        ax.tick_params(labelsize=7)
+        if space:
+            ax.set_title(space)
+        ax.legend(loc="upper left", fontsize=7)
+    fig.suptitle(title)
+    out.save(fig, name)
 
 
 def plot_tracking(log, summary, directory, out):
@@ -606,6 +663,7 @@ def plot_learn(directory, out):
             warn(f"{directory}: no {which}/log.csv")
     if runs:
         plot_comparison(learn, runs, name, out)
+        plot_path3d(runs, f"{name}: operational point path before and after learning", out, "learn_path3d")
     for which in runs:
         plot_run(os.path.join(directory, which), out.sub(which))
 

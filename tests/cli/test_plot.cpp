@@ -49,7 +49,8 @@ void expectFigures(const std::string& dir, const std::vector<std::string>& names
   }
 }
 
-const std::vector<std::string> kRunFigures = {"tracking", "error_norm", "actuation", "manipulability", "joints"};
+const std::vector<std::string> kRunFigures = {"tracking", "error_norm", "actuation", "manipulability", "joints",
+                                              "path3d"};
 
 TEST(Plot, RunDirectoryWithInterferenceGivesEveryFigure) {
   const std::string work = scratch("run");
@@ -108,7 +109,7 @@ TEST(Plot, LearnDirectoryGivesLearningAndBothRunsFigures) {
   const std::string out = work + "/out";
   const test::CliResult r = test::runCli({"plot", learn, "-o", out}, work);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  expectFigures(out, {"performance", "theta", "learn_comparison"}, r.out);
+  expectFigures(out, {"performance", "theta", "learn_comparison", "learn_path3d"}, r.out);
   expectFigures(out + "/before", kRunFigures, r.out);
   expectFigures(out + "/after", kRunFigures, r.out);
 }
