@@ -18,11 +18,13 @@ build: deps
 
 DEMO_DIR  ?= results/demo
 
-# The main job: the BMArm star of the paper (Table I row 3) learned over repetitions, with plots.
+# The main job: the BMArm star of the paper (Table I row 3) learned over repetitions, with plots
+# and the 3D replay of the runs before and after learning.
 demo: build
 	$(TRISPACE) learn experiments/bmarm_star_row3.yaml -o $(DEMO_DIR)
 	$(TRISPACE) plot $(DEMO_DIR)
-	@echo "demo: results and figures in $(DEMO_DIR)/"
+	$(TRISPACE) view $(DEMO_DIR)
+	@echo "demo: results and figures in $(DEMO_DIR)/; open $(DEMO_DIR)/replay.html in a browser"
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)

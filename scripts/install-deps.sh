@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages trispace needs to build, test and plot.
+# Installs the Debian 12 packages trispace needs to build, test, plot and replay (chromium runs
+# the replay page's browser tests).
 # As root it runs apt-get itself; otherwise it prints the one command to run.
 set -euo pipefail
 
@@ -9,7 +10,13 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libalglib-dev
   python3-matplotlib python3-numpy
+  chromium
 )
+# node and npm build the 3D replay page (viewer/). Debian's npm conflicts with a nodejs from
+# elsewhere, so both are installed only when there is no npm at all.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
