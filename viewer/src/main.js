@@ -3,6 +3,9 @@
 // What the colours mean: docs/viewer.md.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { Line2 } from "three/examples/jsm/lines/Line2.js";
+import { LineGeometry } from "three/examples/jsm/lines/LineGeometry.js";
+import { LineMaterial } from "three/examples/jsm/lines/LineMaterial.js";
 
 // ---------------------------------------------------------------------------------------------
 // Colours (docs/viewer.md lists them; keep the two in step)
@@ -93,10 +96,14 @@ function placeCylinder(mesh, a, b, radius) {
   mesh.scale.set(radius, length, radius);
 }
 
-function line(points, material) {
-  const geometry = new THREE.BufferGeometry();
-  geometry.setAttribute("position", new THREE.Float32BufferAttribute(points, 3));
-  const object = new THREE.Line(geometry, material);
+// Paths as screen-space lines a few pixels wide (WebGL draws plain lines one pixel wide).
+const lineMaterials = [];
+function line(points, options) {
+  const geometry = new LineGeometry();
+  geometry.setPositions(points);
+  const material = new LineMaterial(options);
+  lineMaterials.push(material);
+  const object = new Line2(geometry, material);
   object.computeLineDistances();
   return object;
 }
@@ -139,9 +146,9 @@ class RunScene {
 
     // The paths of every operational point: the reference dashed, the actual one drawn up to now.
     this.paths = run.paths.map((p) => {
-      const reference = this.add(line(p.reference, new THREE.LineDashedMaterial({
-        color: COLOURS.reference, dashSize: 0.012 * size, gapSize: 0.008 * size })));
-      const actual = this.add(line(p.actual, new THREE.LineBasicMaterial({ color: RUN_COLOURS[run.label] || "#1f77b4" })));
+      const reference = this.add(line(p.reference, {
+        color: COLOURS.reference, linewidth: 1.5, dashed: true, dashSize: 0.01 * size, gapSize: 0.007 * size }));
+      const actual = this.add(line(p.actual, { color: RUN_COLOURS[run.label], linewidth: 2.5 }));
       const tip = this.add(new THREE.Mesh(unitSphere, new THREE.MeshStandardMaterial({ color: RUN_COLOURS[run.label] })));
       tip.scale.setScalar(linkRadius * 1.1);
       const target = this.add(new THREE.Mesh(new THREE.TorusGeometry(1, 0.18, 8, 24),
@@ -206,7 +213,7 @@ class RunScene {
       first += cable.links.length;
     });
     for (const p of this.paths) {
-      p.actual.geometry.setDrawRange(0, i + 1);
+      p.actual.geometry.instanceCount = i; // segments 0 .. i-1: the path up to frame i
       vec(p.data.actual, i, p.tip.position);
       vec(p.data.reference, i, p.target.position);
     }
@@ -235,8 +242,9 @@ const controls = new OrbitControls(camera, renderer.domElement);
 controls.enableDamping = false;
 controls.screenSpacePanning = true;
 
-// Look across the reference path's flattest direction, from a little above: the star faces you.
-function frameCamera() {
+// Look across the reference path's flattest direction, from a little above and aside (the star
+// faces you), from as close as lets the whole robot fit a viewport of this aspect.
+function frameCamera(aspect) {
   const pathBox = new THREE.Box3();
   for (const r of runs) for (const p of r.paths) for (let i = 0; i < p.reference.length / 3; ++i)
     pathBox.expandByPoint(vec(p.reference, i, new THREE.Vector3()));
@@ -245,12 +253,13 @@ function frameCamera() {
   const direction = new THREE.Vector3();
   direction[axis] = 1;
   if (axis === "z") direction.add(new THREE.Vector3(0.5, -0.6, 0));
-  else direction.add(new THREE.Vector3(axis === "x" ? 0 : 0.45, axis === "y" ? 0 : -0.45, 0.55));
-  camera.position.copy(centre).addScaledVector(direction.normalize(), size * 1.55);
+  else direction.add(new THREE.Vector3(axis === "x" ? 0 : 0.6, axis === "y" ? 0 : -0.6, 0.5));
+  const half = THREE.MathUtils.degToRad(camera.fov / 2);
+  const fit = Math.min(half, Math.atan(Math.tan(half) * aspect));
+  camera.position.copy(centre).addScaledVector(direction.normalize(), (0.4 * size) / Math.sin(fit));
   controls.target.copy(centre);
   controls.update();
 }
-frameCamera();
 
 const scenes = runs.map((r) => new RunScene(r));
 const labels = runs.map((r) => {
@@ -272,6 +281,10 @@ function runLabel(r) {
 // Which runs are drawn: one, or (learn directories) both side by side.
 let shown = runs.length > 1 ? runs.map((_, i) => i) : [0];
 
+function viewportAspect() {
+  return container.clientWidth / shown.length / Math.max(1, container.clientHeight);
+}
+
 function render() {
   const width = container.clientWidth;
   const height = container.clientHeight;
@@ -283,6 +296,7 @@ function render() {
   labels.forEach((l) => (l.style.display = "none"));
   shown.forEach((index, slot) => {
     renderer.setViewport(slot * w, 0, w, height);
+    for (const m of lineMaterials) m.resolution.set(w, height);
     renderer.setScissor(slot * w, 0, w, height);
     renderer.render(scenes[index].scene, camera);
     labels[index].style.display = "block";
@@ -321,6 +335,7 @@ if (runs.length > 1) {
     ["1", "after learning only"]]) select.add(new Option(text, value));
   select.addEventListener("change", () => {
     shown = select.value === "both" ? runs.map((_, i) => i) : [Number(select.value)];
+    frameCamera(viewportAspect());
     update();
   });
   const label = document.createElement("label");
@@ -504,6 +519,7 @@ window.addEventListener("keydown", (e) => {
 controls.addEventListener("change", render);
 window.addEventListener("resize", update);
 
+frameCamera(viewportAspect());
 setTime(0);
 // For scripts driving the page (the browser tests): the time range and a setter.
 window.trispaceReplay = { tEnd, setTime, frames: runs.map((r) => r.t.length) };
