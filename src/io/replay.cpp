@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 
+#include "trispace/control/geometry.hpp"
 #include "trispace/io/json.hpp"
 #include "trispace/io/model_io.hpp"
 #include "trispace/kinematics/kinematics.hpp"
@@ -55,6 +56,33 @@ void pushPoint(nlohmann::json& flat, const Vec3& p, Vec3& lo, Vec3& hi) {
   for (int a = 0; a < 3; ++a) flat.push_back(position(p[a]));
   lo = lo.cwiseMin(p);
   hi = hi.cwiseMax(p);
+}
+
+// The closest cable-link pair of a pose: over every cable segment and every link the cable is not
+// attached to (a cable touches its own links by construction), as the interference term pairs them.
+struct ClosestPair {
+  double distance = std::numeric_limits<double>::infinity();
+  int cable = -1, link = 0;  // cable index, 1-based link number
+  Vec3 onCable = Vec3::Zero(), onLink = Vec3::Zero();
+};
+
+ClosestPair closestCableLink(const Model& model, const Data& data, const std::vector<Vec3>& linkEnds) {
+  ClosestPair best;
+  for (int c = 0; c < model.m; ++c) {
+    const auto& points = model.cables[static_cast<size_t>(c)].attachments;
+    const int first = data.cableFirstAttachment[static_cast<size_t>(c)];
+    for (int l = 1; l <= model.numLinks(); ++l) {
+      if (std::any_of(points.begin(), points.end(), [&](const Attachment& a) { return a.link == l; })) continue;
+      for (size_t s = 0; s + 1 < points.size(); ++s) {
+        const SegmentDistance d =
+            segmentDistance(data.attachmentWorld[static_cast<size_t>(first) + s],
+                            data.attachmentWorld[static_cast<size_t>(first) + s + 1], data.o[static_cast<size_t>(l - 1)],
+                            linkEnds[static_cast<size_t>(l - 1)]);
+        if (d.distance < best.distance) best = {d.distance, c, l, d.onFirst, d.onSecond};
+      }
+    }
+  }
+  return best;
 }
 
 // Evenly spaced rows, the first and the last always among them.
@@ -201,7 +229,10 @@ nlohmann::json replayRun(const Model& model, const RunLogTable& log, const nlohm
   VecX q(model.n);
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   nlohmann::json t = nlohmann::json::array(), joints = nlohmann::json::array(), ends = nlohmann::json::array(),
-                 attachments = nlohmann::json::array(), forces = nlohmann::json::array();
+                 attachments = nlohmann::json::array(), forces = nlohmann::json::array(),
+                 closest = nlohmann::json::array(), closestPair = nlohmann::json::array(),
+                 closestDistance = nlohmann::json::array();
+  std::vector<Vec3> linkEnds(static_cast<size_t>(model.numLinks()));
   struct Path {
     const OperationalSpace* space;
     std::array<int, 3> reference;  // xd_ column per axis, -1 where the space does not track it
@@ -226,8 +257,16 @@ nlohmann::json replayRun(const Model& model, const RunLogTable& log, const nlohm
     cableLengths(model, data);
     t.push_back(significant(log.values(k, tColumn)));
     for (int l = 0; l < model.numLinks(); ++l) {
+      linkEnds[static_cast<size_t>(l)] = pointWorld(data, l + 1, model.links[static_cast<size_t>(l)].end);
       pushPoint(joints, data.o[static_cast<size_t>(l)], lo, hi);
-      pushPoint(ends, pointWorld(data, l + 1, model.links[static_cast<size_t>(l)].end), lo, hi);
+      pushPoint(ends, linkEnds[static_cast<size_t>(l)], lo, hi);
+    }
+    const ClosestPair pair = closestCableLink(model, data, linkEnds);
+    if (pair.cable >= 0) {
+      pushPoint(closest, pair.onCable, lo, hi);
+      pushPoint(closest, pair.onLink, lo, hi);
+      closestPair.push_back({pair.cable, pair.link});
+      closestDistance.push_back(significant(pair.distance));
     }
     for (const Vec3& p : data.attachmentWorld) pushPoint(attachments, p, lo, hi);
     for (int c : forceColumns) forces.push_back(c >= 0 ? significant(log.values(k, c)) : nlohmann::json(nullptr));
@@ -263,11 +302,13 @@ nlohmann::json replayRun(const Model& model, const RunLogTable& log, const nlohm
   if (!orientationErrors.empty())
     plots.push_back(series("error_o", "orientation error ‖e_o‖", "rad", normSeries(log, orientationErrors, drawn)));
   if (const int c = log.column("K"); c >= 0) plots.push_back(series("K", "manipulability K(q)", "", columnSeries(log, c, drawn)));
-  if (const int c = log.column("dmin"); c >= 0) {
-    nlohmann::json values = columnSeries(log, c, drawn);
-    if (std::any_of(values.begin(), values.end(), [](const nlohmann::json& v) { return v.is_number(); }))
-      plots.push_back(series("dmin", "smallest cable-link distance δ_min", "m", std::move(values)));
-  }
+  // The interference term's own delta_min when the run had one (its pairs, at the estimate), else
+  // the distance of the closest cable-link pair drawn in the scene.
+  nlohmann::json logged = log.column("dmin") >= 0 ? columnSeries(log, log.column("dmin"), drawn) : nlohmann::json();
+  if (std::any_of(logged.begin(), logged.end(), [](const nlohmann::json& v) { return v.is_number(); }))
+    plots.push_back(series("dmin", "smallest cable-link distance δ_min", "m", std::move(logged)));
+  else if (!closestDistance.empty())
+    plots.push_back(series("dmin", "closest cable-link distance", "m", closestDistance));
 
   nlohmann::json run;
   run["experiment"] = summary.is_object() ? summary.value("experiment", model.name) : model.name;
@@ -292,6 +333,9 @@ nlohmann::json replayRun(const Model& model, const RunLogTable& log, const nlohm
   run["ends"] = std::move(ends);
   run["attachments"] = std::move(attachments);
   run["forces"] = std::move(forces);
+  run["closest"] = std::move(closest);            // per frame: the point on the cable, then on the link
+  run["closest_pair"] = std::move(closestPair);   // per frame: [cable index, link number]
+  run["closest_distance"] = std::move(closestDistance);
   nlohmann::json pathJson = nlohmann::json::array();
   for (Path& path : paths)
     pathJson.push_back(

@@ -126,6 +126,31 @@ TEST(View, RunPageHoldsTheBMArmGeometryOverTime) {
   }
 }
 
+// The closest cable-link pair the page draws is the interference term's: with every cable against
+// both BMArm links, the logged delta_min (the controller's, at its estimate of q) is the same
+// distance, up to the estimation error (length noise 1e-5 m).
+TEST(View, ClosestCableLinkPairIsTheInterferenceTermsDistance) {
+  const std::string work = scratch("view closest");
+  test::ScopedEnv page("TRISPACE_VIEWER_PAGE", writeTemplate(work));
+  const std::string run = work + "/run";
+  simulate("bmarm_star_row3", run,
+           {"control.interference={links: [upper_arm, lower_arm], buffer: 0.05, hard_limit: 0.01}"}, work);
+  const test::CliResult r = test::runCli({"view", run}, work);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json replay = embeddedData(test::readFile(run + "/replay.html"))["runs"][0];
+  const Log log = readLog(run + "/log.csv");
+  ASSERT_EQ(replay["closest_distance"].size(), log.rows.size());
+  for (size_t k = 0; k < log.rows.size(); ++k) {
+    SCOPED_TRACE("row " + std::to_string(k));
+    const double d = replay["closest_distance"][k].get<double>();
+    EXPECT_NEAR(d, log.at(k, "dmin"), 2e-4);
+    EXPECT_NEAR((point(replay["closest"], 2 * k) - point(replay["closest"], 2 * k + 1)).norm(), d, 2e-5);
+    // Cables 1-4 end on the upper arm, 5 and 6 on the lower arm: a pair is never a cable and its own link.
+    const int cable = replay["closest_pair"][k][0], link = replay["closest_pair"][k][1];
+    EXPECT_EQ(link, cable < 4 ? 2 : 1);
+  }
+}
+
 TEST(View, LongRunsAreSampledKeepingBothEnds) {
   const std::string work = scratch("view sampled");
   test::ScopedEnv page("TRISPACE_VIEWER_PAGE", writeTemplate(work));

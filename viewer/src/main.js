@@ -22,6 +22,7 @@ const COLOURS = {
   attachment: new THREE.Color("#222222"),
   reference: new THREE.Color("#111111"),
   failure: new THREE.Color("#ff0000"),
+  closest: new THREE.Color("#c000c0"),
 };
 const RUN_COLOURS = { run: "#1f77b4", before: "#d62728", after: "#1f77b4" };
 
@@ -157,6 +158,16 @@ class RunScene {
       return { data: p, reference, actual, tip, target };
     });
 
+    // The closest cable-link pair now: a short line between its two closest points.
+    if (run.closest.length) {
+      this.closest = this.add(new THREE.Mesh(unitCylinder, new THREE.MeshBasicMaterial({ color: COLOURS.closest })));
+      this.closestEnds = [0, 1].map(() => {
+        const m = this.add(new THREE.Mesh(unitSphere, new THREE.MeshBasicMaterial({ color: COLOURS.closest })));
+        m.scale.setScalar(this.cableRadius * 1.6);
+        return m;
+      });
+    }
+
     // Where a failed run stopped: a red halo around its last operational point.
     if (!run.success && run.paths.length) {
       const last = run.t.length - 1;
@@ -212,6 +223,13 @@ class RunScene {
         vec(run.attachments, i * perFrame + first + s, this.attachments[first + s].position);
       first += cable.links.length;
     });
+    if (this.closest) {
+      vec(run.closest, 2 * i, a);
+      vec(run.closest, 2 * i + 1, b);
+      placeCylinder(this.closest, a, b, this.cableRadius * 0.8);
+      this.closestEnds[0].position.copy(a);
+      this.closestEnds[1].position.copy(b);
+    }
     for (const p of this.paths) {
       p.actual.geometry.instanceCount = i; // segments 0 .. i-1: the path up to frame i
       vec(p.data.actual, i, p.tip.position);
@@ -425,6 +443,10 @@ function updateNow(time) {
   for (const s of seriesKeys)
     rows.push([s.label + (s.unit ? ` (${s.unit})` : ""),
       ...runs.map((r) => fmt(seriesOf(r, s.key)?.values[frameAt(r, time)], 4))]);
+  rows.push(["closest pair", ...runs.map((r) => {
+    const pair = r.closest_pair[frameAt(r, time)];
+    return pair ? `${r.cables[pair[0]].name} – ${r.links[pair[1] - 1].name}` : "–";
+  })]);
   const head = runs.length > 1 ? `<tr><td></td>${runs.map((r) => `<td class="num">${r.label}</td>`).join("")}</tr>` : "";
   document.getElementById("now").innerHTML = head + rows.map((row) =>
     `<tr><td>${row[0]}</td>${row.slice(1).map((v) => `<td class="num">${v}</td>`).join("")}</tr>`).join("");
@@ -459,6 +481,8 @@ document.getElementById("legend").innerHTML = `
     and target ring</td></tr>
   ${runs.map((r) => `<tr><td><span class="swatch" style="background:${RUN_COLOURS[r.label]}"></span>actual path up to now
     (${runs.length > 1 ? r.label : "the operational point"})</td></tr>`).join("")}
+  <tr><td><span class="swatch" style="background:${COLOURS.closest.getStyle()}"></span>closest cable-link pair now
+    (its two closest points)</td></tr>
   <tr><td><span class="swatch" style="background:${COLOURS.unknown.getStyle()}"></span>cable without a logged force</td></tr>
   <tr><td>base frame: x red, y green, z blue; floor grid ${fmt(10 ** Math.floor(Math.log10(size / 4)), 1)} m</td></tr>
   </table>`;

@@ -138,7 +138,9 @@ async function open(name) {
   return { page, errors };
 }
 
+// After two animation frames, the last render is on screen.
 async function sceneShot(page) {
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
   return decodePng(await page.locator("#scene").screenshot());
 }
 
