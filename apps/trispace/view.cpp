@@ -46,13 +46,16 @@ std::string readPageTemplate() {
   return text.str();
 }
 
-// JSON inside a <script> element: "</" would end the element early, and JSON reads "<\/" as "</".
+// JSON inside a <script> element: "</script" would end it and "<!--" change how it is parsed. In
+// JSON a '<' can only be inside a string, where "\u003c" means the same.
 std::string scriptSafe(const std::string& json) {
   std::string out;
   out.reserve(json.size());
-  for (size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') out += '\\';
+  for (char c : json) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }

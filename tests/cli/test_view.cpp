@@ -154,10 +154,15 @@ TEST(View, ClosestCableLinkPairIsTheInterferenceTermsDistance) {
 TEST(View, LongRunsAreSampledKeepingBothEnds) {
   const std::string work = scratch("view sampled");
   test::ScopedEnv page("TRISPACE_VIEWER_PAGE", writeTemplate(work));
-  simulate("bmarm_star_row1", work + "/run", {}, work);
+  // A name that would end the page's data element early, were it not escaped.
+  simulate("bmarm_star_row1", work + "/run", {"name=a</script><!--b"}, work);
   const test::CliResult r = test::runCli({"view", work + "/run", "-o", work + "/page.html", "--max-frames", "7"}, work);
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const nlohmann::json replay = embeddedData(test::readFile(work + "/page.html"))["runs"][0];
+  const std::string html = test::readFile(work + "/page.html");
+  EXPECT_EQ(html.find("</script>"), html.size() - kClose.size()) << "only the template's own </script>";
+  const nlohmann::json data = embeddedData(html);
+  EXPECT_EQ(data["title"], "a</script><!--b");
+  const nlohmann::json replay = data["runs"][0];
   ASSERT_EQ(replay["frames"], 7);
   EXPECT_EQ(replay["t"][0], 0.0);
   EXPECT_NEAR(replay["t"][6].get<double>(), 0.99, 1e-12);  // one second at 100 Hz: the last step

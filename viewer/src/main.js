@@ -325,6 +325,9 @@ function render() {
 // ---------------------------------------------------------------------------------------------
 // Side panel: outcome, mode, readouts, time plots, cable tensions, legend
 
+// Names come from the user's model and experiment files: text, never markup.
+const ENTITIES = { "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" };
+const escapeHtml = (text) => String(text).replace(/[&<>"]/g, (c) => ENTITIES[c]);
 const fmt = (v, digits = 4) => (v === null || v === undefined || !Number.isFinite(v) ? "–" : v.toPrecision(digits));
 
 document.getElementById("title").textContent = data.title;
@@ -445,7 +448,7 @@ function updateNow(time) {
       ...runs.map((r) => fmt(seriesOf(r, s.key)?.values[frameAt(r, time)], 4))]);
   rows.push(["closest pair", ...runs.map((r) => {
     const pair = r.closest_pair[frameAt(r, time)];
-    return pair ? `${r.cables[pair[0]].name} – ${r.links[pair[1] - 1].name}` : "–";
+    return pair ? escapeHtml(`${r.cables[pair[0]].name} – ${r.links[pair[1] - 1].name}`) : "–";
   })]);
   const head = runs.length > 1 ? `<tr><td></td>${runs.map((r) => `<td class="num">${r.label}</td>`).join("")}</tr>` : "";
   document.getElementById("now").innerHTML = head + rows.map((row) =>
@@ -461,7 +464,7 @@ function updateCables(time) {
       return `<td><div class="forcebar"><span style="width:${(100 * u).toFixed(1)}%;background:${
         tensionCss(f, cable.f_min, cable.f_max)}"></span></div></td><td class="num">${fmt(f, 3)}</td>`;
     });
-    html.push(`<tr><td>${cable.name}</td>${cells.join("")}</tr>`);
+    html.push(`<tr><td>${escapeHtml(cable.name)}</td>${cells.join("")}</tr>`);
   });
   document.getElementById("cables").innerHTML = html.join("") +
     `<tr><td colspan="${1 + 2 * runs.length}" class="small">N; bar from f_min to f_max (${
