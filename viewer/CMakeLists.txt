@@ -15,7 +15,8 @@ add_custom_command(OUTPUT ${VIEWER_OUT}/npm-ci.stamp
   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/package.json
           ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json ${VIEWER_OUT}
   # No install scripts: esbuild's only checks its binary, which its JS API finds without it.
-  COMMAND ${NPM_EXECUTABLE} ci --ignore-scripts --no-audit --no-fund --loglevel=error
+  # --prefer-offline: npm's cache first, so a rebuild needs no network.
+  COMMAND ${NPM_EXECUTABLE} ci --ignore-scripts --prefer-offline --no-audit --no-fund --loglevel=error
   COMMAND ${CMAKE_COMMAND} -E touch ${VIEWER_OUT}/npm-ci.stamp
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package.json ${CMAKE_CURRENT_SOURCE_DIR}/package-lock.json
   WORKING_DIRECTORY ${VIEWER_OUT}
