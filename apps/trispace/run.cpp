@@ -121,6 +121,7 @@ void registerRun(CLI::App& app) {
     std::signal(SIGTERM, SIG_DFL);
     result.logDropped = recorder.dropped();
     writeJson(dir + "/summary.json", onlineRunSummary(ex, ex.theta0, result, opts->robot));
+    writeRunModel(dir, *ex.model);
     printRunSummary(ex, result.run, std::cout);
     const LoopStats& l = result.loop;
     std::cout << std::setprecision(4) << "  loop: period " << l.periodUs << " us";
@@ -134,7 +135,7 @@ void registerRun(CLI::App& app) {
     if (result.safeStop.triggered)
       std::cerr << "trispace run: safe stop at t = " << result.safeStop.time << " s: " << result.safeStop.reason
                 << " (holding the last valid cable lengths)\n";
-    std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
+    std::cout << "  wrote " << dir << "/log.csv, summary.json and model.yaml\n";
     const int code = exitCodeFor(result);
     if (code != 0) throw CLI::RuntimeError(code);
   });

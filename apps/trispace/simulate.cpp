@@ -59,8 +59,9 @@ void registerSimulate(CLI::App& app) {
         sim.run(ex.theta0, ex.seed, &log, [&](int done, int total) { bar.update(done, total); });
     bar.finish();
     writeJson(dir + "/summary.json", runSummary(ex, ex.theta0, result));
+    writeRunModel(dir, *ex.model);
     printRunSummary(ex, result, std::cout);
-    std::cout << "  wrote " << dir << "/log.csv and " << dir << "/summary.json\n";
+    std::cout << "  wrote " << dir << "/log.csv, summary.json and model.yaml\n";
   });
 }
 
