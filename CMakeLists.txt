@@ -39,3 +39,7 @@ endif()
 if(TRISPACE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Optional adapters, each in its own folder that the library never includes: the Python module
+# (skipped, with a message, without pybind11).
+add_subdirectory(python)

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libalglib-dev
   python3-matplotlib python3-numpy
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()

@@ -614,6 +614,22 @@ Experiment parseExperiment(const std::string& text, const std::string& sourceNam
   return parseWithOverrides(YamlNode::loadString(text, sourceName, ErrorKind::Config), baseDirectory, overrides);
 }
 
+ControlSection parseControlSection(const std::string& text, const std::string& sourceName, const Model& model) {
+  Experiment ex;
+  ex.theta0 = ReactiveController::defaultTheta(model, 1e-6, 0.0);
+  if (text.find_first_not_of(" \t\r\n") != std::string::npos) {
+    const YamlNode root = YamlNode::loadString(text, sourceName, ErrorKind::Config);
+    if (!root.isMap()) root.fail("expected a mapping of control settings (kp, kd, alpha, beta, ...)");
+    readController(root, model, ex);
+    try {
+      (void)ReactiveController(model, ex.controller);  // settings only the assembled controller can check
+    } catch (const ConfigError& e) {
+      root.fail(e.message());
+    }
+  }
+  return {ex.controller, ex.theta0, ex.run.frequency};
+}
+
 Experiment loadExperiment(const std::string& path, const std::vector<std::string>& overrides) {
   const std::string base = fs::path(path).parent_path().string();
   return parseWithOverrides(YamlNode::loadFile(path, ErrorKind::Config), base.empty() ? "." : base, overrides);

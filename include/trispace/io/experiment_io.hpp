@@ -19,4 +19,14 @@ Experiment loadExperiment(const std::string& path, const std::vector<std::string
 Experiment parseExperiment(const std::string& text, const std::string& sourceName, const std::string& baseDirectory,
                            const std::vector<std::string>& overrides = {});
 
+// An experiment's `control` section on its own, for a controller built without an experiment
+// (the Python API): the same keys, checks and located messages as inside an experiment file.
+struct ControlSection {
+  ControllerSettings settings;
+  VecX theta0;               // from alpha, beta and d
+  double frequency = 100.0;  // Hz
+};
+// text: a YAML mapping of control keys (empty text: every default).
+ControlSection parseControlSection(const std::string& text, const std::string& sourceName, const Model& model);
+
 }  // namespace trispace

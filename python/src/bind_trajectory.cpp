@@ -1,0 +1,231 @@
+// Operational references: the shapes of the paper's Table II, quintic splines through waypoints,
+// constant, pose and repeated trajectories, each evaluated at one time or at many (vectorised).
+#include <Eigen/Geometry>
+
+#include "common.hpp"
+#include "trispace/model/spatial.hpp"
+#include "trispace/trajectory/paper.hpp"
+#include "trispace/trajectory/pose.hpp"
+#include "trispace/trajectory/shapes.hpp"
+#include "trispace/trajectory/spline.hpp"
+
+namespace trispace::python {
+
+namespace {
+
+using TrajectoryPtr = std::shared_ptr<Trajectory>;
+
+// x_d, xdot_d, xddot_d at t: vectors for a scalar t, (len(t), dim) arrays for an array of times.
+py::tuple evaluateAt(const Trajectory& traj, py::handle t) {
+  const int d = traj.dim();
+  const bool scalar = py::isinstance<py::float_>(t) || py::isinstance<py::int_>(t) ||
+                      (py::isinstance<py::array>(t) && py::reinterpret_borrow<py::array>(t).ndim() == 0);
+  if (scalar) {
+    if (py::isinstance<py::bool_>(t)) throw py::type_error("t: expected a time in seconds, got a bool");
+    const double time = toDouble(t, "t");
+    VecX x(d), xd(d), xdd(d);
+    traj.evaluate(time, x, xd, xdd);
+    return py::make_tuple(x, xd, xdd);
+  }
+  const VecX times = toVector(t, "t", -1, false);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor x(times.size(), d), xd(times.size(), d), xdd(times.size(), d);
+  VecX a(d), b(d), c(d);
+  for (Eigen::Index k = 0; k < times.size(); ++k) {
+    traj.evaluate(times[k], a, b, c);
+    x.row(k) = a.transpose();
+    xd.row(k) = b.transpose();
+    xdd.row(k) = c.transpose();
+  }
+  return py::make_tuple(x, xd, xdd);
+}
+
+// The keyword arguments of a shape: its frame (as the experiment file gives it: centre with u
+// and v, orientation, or normal with u_hint), duration and its own fields.
+template <typename Params>
+struct Field {
+  const char* key;
+  double Params::*real = nullptr;
+  int Params::*integer = nullptr;
+  Field(const char* k, double Params::*member) : key(k), real(member) {}
+  Field(const char* k, int Params::*member) : key(k), integer(member) {}
+};
+
+ShapeFrame frameFrom(const py::kwargs& kw) {
+  auto vec = [&](const char* key, const Vec3& fallback) {
+    return kw.contains(key) ? Vec3(toVector(kw[key], key, 3)) : fallback;
+  };
+  const Vec3 centre = vec("centre", Vec3::Zero());
+  const int ways = static_cast<int>(kw.contains("u") || kw.contains("v")) + static_cast<int>(kw.contains("orientation")) +
+                   static_cast<int>(kw.contains("normal") || kw.contains("u_hint"));
+  if (ways > 1) throw py::value_error("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
+  if (kw.contains("u") || kw.contains("v")) return ShapeFrame{centre, vec("u", Vec3::UnitX()), vec("v", Vec3::UnitY())};
+  if (kw.contains("orientation")) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(vec("orientation", Vec3::Zero())));
+  return ShapeFrame::fromNormal(centre, vec("normal", Vec3::UnitZ()), vec("u_hint", Vec3::UnitX()));
+}
+
+template <typename Shape, typename Params>
+std::shared_ptr<Shape> makeShape(const char* shapeName, const py::kwargs& kw, const std::vector<Field<Params>>& fields) {
+  std::vector<std::string> known = {"centre", "u", "v", "orientation", "normal", "u_hint", "duration"};
+  for (const auto& f : fields) known.push_back(f.key);
+  for (auto item : kw) {
+    const std::string key = item.first.cast<std::string>();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw py::type_error(std::string(shapeName) + "() got an unexpected keyword argument '" + key +
+                           "' (expected " + list + ")");
+    }
+  }
+  Params p;
+  p.frame = frameFrom(kw);
+  if (kw.contains("duration")) p.duration = toDouble(kw["duration"], "duration");
+  for (const auto& f : fields) {
+    if (!kw.contains(f.key)) continue;
+    if (f.real) p.*f.real = toDouble(kw[f.key], f.key);
+    else p.*f.integer = static_cast<int>(toInteger(kw[f.key], f.key));
+  }
+  return std::make_shared<Shape>(p);
+}
+
+constexpr const char* kFrameDoc = R"doc(
+Where the shape lies, as in an experiment file: centre (3), and its axes either as u and v
+(orthonormal), as orientation (XYZ Euler angles of [u v w]), or as normal (w) with u_hint.
+duration is in seconds. Formulas, start points and defaults: docs/trajectories.md.)doc";
+
+template <typename Shape, typename Params>
+void bindShape(py::module_& m, const char* name, const char* doc, std::vector<Field<Params>> fields) {
+  py::class_<Shape, Trajectory, std::shared_ptr<Shape>>(m, name, (std::string(doc) + "\n" + kFrameDoc).c_str())
+      .def(py::init([name, fields](const py::kwargs& kw) { return makeShape<Shape, Params>(name, kw, fields); }));
+}
+
+}  // namespace
+
+void bindTrajectories(py::module_& m) {
+  py::class_<Trajectory, TrajectoryPtr>(m, "Trajectory", R"doc(
+An operational reference x_d(t) with analytic derivatives (dim = the model's r). Outside
+[0, duration] it holds its end value at rest. evaluate(t) gives (x_d, xdot_d, xddot_d).
+)doc")
+      .def_property_readonly("dim", &Trajectory::dim, "Rows of x_d (3 for a position, 6 for a pose)")
+      .def_property_readonly("duration", &Trajectory::duration, "Seconds")
+      .def("evaluate", &evaluateAt, py::arg("t"), R"doc(
+(x_d, xdot_d, xddot_d) at t: three vectors (dim,) for a scalar time, three arrays
+(len(t), dim) for an array of times (evaluated in C++, no Python loop).
+)doc")
+      .def("__repr__", [](const Trajectory& t) {
+        return "<trispace.Trajectory dim=" + std::to_string(t.dim()) + ", duration=" + std::to_string(t.duration()) +
+               " s>";
+      });
+
+  py::class_<QuinticSpline, Trajectory, std::shared_ptr<QuinticSpline>>(m, "QuinticSpline", R"doc(
+A quintic spline through waypoints (C2; each waypoint passed with its velocity and
+acceleration), CASPR's quintic_spline_trajectory.
+
+QuinticSpline(times, points, velocities=None, accelerations=None): times (N,) absolute seconds,
+strictly increasing, times[0] >= 0; points (N, dim), one row per waypoint as in an experiment
+file; velocities and accelerations (N, dim) or None for rest at every waypoint.
+)doc")
+      .def(py::init([](py::handle times, py::handle points, py::handle velocities, py::handle accelerations) {
+             const MatX p = toMatrix(points, "points", -1, -1);
+             const VecX t = toVector(times, "times", p.rows());
+             const MatX v = velocities.is_none() ? MatX() : toMatrix(velocities, "velocities", p.rows(), p.cols());
+             const MatX a =
+                 accelerations.is_none() ? MatX() : toMatrix(accelerations, "accelerations", p.rows(), p.cols());
+             return std::make_shared<QuinticSpline>(std::vector<double>(t.data(), t.data() + t.size()),
+                                                    p.transpose(), v.transpose(), a.transpose());
+           }),
+           py::arg("times"), py::arg("points"), py::arg("velocities") = py::none(),
+           py::arg("accelerations") = py::none())
+      .def_static(
+          "from_durations",
+          [](py::handle durations, py::handle points, py::handle velocities, py::handle accelerations) {
+            const MatX p = toMatrix(points, "points", -1, -1);
+            const VecX d = toVector(durations, "durations", std::max<Eigen::Index>(p.rows() - 1, 0));
+            const MatX v = velocities.is_none() ? MatX() : toMatrix(velocities, "velocities", p.rows(), p.cols());
+            const MatX a =
+                accelerations.is_none() ? MatX() : toMatrix(accelerations, "accelerations", p.rows(), p.cols());
+            return std::make_shared<QuinticSpline>(QuinticSpline::fromSegmentDurations(
+                std::vector<double>(d.data(), d.data() + d.size()), p.transpose(), v.transpose(), a.transpose()));
+          },
+          py::arg("durations"), py::arg("points"), py::arg("velocities") = py::none(),
+          py::arg("accelerations") = py::none(),
+          "The same from segment durations (N - 1 of them; the first waypoint is at t = 0).")
+      .def_property_readonly("times", [](const QuinticSpline& s) { return s.times(); })
+      .def_property_readonly("points", [](const QuinticSpline& s) { return MatX(s.positions().transpose()); },
+                             "(N, dim): one row per waypoint");
+
+  m.def(
+      "bmarm_star", [] { return std::make_shared<QuinticSpline>(bmarmStar()); },
+      "The BMArm star of the paper's Fig. 4 (Table I): the reference model's star_m spline, 5 s.");
+
+  py::class_<ConstantTrajectory, Trajectory, std::shared_ptr<ConstantTrajectory>>(
+      m, "ConstantTrajectory", "ConstantTrajectory(value, duration): x_d = value at rest (a hold).")
+      .def(py::init([](py::handle value, double duration) {
+             return std::make_shared<ConstantTrajectory>(toVector(value, "value", -1), duration);
+           }),
+           py::arg("value"), py::arg("duration"));
+
+  py::class_<RepeatedTrajectory, Trajectory, std::shared_ptr<RepeatedTrajectory>>(
+      m, "RepeatedTrajectory",
+      "RepeatedTrajectory(trajectory, times): a closed trajectory (ending where it starts, at rest) run back to back.")
+      .def(py::init([](TrajectoryPtr inner, int times) {
+             if (!inner) throw py::type_error("trajectory: expected a trispace.Trajectory, got None");
+             return std::make_shared<RepeatedTrajectory>(inner, times);
+           }),
+           py::arg("trajectory"), py::arg("times"));
+
+  py::class_<PoseTrajectory, Trajectory, std::shared_ptr<PoseTrajectory>>(m, "PoseTrajectory", R"doc(
+PoseTrajectory(position, orientation): a pose reference (dim 6) x = [p; e] for a pose space:
+a position trajectory (dim 3) and XYZ Euler angles e, either constant (3 numbers) or a dim-3
+trajectory of the angles (usually a QuinticSpline).
+)doc")
+      .def(py::init([](TrajectoryPtr position, py::handle orientation) -> std::shared_ptr<PoseTrajectory> {
+             if (!position) throw py::type_error("position: expected a trispace.Trajectory, got None");
+             if (py::isinstance<Trajectory>(orientation))
+               return std::make_shared<PoseTrajectory>(position, orientation.cast<TrajectoryPtr>());
+             return std::make_shared<PoseTrajectory>(position, Vec3(toVector(orientation, "orientation", 3)));
+           }),
+           py::arg("position"), py::arg("orientation"));
+
+  bindShape<Star, StarParams>(
+      m, "Star",
+      "Star(centre=, radius=0.1, first_vertex_angle=pi/2, duration=5, laps=1, ...): a regular five-pointed star\n"
+      "drawn through its outer vertices in pentagram order, at rest at each vertex.",
+      {{"radius", &StarParams::radius}, {"first_vertex_angle", &StarParams::firstVertexAngle}, {"laps", &StarParams::laps}});
+  bindShape<Rectangle, RectangleParams>(
+      m, "Rectangle",
+      "Rectangle(centre=, width=0.2, height=0.1, duration=8, laps=1, ...): width along u, height along v,\n"
+      "counter-clockwise about w, at rest at each corner.",
+      {{"width", &RectangleParams::width}, {"height", &RectangleParams::height}, {"laps", &RectangleParams::laps}});
+  bindShape<Toroidal, ToroidalParams>(
+      m, "Toroidal",
+      "Toroidal(centre=, major_radius=0.1, minor_radius=0.03, turns=8, laps=1, duration=20, ...): a helix wound\n"
+      "on a torus of axis w.",
+      {{"major_radius", &ToroidalParams::majorRadius},
+       {"minor_radius", &ToroidalParams::minorRadius},
+       {"turns", &ToroidalParams::turns},
+       {"laps", &ToroidalParams::laps}});
+  bindShape<SphericalHelix, SphericalHelixParams>(
+      m, "SphericalHelix",
+      "SphericalHelix(centre=, radius=0.1, turns=5, polar_start=0, polar_end=pi, duration=20, ...): a helix on a\n"
+      "sphere about the polar axis w.",
+      {{"radius", &SphericalHelixParams::radius},
+       {"turns", &SphericalHelixParams::turns},
+       {"polar_start", &SphericalHelixParams::polarStart},
+       {"polar_end", &SphericalHelixParams::polarEnd}});
+  bindShape<Rose, RoseParams>(
+      m, "Rose",
+      "Rose(centre=, amplitude=0.45, k=2, laps=1, duration=20, ...): a rhodonea r = A cos(k phi) in the (u, v)\n"
+      "plane, starting at its centre.",
+      {{"amplitude", &RoseParams::amplitude}, {"k", &RoseParams::k}, {"laps", &RoseParams::laps}});
+  bindShape<CylindricalSine, CylindricalSineParams>(
+      m, "CylindricalSine",
+      "CylindricalSine(centre=, radius=0.1, amplitude=0.03, waves=4, laps=1, duration=20, ...): a sine wave\n"
+      "wound round a cylinder of axis w.",
+      {{"radius", &CylindricalSineParams::radius},
+       {"amplitude", &CylindricalSineParams::amplitude},
+       {"waves", &CylindricalSineParams::waves},
+       {"laps", &CylindricalSineParams::laps}});
+}
+
+}  // namespace trispace::python
