@@ -6,13 +6,13 @@ namespace trispace::python {
 
 namespace {
 
-bool isNumber(py::handle v) {
+bool isNumber(py::object v) {
   return py::isinstance<py::float_>(v) || py::isinstance<py::int_>(v) ||
          (py::isinstance<py::array>(v) && py::reinterpret_borrow<py::array>(v).ndim() == 0);
 }
 
 // reference: (x_d, xdot_d, xddot_d), or x_d alone (at rest).
-void copyReference(py::handle value, Reference& ref) {
+void copyReference(py::object value, Reference& ref) {
   const bool triple = (py::isinstance<py::tuple>(value) || py::isinstance<py::list>(value)) && py::len(value) == 3 &&
                       !isNumber(py::reinterpret_borrow<py::sequence>(value)[0]);
   if (!triple) {
@@ -28,7 +28,7 @@ void copyReference(py::handle value, Reference& ref) {
 }
 
 // The control section as YAML, one top-level key a line so a message's line names the key.
-std::string settingsYaml(py::handle settings, const py::kwargs& kwargs) {
+std::string settingsYaml(py::object settings, const py::kwargs& kwargs) {
   py::dict merged;
   if (!settings.is_none()) {
     if (!py::isinstance<py::dict>(settings))
@@ -99,7 +99,7 @@ pinv, manipulability, interference, joint_limits, qp; keyword arguments add to i
 Bad settings raise ConfigError with the key's name. theta0 = [d; ln alpha; ln beta] follows from
 alpha, beta and d, as in an experiment.
 )doc")
-      .def(py::init([](std::shared_ptr<ModelHandle> model, py::handle settings, const py::kwargs& kwargs) {
+      .def(py::init([](std::shared_ptr<ModelHandle> model, py::object settings, const py::kwargs& kwargs) {
              if (!model) throw py::type_error("model: expected a trispace.Model, got None");
              const ControlSection c = parseControlSection(settingsYaml(settings, kwargs), "controller settings", *model->model);
              return std::make_unique<ControllerHandle>(model, c.settings, c.theta0, c.frequency);
@@ -107,8 +107,8 @@ alpha, beta and d, as in an experiment.
            py::arg("model"), py::arg("settings") = py::none())
       .def(
           "step",
-          [](ControllerHandle& c, py::handle q, py::handle qdot, py::handle reference, py::handle theta,
-             py::handle Ts) {
+          [](ControllerHandle& c, py::object q, py::object qdot, py::object reference, py::object theta,
+             py::object Ts) {
             copyVector(q, "q", c.q);
             copyVector(qdot, "qdot", c.qdot);
             copyReference(reference, c.reference);
@@ -130,7 +130,7 @@ and types raise ValueError and TypeError.
       .def_readonly("theta0", &ControllerHandle::theta0, "[d_1..d_n, ln alpha, ln beta] (eq 24) from the settings")
       .def_readonly("frequency", &ControllerHandle::frequency, "Control rate (Hz)")
       .def_property_readonly("Ts", [](const ControllerHandle& c) { return 1.0 / c.frequency; }, "Control period (s)")
-      .def_readonly("model", &ControllerHandle::model)
+      .def_readonly("model", &ControllerHandle::model, "The Model it controls")
       .def_property_readonly("pd_law", [](const ControllerHandle& c) { return c.controller.pdLaw(); },
                              "b of the last step (eq 18)")
       .def_property_readonly("tracking_acceleration",

@@ -94,7 +94,7 @@ auto withoutGil(ProgressBridge& bridge, Work work) -> decltype(work()) {
   return std::move(*result);
 }
 
-std::vector<std::string> overrideList(py::handle overrides) {
+std::vector<std::string> overrideList(py::object overrides) {
   std::vector<std::string> out;
   if (overrides.is_none()) return out;
   if (py::isinstance<py::dict>(overrides)) {
@@ -117,14 +117,14 @@ std::vector<std::string> overrideList(py::handle overrides) {
   return out;
 }
 
-ExperimentPtr loadExperimentFile(const std::filesystem::path& file, py::handle overrides) {
+ExperimentPtr loadExperimentFile(const std::filesystem::path& file, py::object overrides) {
   const std::string path = file.string();
   const std::vector<std::string> list = overrideList(overrides);
   return std::make_shared<Experiment>(loadFrom(path, [&] { return loadExperiment(path, list); }));
 }
 
 // ln beta = -inf (beta = 0) switches the avoidance off, so infinities are let through; NaN is not.
-VecX thetaOr(const Experiment& ex, py::handle theta) {
+VecX thetaOr(const Experiment& ex, py::object theta) {
   if (theta.is_none()) return ex.theta0;
   VecX v = toVector(theta, "theta", ex.model->n + 2, false);
   for (Eigen::Index i = 0; i < v.size(); ++i)
@@ -132,15 +132,15 @@ VecX thetaOr(const Experiment& ex, py::handle theta) {
   return v;
 }
 
-std::uint64_t seedOr(const Experiment& ex, py::handle seed) {
+std::uint64_t seedOr(const Experiment& ex, py::object seed) {
   if (seed.is_none()) return ex.seed;
   const long long s = toInteger(seed, "seed");
   if (s < 0) throw py::value_error("seed: expected an integer >= 0");
   return static_cast<std::uint64_t>(s);
 }
 
-SimulationResult simulate(const ExperimentPtr& ex, py::handle theta, py::handle seed, py::handle progress,
-                          py::handle output) {
+SimulationResult simulate(const ExperimentPtr& ex, py::object theta, py::object seed, py::object progress,
+                          py::object output) {
   const VecX th = thetaOr(*ex, theta);
   const std::uint64_t s = seedOr(*ex, seed);
   const std::string dir = output.is_none() ? "" : py::str(output).cast<std::string>();
@@ -163,7 +163,7 @@ SimulationResult simulate(const ExperimentPtr& ex, py::handle theta, py::handle 
   return out;
 }
 
-py::object learn(const ExperimentPtr& ex, py::handle jobs, py::handle progress, py::handle output) {
+py::object learn(const ExperimentPtr& ex, py::object jobs, py::object progress, py::object output) {
   const int j = jobs.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : static_cast<int>(toInteger(jobs, "jobs"));
   if (j < 1) throw py::value_error("jobs: expected an integer >= 1");
   const std::string dir = output.is_none() ? "" : py::str(output).cast<std::string>();

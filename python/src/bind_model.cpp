@@ -1,5 +1,8 @@
 // trispace.Model: loading, sizes and names, the model's terms at a state, forward and inverse
 // dynamics, forward kinematics from cable lengths.
+#include <iomanip>
+#include <sstream>
+
 #include "common.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/model_io.hpp"
@@ -11,7 +14,7 @@ namespace trispace::python {
 namespace {
 
 // The state arguments of the one-off computations: q defaults to q_initial, qdot to rest.
-void setState(const ModelHandle& h, py::handle q, py::handle qdot) {
+void setState(const ModelHandle& h, py::object q, py::object qdot) {
   const Model& model = *h.model;
   const VecX qv = toVectorOr(q, "q", model.n, model.qInitial);
   const VecX qdotv = toVectorOr(qdot, "qdot", model.n, VecX::Zero(model.n));
@@ -34,8 +37,10 @@ void bindModel(py::module_& m) {
       .def_readonly("iterations", &FkResult::iterations, "Levenberg-Marquardt iterations used")
       .def_readonly("residual", &FkResult::residual, "||s1(q) - l|| at the returned q (m)")
       .def("__repr__", [](const FkResult& r) {
-        return "ForwardKinematicsResult(converged=" + std::string(r.converged ? "True" : "False") +
-               ", iterations=" + std::to_string(r.iterations) + ", residual=" + std::to_string(r.residual) + ")";
+        std::ostringstream s;
+        s << "ForwardKinematicsResult(converged=" << (r.converged ? "True" : "False") << ", iterations=" << r.iterations
+          << ", residual=" << std::setprecision(3) << r.residual << ")";
+        return s.str();
       });
 
   py::class_<ModelHandle, std::shared_ptr<ModelHandle>>(m, "Model", R"doc(
@@ -111,7 +116,7 @@ and key for anything wrong inside it.
       .def_property_readonly("gravity", [](const ModelHandle& h) { return Vec3(h.model->gravity); })
       .def(
           "evaluate",
-          [](const ModelHandle& h, py::handle q, py::handle qdot) {
+          [](const ModelHandle& h, py::object q, py::object qdot) {
             setState(h, q, qdot);
             const Data& d = *h.data;
             py::dict out;
@@ -138,7 +143,7 @@ q defaults to the model's q_initial, qdot to zero. Orientation rows of x are XYZ
 )doc")
       .def(
           "forward_dynamics",
-          [](const ModelHandle& h, py::handle q, py::handle qdot, py::handle a) {
+          [](const ModelHandle& h, py::object q, py::object qdot, py::object a) {
             const Model& model = *h.model;
             const VecX qv = toVector(q, "q", model.n), qdotv = toVector(qdot, "qdot", model.n);
             const VecX av = toVector(a, "a", model.m + model.p);
@@ -151,7 +156,7 @@ q defaults to the model's q_initial, qdot to zero. Orientation rows of x are XYZ
           "qdd = M^-1 (B a - C - G): the joint accelerations the actuation a = [f; tau] gives at (q, qdot).")
       .def(
           "inverse_dynamics",
-          [](const ModelHandle& h, py::handle q, py::handle qdot, py::handle qdd) {
+          [](const ModelHandle& h, py::object q, py::object qdot, py::object qdd) {
             const Model& model = *h.model;
             const VecX qv = toVector(q, "q", model.n), qdotv = toVector(qdot, "qdot", model.n);
             const VecX qddv = toVector(qdd, "qdd", model.n);
@@ -163,7 +168,7 @@ q defaults to the model's q_initial, qdot to zero. Orientation rows of x are XYZ
           "tau = M qdd + C + G (recursive Newton-Euler): the generalized forces that give qdd at (q, qdot).")
       .def(
           "forward_kinematics",
-          [](const ModelHandle& h, py::handle lengths, py::handle qGuess, py::handle active, int maxIterations,
+          [](const ModelHandle& h, py::object lengths, py::object qGuess, py::object active, int maxIterations,
              double tolerance) {
             const Model& model = *h.model;
             const VecX l = toVector(lengths, "lengths", model.m);

@@ -16,7 +16,7 @@ namespace {
 using TrajectoryPtr = std::shared_ptr<Trajectory>;
 
 // x_d, xdot_d, xddot_d at t: vectors for a scalar t, (len(t), dim) arrays for an array of times.
-py::tuple evaluateAt(const Trajectory& traj, py::handle t) {
+py::tuple evaluateAt(const Trajectory& traj, py::object t) {
   const int d = traj.dim();
   const bool scalar = py::isinstance<py::float_>(t) || py::isinstance<py::int_>(t) ||
                       (py::isinstance<py::array>(t) && py::reinterpret_borrow<py::array>(t).ndim() == 0);
@@ -40,52 +40,58 @@ py::tuple evaluateAt(const Trajectory& traj, py::handle t) {
   return py::make_tuple(x, xd, xdd);
 }
 
-// The keyword arguments of a shape: its frame (as the experiment file gives it: centre with u
-// and v, orientation, or normal with u_hint), duration and its own fields.
-template <typename Params>
-struct Field {
-  const char* key;
-  double Params::*real = nullptr;
-  int Params::*integer = nullptr;
-  Field(const char* k, double Params::*member) : key(k), real(member) {}
-  Field(const char* k, int Params::*member) : key(k), integer(member) {}
+// A spline's waypoints, given as rows (as in an experiment file), as the d x N columns the
+// spline takes; velocities and accelerations may be None (rest).
+struct Waypoints {
+  MatX points, velocities, accelerations;
+  Waypoints(py::object p, py::object v, py::object a) : points(toMatrix(p, "points", -1, -1).transpose()) {
+    if (!v.is_none()) velocities = toMatrix(v, "velocities", points.cols(), points.rows()).transpose();
+    if (!a.is_none()) accelerations = toMatrix(a, "accelerations", points.cols(), points.rows()).transpose();
+  }
 };
 
-ShapeFrame frameFrom(const py::kwargs& kw) {
-  auto vec = [&](const char* key, const Vec3& fallback) {
-    return kw.contains(key) ? Vec3(toVector(kw[key], key, 3)) : fallback;
-  };
-  const Vec3 centre = vec("centre", Vec3::Zero());
-  const int ways = static_cast<int>(kw.contains("u") || kw.contains("v")) + static_cast<int>(kw.contains("orientation")) +
-                   static_cast<int>(kw.contains("normal") || kw.contains("u_hint"));
-  if (ways > 1) throw py::value_error("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
-  if (kw.contains("u") || kw.contains("v")) return ShapeFrame{centre, vec("u", Vec3::UnitX()), vec("v", Vec3::UnitY())};
-  if (kw.contains("orientation")) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(vec("orientation", Vec3::Zero())));
-  return ShapeFrame::fromNormal(centre, vec("normal", Vec3::UnitZ()), vec("u_hint", Vec3::UnitX()));
-}
-
-template <typename Shape, typename Params>
-std::shared_ptr<Shape> makeShape(const char* shapeName, const py::kwargs& kw, const std::vector<Field<Params>>& fields) {
-  std::vector<std::string> known = {"centre", "u", "v", "orientation", "normal", "u_hint", "duration"};
-  for (const auto& f : fields) known.push_back(f.key);
-  for (auto item : kw) {
-    const std::string key = item.first.cast<std::string>();
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
+// A shape's keyword arguments, read into its params struct (whose defaults stand for the keys
+// not given); every key asked for is known, and any other is an error.
+class KwargsReader {
+ public:
+  explicit KwargsReader(const py::kwargs& kw) : kw_(kw) {}
+  bool has(const char* key) {
+    known_.push_back(key);
+    return kw_.contains(key);
+  }
+  void real(const char* key, double& value) {
+    if (has(key)) value = toDouble(kw_[key], key);
+  }
+  void integer(const char* key, int& value) {
+    if (has(key)) value = static_cast<int>(toInteger(kw_[key], key));
+  }
+  Vec3 vec3(const char* key, const Vec3& fallback) { return has(key) ? Vec3(toVector(kw_[key], key, 3)) : fallback; }
+  void rejectUnknown(const char* shapeName) const {
+    for (auto item : kw_) {
+      const std::string key = item.first.cast<std::string>();
+      if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
       std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw py::type_error(std::string(shapeName) + "() got an unexpected keyword argument '" + key +
-                           "' (expected " + list + ")");
+      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
+      throw py::type_error(std::string(shapeName) + "() got an unexpected keyword argument '" + key + "' (expected " +
+                           list + ")");
     }
   }
-  Params p;
-  p.frame = frameFrom(kw);
-  if (kw.contains("duration")) p.duration = toDouble(kw["duration"], "duration");
-  for (const auto& f : fields) {
-    if (!kw.contains(f.key)) continue;
-    if (f.real) p.*f.real = toDouble(kw[f.key], f.key);
-    else p.*f.integer = static_cast<int>(toInteger(kw[f.key], f.key));
-  }
-  return std::make_shared<Shape>(p);
+
+ private:
+  const py::kwargs& kw_;
+  std::vector<std::string> known_;
+};
+
+// The frame as the experiment file gives it: centre with u and v, orientation, or normal with u_hint.
+ShapeFrame readFrame(KwargsReader& r) {
+  const Vec3 centre = r.vec3("centre", Vec3::Zero());
+  // `|`, not `||`: both keys are asked for, so both are known.
+  const bool uv = r.has("u") | r.has("v"), orientation = r.has("orientation"), normal = r.has("normal") | r.has("u_hint");
+  if (uv + orientation + normal > 1)
+    throw py::value_error("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
+  if (uv) return ShapeFrame{centre, r.vec3("u", Vec3::UnitX()), r.vec3("v", Vec3::UnitY())};
+  if (orientation) return ShapeFrame::fromRotation(centre, eulerXYZToRotation(r.vec3("orientation", Vec3::Zero())));
+  return ShapeFrame::fromNormal(centre, r.vec3("normal", Vec3::UnitZ()), r.vec3("u_hint", Vec3::UnitX()));
 }
 
 constexpr const char* kFrameDoc = R"doc(
@@ -93,10 +99,20 @@ Where the shape lies, as in an experiment file: centre (3), and its axes either 
 (orthonormal), as orientation (XYZ Euler angles of [u v w]), or as normal (w) with u_hint.
 duration is in seconds. Formulas, start points and defaults: docs/trajectories.md.)doc";
 
+// A shape class whose constructor takes keyword arguments: the frame, duration and what
+// readOwn reads.
 template <typename Shape, typename Params>
-void bindShape(py::module_& m, const char* name, const char* doc, std::vector<Field<Params>> fields) {
+void bindShape(py::module_& m, const char* name, const char* doc, void (*readOwn)(KwargsReader&, Params&)) {
   py::class_<Shape, Trajectory, std::shared_ptr<Shape>>(m, name, (std::string(doc) + "\n" + kFrameDoc).c_str())
-      .def(py::init([name, fields](const py::kwargs& kw) { return makeShape<Shape, Params>(name, kw, fields); }));
+      .def(py::init([name, readOwn](const py::kwargs& kw) {
+        KwargsReader r(kw);
+        Params p;
+        p.frame = readFrame(r);
+        r.real("duration", p.duration);
+        readOwn(r, p);
+        r.rejectUnknown(name);
+        return std::make_shared<Shape>(p);
+      }));
 }
 
 }  // namespace
@@ -125,27 +141,21 @@ QuinticSpline(times, points, velocities=None, accelerations=None): times (N,) ab
 strictly increasing, times[0] >= 0; points (N, dim), one row per waypoint as in an experiment
 file; velocities and accelerations (N, dim) or None for rest at every waypoint.
 )doc")
-      .def(py::init([](py::handle times, py::handle points, py::handle velocities, py::handle accelerations) {
-             const MatX p = toMatrix(points, "points", -1, -1);
-             const VecX t = toVector(times, "times", p.rows());
-             const MatX v = velocities.is_none() ? MatX() : toMatrix(velocities, "velocities", p.rows(), p.cols());
-             const MatX a =
-                 accelerations.is_none() ? MatX() : toMatrix(accelerations, "accelerations", p.rows(), p.cols());
-             return std::make_shared<QuinticSpline>(std::vector<double>(t.data(), t.data() + t.size()),
-                                                    p.transpose(), v.transpose(), a.transpose());
+      .def(py::init([](py::object times, py::object points, py::object velocities, py::object accelerations) {
+             const Waypoints w(points, velocities, accelerations);
+             const VecX t = toVector(times, "times", w.points.cols());
+             return std::make_shared<QuinticSpline>(std::vector<double>(t.data(), t.data() + t.size()), w.points,
+                                                    w.velocities, w.accelerations);
            }),
            py::arg("times"), py::arg("points"), py::arg("velocities") = py::none(),
            py::arg("accelerations") = py::none())
       .def_static(
           "from_durations",
-          [](py::handle durations, py::handle points, py::handle velocities, py::handle accelerations) {
-            const MatX p = toMatrix(points, "points", -1, -1);
-            const VecX d = toVector(durations, "durations", std::max<Eigen::Index>(p.rows() - 1, 0));
-            const MatX v = velocities.is_none() ? MatX() : toMatrix(velocities, "velocities", p.rows(), p.cols());
-            const MatX a =
-                accelerations.is_none() ? MatX() : toMatrix(accelerations, "accelerations", p.rows(), p.cols());
+          [](py::object durations, py::object points, py::object velocities, py::object accelerations) {
+            const Waypoints w(points, velocities, accelerations);
+            const VecX d = toVector(durations, "durations", std::max<Eigen::Index>(w.points.cols() - 1, 0));
             return std::make_shared<QuinticSpline>(QuinticSpline::fromSegmentDurations(
-                std::vector<double>(d.data(), d.data() + d.size()), p.transpose(), v.transpose(), a.transpose()));
+                std::vector<double>(d.data(), d.data() + d.size()), w.points, w.velocities, w.accelerations));
           },
           py::arg("durations"), py::arg("points"), py::arg("velocities") = py::none(),
           py::arg("accelerations") = py::none(),
@@ -160,7 +170,7 @@ file; velocities and accelerations (N, dim) or None for rest at every waypoint.
 
   py::class_<ConstantTrajectory, Trajectory, std::shared_ptr<ConstantTrajectory>>(
       m, "ConstantTrajectory", "ConstantTrajectory(value, duration): x_d = value at rest (a hold).")
-      .def(py::init([](py::handle value, double duration) {
+      .def(py::init([](py::object value, double duration) {
              return std::make_shared<ConstantTrajectory>(toVector(value, "value", -1), duration);
            }),
            py::arg("value"), py::arg("duration"));
@@ -179,7 +189,7 @@ PoseTrajectory(position, orientation): a pose reference (dim 6) x = [p; e] for a
 a position trajectory (dim 3) and XYZ Euler angles e, either constant (3 numbers) or a dim-3
 trajectory of the angles (usually a QuinticSpline).
 )doc")
-      .def(py::init([](TrajectoryPtr position, py::handle orientation) -> std::shared_ptr<PoseTrajectory> {
+      .def(py::init([](TrajectoryPtr position, py::object orientation) -> std::shared_ptr<PoseTrajectory> {
              if (!position) throw py::type_error("position: expected a trispace.Trajectory, got None");
              if (py::isinstance<Trajectory>(orientation))
                return std::make_shared<PoseTrajectory>(position, orientation.cast<TrajectoryPtr>());
@@ -191,41 +201,59 @@ trajectory of the angles (usually a QuinticSpline).
       m, "Star",
       "Star(centre=, radius=0.1, first_vertex_angle=pi/2, duration=5, laps=1, ...): a regular five-pointed star\n"
       "drawn through its outer vertices in pentagram order, at rest at each vertex.",
-      {{"radius", &StarParams::radius}, {"first_vertex_angle", &StarParams::firstVertexAngle}, {"laps", &StarParams::laps}});
+      [](KwargsReader& r, StarParams& p) {
+        r.real("radius", p.radius);
+        r.real("first_vertex_angle", p.firstVertexAngle);
+        r.integer("laps", p.laps);
+      });
   bindShape<Rectangle, RectangleParams>(
       m, "Rectangle",
       "Rectangle(centre=, width=0.2, height=0.1, duration=8, laps=1, ...): width along u, height along v,\n"
       "counter-clockwise about w, at rest at each corner.",
-      {{"width", &RectangleParams::width}, {"height", &RectangleParams::height}, {"laps", &RectangleParams::laps}});
+      [](KwargsReader& r, RectangleParams& p) {
+        r.real("width", p.width);
+        r.real("height", p.height);
+        r.integer("laps", p.laps);
+      });
   bindShape<Toroidal, ToroidalParams>(
       m, "Toroidal",
       "Toroidal(centre=, major_radius=0.1, minor_radius=0.03, turns=8, laps=1, duration=20, ...): a helix wound\n"
       "on a torus of axis w.",
-      {{"major_radius", &ToroidalParams::majorRadius},
-       {"minor_radius", &ToroidalParams::minorRadius},
-       {"turns", &ToroidalParams::turns},
-       {"laps", &ToroidalParams::laps}});
+      [](KwargsReader& r, ToroidalParams& p) {
+        r.real("major_radius", p.majorRadius);
+        r.real("minor_radius", p.minorRadius);
+        r.integer("turns", p.turns);
+        r.integer("laps", p.laps);
+      });
   bindShape<SphericalHelix, SphericalHelixParams>(
       m, "SphericalHelix",
       "SphericalHelix(centre=, radius=0.1, turns=5, polar_start=0, polar_end=pi, duration=20, ...): a helix on a\n"
       "sphere about the polar axis w.",
-      {{"radius", &SphericalHelixParams::radius},
-       {"turns", &SphericalHelixParams::turns},
-       {"polar_start", &SphericalHelixParams::polarStart},
-       {"polar_end", &SphericalHelixParams::polarEnd}});
+      [](KwargsReader& r, SphericalHelixParams& p) {
+        r.real("radius", p.radius);
+        r.real("turns", p.turns);
+        r.real("polar_start", p.polarStart);
+        r.real("polar_end", p.polarEnd);
+      });
   bindShape<Rose, RoseParams>(
       m, "Rose",
       "Rose(centre=, amplitude=0.45, k=2, laps=1, duration=20, ...): a rhodonea r = A cos(k phi) in the (u, v)\n"
       "plane, starting at its centre.",
-      {{"amplitude", &RoseParams::amplitude}, {"k", &RoseParams::k}, {"laps", &RoseParams::laps}});
+      [](KwargsReader& r, RoseParams& p) {
+        r.real("amplitude", p.amplitude);
+        r.integer("k", p.k);
+        r.integer("laps", p.laps);
+      });
   bindShape<CylindricalSine, CylindricalSineParams>(
       m, "CylindricalSine",
       "CylindricalSine(centre=, radius=0.1, amplitude=0.03, waves=4, laps=1, duration=20, ...): a sine wave\n"
       "wound round a cylinder of axis w.",
-      {{"radius", &CylindricalSineParams::radius},
-       {"amplitude", &CylindricalSineParams::amplitude},
-       {"waves", &CylindricalSineParams::waves},
-       {"laps", &CylindricalSineParams::laps}});
+      [](KwargsReader& r, CylindricalSineParams& p) {
+        r.real("radius", p.radius);
+        r.real("amplitude", p.amplitude);
+        r.integer("waves", p.waves);
+        r.integer("laps", p.laps);
+      });
 }
 
 }  // namespace trispace::python

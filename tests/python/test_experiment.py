@@ -131,3 +131,12 @@ def test_controller_from_an_experiment_gives_the_run_first_step():
     out = controller.step(q0, np.zeros(model.n), ex.trajectory.evaluate(0.0))
     np.testing.assert_array_equal(out.qdd, log["qdd"][0])
     np.testing.assert_array_equal(out.a, log["a"][0])
+
+
+def test_an_exception_in_the_learning_progress_stops_learning():
+    ex = trispace.Experiment.load(str(ROW3), overrides=["learning.iterations=3", "duration=0.5"])
+
+    def stop(done, total, info):
+        raise RuntimeError("enough at iteration {}".format(info["iteration"]))
+    with pytest.raises(RuntimeError, match="enough at iteration"):
+        ex.learn(jobs=1, progress=stop)
