@@ -1,5 +1,6 @@
 // trispace.Experiment: load an experiment file (with overrides), simulate it and learn theta.
 // The long calls release the GIL; progress reports take it back only to call Python.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <thread>
@@ -164,12 +165,13 @@ SimulationResult simulate(const ExperimentPtr& ex, py::object theta, py::object 
 }
 
 py::object learn(const ExperimentPtr& ex, py::object jobs, py::object progress, py::object output) {
-  const int j = jobs.is_none() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) : static_cast<int>(toInteger(jobs, "jobs"));
-  if (j < 1) throw py::value_error("jobs: expected an integer >= 1");
+  // Each job holds a whole Simulation: a bound keeps a typo (jobs=10**6) from exhausting memory.
+  const long long j = jobs.is_none() ? std::max(1u, std::thread::hardware_concurrency()) : toInteger(jobs, "jobs");
+  if (j < 1 || j > 1024) throw py::value_error("jobs: expected an integer from 1 to 1024, got " + std::to_string(j));
   const std::string dir = output.is_none() ? "" : py::str(output).cast<std::string>();
   ProgressBridge bridge(progressCallable(progress, "learn " + ex->name));
   const nlohmann::json summary = withoutGil(bridge, [&] {
-    const LearnOutputs outputs = learnAndCompare(*ex, j, [&](const LearningProgress& p) {
+    const LearnOutputs outputs = learnAndCompare(*ex, static_cast<int>(j), [&](const LearningProgress& p) {
       bridge.report([&](const py::object& f) {
         f(p.evaluations, p.plannedEvaluations,
           py::dict(py::arg("iteration") = p.iteration, py::arg("iterations") = p.iterations, py::arg("best_P") = p.bestP));

@@ -1,6 +1,7 @@
 // Operational references: the shapes of the paper's Table II, quintic splines through waypoints,
 // constant, pose and repeated trajectories, each evaluated at one time or at many (vectorised).
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "common.hpp"
 #include "trispace/model/spatial.hpp"
@@ -63,7 +64,11 @@ class KwargsReader {
     if (has(key)) value = toDouble(kw_[key], key);
   }
   void integer(const char* key, int& value) {
-    if (has(key)) value = static_cast<int>(toInteger(kw_[key], key));
+    if (!has(key)) return;
+    const long long v = toInteger(kw_[key], key);
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+      throw py::value_error(std::string(key) + ": " + std::to_string(v) + " is out of range");
+    value = static_cast<int>(v);
   }
   Vec3 vec3(const char* key, const Vec3& fallback) { return has(key) ? Vec3(toVector(kw_[key], key, 3)) : fallback; }
   void rejectUnknown(const char* shapeName) const {

@@ -95,7 +95,13 @@ double toDouble(py::handle value, const std::string& name) {
 long long toInteger(py::handle value, const std::string& name) {
   if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__"))
     throw py::type_error(name + ": expected an integer, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
-  return py::int_(py::reinterpret_borrow<py::object>(value)).cast<long long>();
+  const py::int_ number(py::reinterpret_borrow<py::object>(value));
+  const long long v = PyLong_AsLongLong(number.ptr());
+  if (v == -1 && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw py::value_error(name + ": " + py::repr(number).cast<std::string>() + " is out of range");
+  }
+  return v;
 }
 
 VecX toVectorOr(py::handle value, const char* name, Eigen::Index size, const VecX& fallback) {
