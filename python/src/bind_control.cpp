@@ -32,7 +32,8 @@ std::string settingsYaml(py::object settings, const py::kwargs& kwargs) {
   py::dict merged;
   if (!settings.is_none()) {
     if (!py::isinstance<py::dict>(settings))
-      throw py::type_error("settings: expected a dict of control settings (the keys of an experiment's control section)");
+      throw py::type_error(
+          "settings: expected a dict of control settings (the keys of an experiment's control section)");
     for (auto item : py::reinterpret_borrow<py::dict>(settings)) merged[item.first] = item.second;
   }
   for (auto item : kwargs) merged[item.first] = item.second;
@@ -67,8 +68,9 @@ of R_d R^T), the pose x (r), and diagnostics: the cost terms gt, gf, ga, the man
 the smallest interference distance (NaN without the term), active bounds, hard rows, QP iterations
 and the step's wall time in microseconds.
 )doc")
-      .def_property_readonly("status", [](const StepOutput& o) { return std::string(stepStatusName(o.status)); },
-                             "ok, qp_infeasible, qp_max_iterations, qp_failed or invalid_input (as in log.csv)")
+      .def_property_readonly(
+          "status", [](const StepOutput& o) { return std::string(stepStatusName(o.status)); },
+          "ok, qp_infeasible, qp_max_iterations, qp_failed or invalid_input (as in log.csv)")
       .def_property_readonly("ok", [](const StepOutput& o) { return o.status == StepStatus::Ok; })
       .def_readonly("qdd", &StepOutput::qdd)
       .def_readonly("a", &StepOutput::a)
@@ -101,7 +103,8 @@ alpha, beta and d, as in an experiment.
 )doc")
       .def(py::init([](std::shared_ptr<ModelHandle> model, py::object settings, const py::kwargs& kwargs) {
              if (!model) throw py::type_error("model: expected a trispace.Model, got None");
-             const ControlSection c = parseControlSection(settingsYaml(settings, kwargs), "controller settings", *model->model);
+             const ControlSection c =
+                 parseControlSection(settingsYaml(settings, kwargs), "controller settings", *model->model);
              return std::make_unique<ControllerHandle>(model, c.settings, c.theta0, c.frequency);
            }),
            py::arg("model"), py::arg("settings") = py::none())
@@ -112,8 +115,10 @@ alpha, beta and d, as in an experiment.
             copyVector(q, "q", c.q);
             copyVector(qdot, "qdot", c.qdot);
             copyReference(reference, c.reference);
-            if (theta.is_none()) c.theta = c.theta0;
-            else copyVector(theta, "theta", c.theta);
+            if (theta.is_none())
+              c.theta = c.theta0;
+            else
+              copyVector(theta, "theta", c.theta);
             const double period = Ts.is_none() ? 1.0 / c.frequency : toDouble(Ts, "Ts");
             c.controller.step(c.q, c.qdot, c.reference, c.theta, period, c.out);
             return c.out;
@@ -126,19 +131,21 @@ Ts (default 1 / frequency). Returns a StepOutput. Like the C++ step it never rai
 infinite inputs: it returns the last feasible actuation with status invalid_input. Wrong shapes
 and types raise ValueError and TypeError.
 )doc")
-      .def("reset", [](ControllerHandle& c) { c.controller.reset(); }, "Forget the warm start (a new run).")
+      .def(
+          "reset", [](ControllerHandle& c) { c.controller.reset(); }, "Forget the warm start (a new run).")
       .def_readonly("theta0", &ControllerHandle::theta0, "[d_1..d_n, ln alpha, ln beta] (eq 24) from the settings")
       .def_readonly("frequency", &ControllerHandle::frequency, "Control rate (Hz)")
-      .def_property_readonly("Ts", [](const ControllerHandle& c) { return 1.0 / c.frequency; }, "Control period (s)")
+      .def_property_readonly(
+          "Ts", [](const ControllerHandle& c) { return 1.0 / c.frequency; }, "Control period (s)")
       .def_readonly("model", &ControllerHandle::model, "The Model it controls")
-      .def_property_readonly("pd_law", [](const ControllerHandle& c) { return c.controller.pdLaw(); },
-                             "b of the last step (eq 18)")
-      .def_property_readonly("tracking_acceleration",
-                             [](const ControllerHandle& c) { return c.controller.trackingAcceleration(); },
-                             "qdd_T of the last step (eq 23)")
-      .def_property_readonly("avoiding_acceleration",
-                             [](const ControllerHandle& c) { return c.controller.avoidingAcceleration(); },
-                             "qdd_A of the last step (eq 36)");
+      .def_property_readonly(
+          "pd_law", [](const ControllerHandle& c) { return c.controller.pdLaw(); }, "b of the last step (eq 18)")
+      .def_property_readonly(
+          "tracking_acceleration", [](const ControllerHandle& c) { return c.controller.trackingAcceleration(); },
+          "qdd_T of the last step (eq 23)")
+      .def_property_readonly(
+          "avoiding_acceleration", [](const ControllerHandle& c) { return c.controller.avoidingAcceleration(); },
+          "qdd_A of the last step (eq 36)");
 }
 
 }  // namespace trispace::python

@@ -100,7 +100,8 @@ std::vector<std::string> overrideList(py::object overrides) {
   if (overrides.is_none()) return out;
   if (py::isinstance<py::dict>(overrides)) {
     for (auto item : py::reinterpret_borrow<py::dict>(overrides)) {
-      if (!py::isinstance<py::str>(item.first)) throw py::type_error("overrides: keys must be strings such as 'control.beta'");
+      if (!py::isinstance<py::str>(item.first))
+        throw py::type_error("overrides: keys must be strings such as 'control.beta'");
       const std::string key = item.first.cast<std::string>();
       // A string is given as written (so "trajectory.type": "star" reads as in --set).
       const std::string value =
@@ -148,9 +149,8 @@ SimulationResult simulate(const ExperimentPtr& ex, py::object theta, py::object 
   ProgressBridge bridge(progressCallable(progress, "simulate " + ex->name));
   Simulation sim = ex->makeSimulation();
   const RunResult run = withoutGil(bridge, [&] {
-    RunResult r = sim.run(th, s, true, [&](int done, int total) {
-      bridge.report([&](const py::object& f) { f(done, total); });
-    });
+    RunResult r =
+        sim.run(th, s, true, [&](int done, int total) { bridge.report([&](const py::object& f) { f(done, total); }); });
     if (!dir.empty()) writeRunOutputs(dir, *ex, th, r);
     return r;
   });
@@ -174,7 +174,8 @@ py::object learn(const ExperimentPtr& ex, py::object jobs, py::object progress, 
     const LearnOutputs outputs = learnAndCompare(*ex, static_cast<int>(j), [&](const LearningProgress& p) {
       bridge.report([&](const py::object& f) {
         f(p.evaluations, p.plannedEvaluations,
-          py::dict(py::arg("iteration") = p.iteration, py::arg("iterations") = p.iterations, py::arg("best_P") = p.bestP));
+          py::dict(py::arg("iteration") = p.iteration, py::arg("iterations") = p.iterations,
+                   py::arg("best_P") = p.bestP));
       });
     });
     if (!dir.empty()) writeLearnOutputs(dir, *ex, outputs);
@@ -225,7 +226,8 @@ YAML, as --set reads it). Errors raise ConfigError (a ValueError) naming the fil
                              [](const Experiment& ex) { return std::const_pointer_cast<Trajectory>(ex.trajectory); })
       .def_readonly("theta0", &Experiment::theta0, "[d_1..d_n, ln alpha, ln beta] (eq 24)")
       .def_readonly("seed", &Experiment::seed, "The noise stream of a run")
-      .def_property_readonly("frequency", [](const Experiment& ex) { return ex.run.frequency; }, "Control rate (Hz)")
+      .def_property_readonly(
+          "frequency", [](const Experiment& ex) { return ex.run.frequency; }, "Control rate (Hz)")
       .def_property_readonly(
           "duration",
           [](const Experiment& ex) { return ex.run.duration > 0 ? ex.run.duration : ex.trajectory->duration(); },

@@ -73,11 +73,16 @@ Raises FileNotFoundError for a missing path and ModelError (a ValueError) naming
 and key for anything wrong inside it.
 )doc")
       .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name; })
-      .def_property_readonly("path", [](const ModelHandle& h) { return h.path; }, "The file it was loaded from")
-      .def_property_readonly("n", [](const ModelHandle& h) { return h.model->n; }, "Joints (degrees of freedom)")
-      .def_property_readonly("m", [](const ModelHandle& h) { return h.model->m; }, "Cables")
-      .def_property_readonly("p", [](const ModelHandle& h) { return h.model->p; }, "Active joint efforts")
-      .def_property_readonly("r", [](const ModelHandle& h) { return h.model->r; }, "Operational rows")
+      .def_property_readonly(
+          "path", [](const ModelHandle& h) { return h.path; }, "The file it was loaded from")
+      .def_property_readonly(
+          "n", [](const ModelHandle& h) { return h.model->n; }, "Joints (degrees of freedom)")
+      .def_property_readonly(
+          "m", [](const ModelHandle& h) { return h.model->m; }, "Cables")
+      .def_property_readonly(
+          "p", [](const ModelHandle& h) { return h.model->p; }, "Active joint efforts")
+      .def_property_readonly(
+          "r", [](const ModelHandle& h) { return h.model->r; }, "Operational rows")
       .def_property_readonly(
           "link_names",
           [](const ModelHandle& h) {
@@ -102,17 +107,22 @@ and key for anything wrong inside it.
             return names;
           },
           "Cable names, in the order of l and f")
-      .def_property_readonly("actuator_names", [](const ModelHandle& h) { return actuatorNames(*h.model); },
-                             "Names of the entries of a = [f; tau]: f_<cable>, then tau<dof> (1-based dof)")
-      .def_property_readonly("operational_names", [](const ModelHandle& h) { return operationalLabels(*h.model); },
-                             "Labels of the operational rows of x: x, y, z, a, b, g (space.x with several spaces)")
-      .def_property_readonly("active_dofs", [](const ModelHandle& h) { return h.model->activeDofs; },
-                             "The dof index (0-based) of each active effort tau")
+      .def_property_readonly(
+          "actuator_names", [](const ModelHandle& h) { return actuatorNames(*h.model); },
+          "Names of the entries of a = [f; tau]: f_<cable>, then tau<dof> (1-based dof)")
+      .def_property_readonly(
+          "operational_names", [](const ModelHandle& h) { return operationalLabels(*h.model); },
+          "Labels of the operational rows of x: x, y, z, a, b, g (space.x with several spaces)")
+      .def_property_readonly(
+          "active_dofs", [](const ModelHandle& h) { return h.model->activeDofs; },
+          "The dof index (0-based) of each active effort tau")
       .def_property_readonly("q_initial", [](const ModelHandle& h) { return h.model->qInitial; })
       .def_property_readonly("q_min", [](const ModelHandle& h) { return h.model->qMin; })
       .def_property_readonly("q_max", [](const ModelHandle& h) { return h.model->qMax; })
-      .def_property_readonly("a_min", [](const ModelHandle& h) { return h.model->aMin; }, "Lower actuation bounds")
-      .def_property_readonly("a_max", [](const ModelHandle& h) { return h.model->aMax; }, "Upper actuation bounds")
+      .def_property_readonly(
+          "a_min", [](const ModelHandle& h) { return h.model->aMin; }, "Lower actuation bounds")
+      .def_property_readonly(
+          "a_max", [](const ModelHandle& h) { return h.model->aMax; }, "Upper actuation bounds")
       .def_property_readonly("gravity", [](const ModelHandle& h) { return Vec3(h.model->gravity); })
       .def(
           "evaluate",

@@ -91,7 +91,8 @@ class KwargsReader {
 ShapeFrame readFrame(KwargsReader& r) {
   const Vec3 centre = r.vec3("centre", Vec3::Zero());
   // `|`, not `||`: both keys are asked for, so both are known.
-  const bool uv = r.has("u") | r.has("v"), orientation = r.has("orientation"), normal = r.has("normal") | r.has("u_hint");
+  const bool uv = r.has("u") | r.has("v"), orientation = r.has("orientation"),
+             normal = r.has("normal") | r.has("u_hint");
   if (uv + orientation + normal > 1)
     throw py::value_error("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
   if (uv) return ShapeFrame{centre, r.vec3("u", Vec3::UnitX()), r.vec3("v", Vec3::UnitY())};
@@ -166,8 +167,9 @@ file; velocities and accelerations (N, dim) or None for rest at every waypoint.
           py::arg("accelerations") = py::none(),
           "The same from segment durations (N - 1 of them; the first waypoint is at t = 0).")
       .def_property_readonly("times", [](const QuinticSpline& s) { return s.times(); })
-      .def_property_readonly("points", [](const QuinticSpline& s) { return MatX(s.positions().transpose()); },
-                             "(N, dim): one row per waypoint");
+      .def_property_readonly(
+          "points", [](const QuinticSpline& s) { return MatX(s.positions().transpose()); },
+          "(N, dim): one row per waypoint");
 
   m.def(
       "bmarm_star", [] { return std::make_shared<QuinticSpline>(bmarmStar()); },

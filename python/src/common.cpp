@@ -85,16 +85,18 @@ MatX toMatrix(py::handle value, const char* name, Eigen::Index rows, Eigen::Inde
 }
 
 double toDouble(py::handle value, const std::string& name) {
-  if (py::isinstance<py::bool_>(value) || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
-                                            py::hasattr(value, "__float__")) ||
+  if (py::isinstance<py::bool_>(value) ||
+      !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) || py::hasattr(value, "__float__")) ||
       py::isinstance<py::str>(value))
-    throw py::type_error(name + ": expected a number, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    throw py::type_error(name + ": expected a number, got " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))));
   return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
 }
 
 long long toInteger(py::handle value, const std::string& name) {
   if (py::isinstance<py::bool_>(value) || !py::hasattr(value, "__index__"))
-    throw py::type_error(name + ": expected an integer, got " + std::string(py::str(py::type::of(value).attr("__name__"))));
+    throw py::type_error(name + ": expected an integer, got " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))));
   const py::int_ number(py::reinterpret_borrow<py::object>(value));
   const long long v = PyLong_AsLongLong(number.ptr());
   if (v == -1 && PyErr_Occurred()) {
@@ -110,12 +112,18 @@ VecX toVectorOr(py::handle value, const char* name, Eigen::Index size, const Vec
 
 py::object fromJson(const nlohmann::json& value) {
   switch (value.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(value.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(value.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(value.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(value.get<double>());
-    case nlohmann::json::value_t::string: return py::str(value.get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(value.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(value.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(value.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(value.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(value.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list out;
       for (const auto& item : value) out.append(fromJson(item));
@@ -126,7 +134,8 @@ py::object fromJson(const nlohmann::json& value) {
       for (const auto& [key, item] : value.items()) out[py::str(key)] = fromJson(item);
       return out;
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 
@@ -151,8 +160,8 @@ std::string toYaml(py::handle value, const std::string& what) {
     bool first = true;
     for (auto item : py::reinterpret_borrow<py::dict>(value)) {
       if (!py::isinstance<py::str>(item.first)) throw py::type_error(what + ": keys must be strings");
-      out += (first ? "" : ", ") + toYaml(item.first, what) + ": " + toYaml(item.second, what + "." +
-                                                                             item.first.cast<std::string>());
+      out += (first ? "" : ", ") + toYaml(item.first, what) + ": " +
+             toYaml(item.second, what + "." + item.first.cast<std::string>());
       first = false;
     }
     return out + "}";
@@ -161,7 +170,8 @@ std::string toYaml(py::handle value, const std::string& what) {
   if (py::isinstance<py::sequence>(value)) {
     std::string out = "[";
     const py::sequence seq = py::reinterpret_borrow<py::sequence>(value);
-    for (size_t i = 0; i < seq.size(); ++i) out += (i ? ", " : "") + toYaml(seq[i], what + "[" + std::to_string(i) + "]");
+    for (size_t i = 0; i < seq.size(); ++i)
+      out += (i ? ", " : "") + toYaml(seq[i], what + "[" + std::to_string(i) + "]");
     return out + "]";
   }
   throw py::type_error(what + ": cannot use a value of type " +
