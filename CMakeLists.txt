@@ -59,3 +59,7 @@ if(TRISPACE_BUILD_BENCH)
 endif()
 # The 3D replay page (node/npm; skipped with a message without them).
 add_subdirectory(viewer)
+
+# Optional adapters, each in its own folder that the library never includes: the Python module
+# (skipped, with a message, without pybind11).
+add_subdirectory(python)

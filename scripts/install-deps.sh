@@ -11,6 +11,9 @@ packages=(
   libmujoco-dev libqhull-dev libalglib-dev
   python3-matplotlib python3-numpy
   chromium
+  pybind11-dev python3-dev python3-pytest
+  ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
+  python3-rospy python3-sensor-msgs
 )
 # node and npm build the 3D replay page (viewer/). Debian's npm conflicts with a nodejs from
 # elsewhere, so both are installed only when there is no npm at all.
