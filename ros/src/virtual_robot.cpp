@@ -72,7 +72,11 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
     byName(cableNames, msg->name, msg->effort, incoming.forces);
     incoming.activePositions = activePositions;
     incoming.activeEfforts = activeEfforts;
-    incoming.period = 1.0 / ex.run.frequency;  // the lengths are for one control period on
+    incoming.period = 1.0 / ex.run.frequency;
+    // The lengths are the controller's prediction for one period after the feedback sample it
+    // used, whose stamp the command echoes (our own clock): reach them then.
+    incoming.targetTime = msg->header.stamp.isZero() ? std::numeric_limits<double>::quiet_NaN()
+                                                     : (msg->header.stamp + ros::Duration(incoming.period)).toSec();
     commandBuffer.publish();
     ++commandCount;
     // The command's stamp is that of the feedback it was computed from: feedback -> command.
@@ -112,7 +116,12 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
       stats.stopReason = "duration reached";
       break;
     }
-    if (commandBuffer.update()) plant.command(commandBuffer.readSlot(), plant.time());
+    if (commandBuffer.update()) {
+      // The target time from the ROS clock to the plant's.
+      Command& c = commandBuffer.readSlot();
+      if (std::isfinite(c.targetTime)) c.targetTime = plant.time() + (c.targetTime - ros::Time::now().toSec());
+      plant.command(c, plant.time());
+    }
     if (k > 0 && !plant.tick()) {
       stats.stopReason = "the plant failed (commanded lengths unreachable or a non-finite state)";
       std::cerr << "trispace virtual-robot: " << stats.stopReason << "; no more feedback is published\n";

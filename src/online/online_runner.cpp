@@ -233,6 +233,7 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
     }
     c.hold = false;
     c.feedbackSourceStamp = s.lastValid.sourceStamp;
+    c.targetTime = s.lastValid.sourceStamp + Ts;  // the prediction's time, on the robot's clock
     c.qEstimate = s.estimator.q();
     c.xDesired = s.ref.x;
     if (failure.empty()) robot_.send(c);
@@ -278,6 +279,7 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
     stop.periodsAfterLastFeedback = haveValid ? (now(t0 + k * Ts) - lastValidArrival) / Ts : kNaN;
     Command& c = s.command;
     c.hold = true;
+    c.targetTime = std::numeric_limits<double>::quiet_NaN();
     c.stamp = now(t0 + k * Ts);
     c.period = Ts;
     c.lengths = haveValid ? s.lastValid.lengths : s.commander.lengths();

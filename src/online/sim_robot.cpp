@@ -79,7 +79,9 @@ void RobotPlant::command(const Command& c, Seconds now) noexcept {
     activeStart_ = activeNow_;
     activeTarget_ = c.activePositions;
     segmentStart_ = now;
-    segmentEnd_ = now + std::max(c.period, 0.0);
+    // Reached when the controller predicted it (never before the next tick), else a period on.
+    segmentEnd_ = std::isfinite(c.targetTime) ? std::max(c.targetTime, now + tickPeriod())
+                                              : now + std::max(c.period, 0.0);
   } else {
     a_.head(model_.m) = c.forces;
     a_.tail(model_.p) = c.activeEfforts;
@@ -149,6 +151,7 @@ bool SimulatedRobot::next(Feedback& out) noexcept {
 }
 
 void SimulatedRobot::send(const Command& command) noexcept { plant_.command(command, plant_.time()); }
+
 
 void SimulatedRobot::advanceTo(Seconds now) noexcept {
   // Whole ticks only; the small slack absorbs rounding of now = k Ts.

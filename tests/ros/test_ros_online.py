@@ -111,37 +111,48 @@ def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
     print("loop:", summary["loop"])
     assert summary["feedback"]["rejected"] == 0
     assert not summary["safe_stop"]["triggered"]
-    # The offline run of the same experiment: its error is the true one, ours is measured through
-    # the noisy lengths (1e-5 m), the robot follows at 1 kHz and the commands arrive ~1 ms late.
-    sim_dir = tmp_path / "sim"
-    subprocess.run([CLI, "simulate", STAR, "-o", str(sim_dir), "-q", "--set", "trajectory.repeat=2"], check=True,
-                   capture_output=True)
-    offline = json.load(open(sim_dir / "summary.json"))
-    # Compared period by period where the machine let both sides run: a CPU freeze (see LIMIT)
-    # stops the robot or the loop for ~100 ms and leaves a transient the controller takes about
-    # 0.3 s to settle (K_p = 200, K_d = 28). Periods within SETTLE of a freeze (feedback older than
-    # 5 ms, or the loop woken 5 ms late) are left out; on the rest, a systematic difference
-    # (latency, a wrong length or name, a sign) would show in the median error.
+    # The offline runs of the same experiment, on six noise streams: the online run draws its own
+    # noise (the robot samples at 1 kHz), and on row 3 the null-space motion, hence the cable
+    # forces, differs by about 10 % from one stream to another; the online run must lie within
+    # that spread. Its error is measured through the noisy lengths, simulate's is the true one.
+    offline = []
+    for seed in range(1, 7):
+        sim_dir = tmp_path / f"sim{seed}"
+        subprocess.run([CLI, "simulate", STAR, "-o", str(sim_dir), "-q", "--set", "trajectory.repeat=2",
+                        "--set", f"seed={seed}"], check=True, capture_output=True)
+        offline.append(read_log(sim_dir / "log.csv"))
+    # Compared where the machine let both sides run: a CPU freeze (see LIMIT) stops the robot or
+    # the loop for ~100 ms and leaves a transient the controller takes about 0.3 s to settle
+    # (K_p = 200, K_d = 28). Periods within SETTLE of a freeze (feedback older than 5 ms, or the
+    # loop woken 5 ms late) are left out; on the rest, a systematic difference (latency, a wrong
+    # length or name, a sign) would show.
     SETTLE = 0.4
-    online_rows, offline_rows = read_log(tmp_path / "ros" / "log.csv"), read_log(sim_dir / "log.csv")
+    online_rows = read_log(tmp_path / "ros" / "log.csv")
     norm = lambda r: math.sqrt(sum(float(r[f"e_{a}"]) ** 2 for a in "xyz"))
-    last_freeze, ours, theirs = -1.0, [], []
-    for on, off in zip(online_rows, offline_rows):
+    force = lambda r: math.sqrt(sum(float(v) ** 2 for k, v in r.items() if k.startswith("f_")))
+    keep, last_freeze = [], None
+    for i, on in enumerate(online_rows):
         t = float(on["t"])
         if float(on["feedback_age_us"]) > 5000 or float(on["late_us"]) > 5000:
             last_freeze = t
-        if t - last_freeze > SETTLE and last_freeze >= 0 or last_freeze < 0:
-            ours.append(norm(on))
-            theirs.append(norm(off))
-    assert len(ours) >= 0.25 * len(online_rows), f"the machine froze too often: {len(ours)} undisturbed periods"
-    ours_median, theirs_median = sorted(ours)[len(ours) // 2], sorted(theirs)[len(theirs) // 2]
-    print(f"median |e| over {len(ours)} undisturbed periods: online {ours_median:.3e} m, simulate {theirs_median:.3e} m;"
-          f" RMSE online {summary['rmse']}, simulate {offline['rmse']}")
-    assert abs(ours_median - theirs_median) <= 0.25 * theirs_median + 2e-4, (ours_median, theirs_median)
+        if last_freeze is None or t - last_freeze > SETTLE:
+            keep.append(i)
+    assert len(keep) >= 0.25 * len(online_rows), f"the machine froze too often: {len(keep)} undisturbed periods"
+    median = lambda v: sorted(v)[len(v) // 2]
+    mean = lambda v: sum(v) / len(v)
+    ours_e, ours_f = median([norm(online_rows[i]) for i in keep]), mean([force(online_rows[i]) for i in keep])
+    theirs_e = [median([norm(rows[i]) for i in keep]) for rows in offline]
+    theirs_f = [mean([force(rows[i]) for i in keep]) for rows in offline]
+    print(f"over {len(keep)} undisturbed periods: median |e| online {ours_e:.3e} m, simulate {min(theirs_e):.3e} to"
+          f" {max(theirs_e):.3e} m; mean |f| online {ours_f:.2f} N, simulate {min(theirs_f):.2f} to {max(theirs_f):.2f} N;"
+          f" RMSE online {summary['rmse']}")
+    assert 0.75 * min(theirs_e) - 2e-4 <= ours_e <= 1.25 * max(theirs_e) + 2e-4, (ours_e, theirs_e)
+    assert 0.95 * min(theirs_f) <= ours_f <= 1.05 * max(theirs_f), (ours_f, theirs_f)
     assert max(summary["rmse"].values()) < 0.03
-    assert abs(summary["avg_cable_force_norm"] - offline["avg_cable_force_norm"]) < 0.1 * offline["avg_cable_force_norm"]
     vr = json.load(open(stats))
-    assert vr["commands"] >= steps - 1
+    # The command path keeps only the newest command (triple buffer): when the publisher thread is
+    # held up by a freeze, the commands in between are superseded, not queued.
+    assert vr["commands"] >= 0.9 * steps, vr
     assert vr["latency_feedback_to_command_us"]["p50"] < 20000
 
 

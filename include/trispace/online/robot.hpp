@@ -36,7 +36,11 @@ struct Feedback {
 struct Command {
   explicit Command(const Model& model);
   Seconds stamp = kNoTime;   // when it was computed
-  Seconds period = 0.0;      // the controller's period: the lengths are for stamp + period
+  Seconds period = 0.0;      // the controller's period
+  // When the lengths are to be reached, on the robot's own clock: the feedback sample the
+  // command was computed from plus one period (the controller predicted the pose for then).
+  // NaN: one period after the command arrives.
+  Seconds targetTime = std::numeric_limits<double>::quiet_NaN();
   VecX lengths, rates;       // m: m and m/s
   VecX forces;               // m: N
   VecX activePositions;      // p

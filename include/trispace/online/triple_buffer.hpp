@@ -25,6 +25,7 @@ class TripleBuffer {
     return true;
   }
   const T& readSlot() const { return slots_[front_]; }
+  T& readSlot() { return slots_[front_]; }  // the reader's own until its next update()
 
  private:
   static constexpr int kIndex = 3, kFresh = 4;
