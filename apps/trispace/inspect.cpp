@@ -73,6 +73,9 @@ void registerInspect(CLI::App& app) {
     const VecX q = opts->q.empty() ? model.qInitial : parseVectorOption(opts->q, "--q", model.n);
     const VecX qdot = opts->qdot.empty() ? VecX::Zero(model.n) : parseVectorOption(opts->qdot, "--qdot", model.n);
     updateModel(model, data, q, qdot);
+    // Not an error here: the model is a valid description; a simulation from q would refuse it.
+    const std::string singular = singularMassMatrixReport(model, q);
+    if (!singular.empty()) std::cerr << "trispace: warning: " << singular << "\n";
     if (opts->json) {
       std::cout << std::setprecision(17) << inspectJson(model, data).dump() << "\n";
     } else {

@@ -1,5 +1,10 @@
 #include "trispace/dynamics/dynamics.hpp"
 
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
 #include "trispace/model/spatial.hpp"
 
 namespace trispace {
@@ -123,6 +128,64 @@ void forwardDynamics(const Model& model, Data& data, ConstVecRef a, Eigen::Ref<V
   data.rhs -= data.C;
   data.rhs -= data.G;
   qdd = data.Mllt.solve(data.rhs);
+}
+
+namespace {
+
+std::string dofDescription(const Model& model, int i) {
+  const int k = model.dofLink[i];
+  const DofPrimitive& prim = model.dofPrimitive[i];
+  static const char* axisName[3] = {"x", "y", "z"};
+  std::ostringstream s;
+  s << "link '" << model.links[k].name << "' q" << i + 1 << " (" << jointTypeName(model.links[k].joint.type) << " "
+    << (prim.revolute ? "rotation about " : "translation along ");
+  if (prim.axis >= 0) s << axisName[prim.axis];
+  else s << "its axis";
+  s << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::string singularMassMatrixReport(const Model& model, const VecX& q) {
+  Data data(model);
+  linkPoses(model, data, q);
+  compositeInertias(model, data);
+  massMatrix(model, data);
+  const Eigen::SelfAdjointEigenSolver<MatX> eig(data.M);
+  const VecX& values = eig.eigenvalues();
+  // Round-off of a zero eigenvalue is ~1e-16 of the largest; anything this small is no inertia.
+  const double tolerance = 1e-10 * values.cwiseAbs().maxCoeff();
+  std::ostringstream s;
+  s << std::setprecision(3);
+  int singular = 0;
+  for (int e = 0; e < model.n; ++e) {
+    if (values[e] > tolerance) continue;
+    const VecX v = eig.eigenvectors().col(e);
+    const int big = static_cast<int>((v.array().abs() >= 0.05).count());
+    s << (singular++ ? "; " : "") << "[";
+    bool first = true;
+    for (int i = 0; i < model.n; ++i) {
+      if (std::fabs(v[i]) < 0.05) continue;
+      s << (first ? "" : " + ");
+      if (big > 1) s << v[i] << " ";
+      s << dofDescription(model, i);
+      first = false;
+    }
+    s << "]";
+  }
+  if (singular == 0) return "";
+  std::ostringstream msg;
+  msg << "the mass matrix is singular at q = [" << q.transpose().format(Eigen::IOFormat(6, Eigen::DontAlignCols, ", ", ", "))
+      << "]: " << singular << " joint direction" << (singular > 1 ? "s move" : " moves")
+      << " no mass or inertia (the joints turn links about axes of zero principal moment): " << s.str()
+      << ". Give those links a moment of inertia about these axes, or start where the motion moves mass";
+  return msg.str();
+}
+
+void checkMassMatrix(const Model& model, const VecX& q) {
+  const std::string report = singularMassMatrixReport(model, q);
+  if (!report.empty()) throw ModelError("model '" + model.name + "': " + report);
 }
 
 double kineticEnergy(const Model& model, const Data& data) {

@@ -3,15 +3,18 @@
 #include "trispace/io/caspr.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
 
 #include "caspr_xml.hpp"
+#include "trispace/model/spatial.hpp"
 
 namespace trispace {
 
@@ -64,11 +67,11 @@ Mat3 readInertia(const XmlElement& node, double mass, const Vec3& com) {
   inertia << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   // Parallel-axis theorem: about the joint (link origin) -> about the centre of mass.
   if (ref == "joint") inertia -= mass * (com.squaredNorm() * Mat3::Identity() - com * com.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
-  if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+  if (!inertiaIsPositiveSemiDefinite(inertia)) {
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
     std::ostringstream s;
     s << "inertia" << (ref == "joint" ? " (moved from the joint to the centre of mass)" : "")
-      << " must be positive definite: every principal moment > 0 (eigenvalues "
+      << " must be positive semi-definite: no principal moment < 0 (eigenvalues "
       << eig.eigenvalues().transpose().format(Eigen::IOFormat(6, Eigen::DontAlignCols, ", ", ", "))
       << ")";
     node.fail(s.str());
@@ -76,21 +79,61 @@ Mat3 readInertia(const XmlElement& node, double mass, const Vec3& com) {
   return inertia;
 }
 
+// CASPR's quaternion joints have 4 (or 3 + 4) coordinates for 3 (or 6) degrees of freedom;
+// trispace's coordinates are the degrees of freedom, so they become the Euler-angle joints of
+// the same motion (docs/caspr.md): the initial quaternion (w, x, y, z) turned into XYZ Euler
+// angles, and no limits on the angles (a quaternion's component bounds have no Euler meaning).
+struct QuaternionJoint {
+  const char* casprName;
+  JointType type;
+  int translations;  // coordinates before the quaternion
+};
+const QuaternionJoint* quaternionJoint(const std::string& name) {
+  static const QuaternionJoint table[] = {{"S_QUATERNION", JointType::S_EULER_XYZ, 0},
+                                          {"SPATIAL_QUATERNION", JointType::SPATIAL_EULER_XYZ, 3}};
+  for (const auto& entry : table)
+    if (name == entry.casprName) return &entry;
+  return nullptr;
+}
+
 Joint readJoint(const XmlElement& node, double effortBound) {
   node.allowChildren({});
   Joint j;
   const std::string type = node.attribute("type");
-  if (!parseJointType(type, j.type))
-    node.failAttribute("type", "unknown joint type '" + type + "' (trispace reads: " + jointTypeNames() + ")");
+  const QuaternionJoint* quaternion = quaternionJoint(type);
+  if (quaternion) j.type = quaternion->type;
+  else if (!parseJointType(type, j.type))
+    node.failAttribute("type", "unknown joint type '" + type + "' (trispace reads: " + jointTypeNames() +
+                                   ", S_QUATERNION, SPATIAL_QUATERNION)");
   const int nd = jointDofs(j.type);
-  j.qInitial = node.vectorAttribute("q_initial", nd);
-  j.qMin = node.vectorAttribute("q_min", nd, true);
-  j.qMax = node.vectorAttribute("q_max", nd, true);
+  if (quaternion) {
+    const int t = quaternion->translations;
+    const VecX q = node.vectorAttribute("q_initial", t + 4);
+    const Eigen::Quaterniond rotation(q[t], q[t + 1], q[t + 2], q[t + 3]);
+    if (!(rotation.norm() > 0.0)) node.failAttribute("q_initial", "the initial quaternion is zero");
+    const VecX qMin = node.vectorAttribute("q_min", t + 4, true), qMax = node.vectorAttribute("q_max", t + 4, true);
+    const double inf = std::numeric_limits<double>::infinity();
+    j.qInitial.resize(nd);
+    j.qInitial << q.head(t), rotationToEulerXYZ(rotation.normalized().toRotationMatrix());
+    j.qMin = VecX::Constant(nd, -inf);
+    j.qMax = VecX::Constant(nd, inf);
+    j.qMin.head(t) = qMin.head(t);
+    j.qMax.head(t) = qMax.head(t);
+  } else {
+    j.qInitial = node.vectorAttribute("q_initial", nd);
+    j.qMin = node.vectorAttribute("q_min", nd, true);
+    j.qMax = node.vectorAttribute("q_max", nd, true);
+  }
   for (int i = 0; i < nd; ++i) {
     if (j.qMin[i] > j.qMax[i]) {
       node.failAttribute("q_min", "q_min entry " + std::to_string(i + 1) + " (" + str(j.qMin[i]) + ") is above q_max (" +
                                       str(j.qMax[i]) + ")");
     }
+  }
+  if (jointHasAxis(j.type)) {
+    j.axis = node.vectorAttribute("axis", 3);
+    if (!(j.axis.norm() > 0.0)) node.failAttribute("axis", "the axis must not be zero");
+    j.axis.normalize();
   }
   j.actuated = node.boolAttribute("actuated", false);
   if (j.actuated) {
@@ -184,13 +227,14 @@ SetChoice chooseSet(const XmlElement& root, const char* setTag, const char* defa
 
 // ---- cables ---------------------------------------------------------------------------------
 
-// A cable set made only of <cable_ideal> with point <attachment>s: what trispace can read.
-bool isPointCableSet(const XmlElement& set) {
+// A cable set made only of <cable_ideal> with point <attachment>s and base pulleys: what
+// trispace can read.
+bool isReadableCableSet(const XmlElement& set) {
   for (const XmlElement& cable : set.children()) {
     if (cable.name() != "cable_ideal") return false;
     if (const auto attachments = cable.optionalChild("attachments"))
       for (const XmlElement& a : attachments->children())
-        if (a.name() != "attachment") return false;
+        if (a.name() != "attachment" && a.name() != "base_rotating_pulley") return false;
   }
   return true;
 }
@@ -199,9 +243,9 @@ std::string alternativesHint(const std::vector<XmlElement>& sets, const std::str
   std::vector<std::string> ok;
   for (const XmlElement& set : sets) {
     const std::string id = set.optionalAttribute("id").value_or("");
-    if (id != chosen && isPointCableSet(set)) ok.push_back(id);
+    if (id != chosen && isReadableCableSet(set)) ok.push_back(id);
   }
-  if (ok.empty()) return " No cable set in this file is made of ideal cables with point attachments only.";
+  if (ok.empty()) return " No cable set in this file is made of ideal cables with point attachments and base pulleys only.";
   return " Cable sets in this file that trispace can read: " + joinNames(ok) +
          " (choose one with --cable-set or CasprOptions::cableSet).";
 }
@@ -240,9 +284,25 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
 
   const XmlElement attachments = node.child("attachments");
   for (const XmlElement& a : attachments.children()) {
+    if (a.name() == "base_rotating_pulley") {
+      if (!cable.attachments.empty())
+        a.fail("a <base_rotating_pulley> must be the cable's first attachment: the cable leaves the base over it");
+      a.allowChildren({"fixed_location", "pulley_radius", "cable_entry_vector"});
+      cable.hasPulley = true;
+      const XmlElement radius = a.child("pulley_radius");
+      cable.pulley.radius = radius.number();
+      if (!(cable.pulley.radius > 0.0)) radius.fail("the pulley radius must be positive, got " + str(cable.pulley.radius));
+      const XmlElement entry = a.child("cable_entry_vector");
+      cable.pulley.entry = entry.vec3();
+      if (!(cable.pulley.entry.norm() > 0.0)) entry.fail("the cable entry vector must not be zero");
+      cable.pulley.entry.normalize();
+      // The pulley is on the base: its location is in the base frame whatever the reference.
+      cable.attachments.push_back(Attachment{0, a.child("fixed_location").vec3()});
+      continue;
+    }
     if (a.name() != "attachment")
-      a.fail("<" + a.name() + "> is not supported: trispace models ideal cables between fixed points (<attachment>)." +
-             hint);
+      a.fail("<" + a.name() + "> is not supported: trispace models ideal cables between fixed points (<attachment>), " +
+             "the first of them possibly a <base_rotating_pulley>." + hint);
     cable.attachments.push_back(readAttachment(a, model, ref == "com"));
   }
   if (cable.attachments.size() < 2)

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 #include "trispace/learning/learning.hpp"
@@ -493,6 +494,12 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     s.allowKeys({"q", "qdot"});
     if (s.has("q")) ex.run.q0 = s["q"].asVector(model.n);
     if (s.has("qdot")) ex.run.qdot0 = s["qdot"].asVector(model.n);
+  }
+  // A model may have zero principal moments of inertia; a run needs M positive definite.
+  try {
+    checkMassMatrix(model, ex.run.q0.size() == model.n ? ex.run.q0 : model.qInitial);
+  } catch (const ModelError& e) {
+    (root.has("initial_state") ? root["initial_state"] : modelNode).fail(e.what());
   }
   ex.trajectory = readTrajectory(root["trajectory"], baseDir, model);
   ex.theta0 = ReactiveController::defaultTheta(model, 1e-6, 0.0);

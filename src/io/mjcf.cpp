@@ -161,13 +161,19 @@ MjcfLayout mjcfLayout(const Model& model) {
   int next = 0;
   for (int link : depthFirstLinks(model)) {
     const int first = model.linkFirstDof[link - 1];
-    for (int i = first; i < first + model.linkNumDofs[link - 1]; ++i) layout.mujocoDof[i] = next++;
+    // MuJoCo applies a body's joints in the order written: our application order.
+    for (int s = first; s < first + model.linkNumDofs[link - 1]; ++s) layout.mujocoDof[model.dofSequence[s]] = next++;
   }
   return layout;
 }
 
 std::string modelToMjcf(const Model& model, const MjcfOptions& options) {
   checkOptions(options);
+  // A swivelling pulley is no MuJoCo tendon path (its wrapping geoms do not turn to follow).
+  for (const Cable& cable : model.cables)
+    if (cable.hasPulley)
+      throw ModelError("MJCF export: cable '" + cable.name + "' leaves the base over a pulley, which MJCF cannot express; "
+                       "use a model whose cables run between fixed points");
   const MjcfLayout layout = mjcfLayout(model);
   const auto children = childrenOf(model);
   const double radius = viewRadius(model, options);
@@ -212,10 +218,11 @@ std::string modelToMjcf(const Model& model, const MjcfOptions& options) {
         << num(principal.quat.w()) << " " << num(principal.quat.x()) << " " << num(principal.quat.y()) << " "
         << num(principal.quat.z()) << "\" diaginertia=\"" << vec(principal.moments) << "\"/>\n";
     const int first = model.linkFirstDof[number - 1];
-    for (int i = first; i < first + model.linkNumDofs[number - 1]; ++i) {
-      const DofPrimitive prim = model.dofPrimitive[i];
+    for (int s = first; s < first + model.linkNumDofs[number - 1]; ++s) {
+      const int i = model.dofSequence[s];
+      const DofPrimitive& prim = model.dofPrimitive[i];
       out << pad << "  <joint name=\"" << layout.joints[i] << "\" type=\"" << (prim.revolute ? "hinge" : "slide")
-          << "\" axis=\"" << axisText[prim.axis] << "\""
+          << "\" axis=\"" << (prim.axis >= 0 ? axisText[prim.axis] : vec(prim.direction)) << "\""
           << rangeAttributes("", model.qMin[i], model.qMax[i], options.enforceJointLimits) << "/>\n";
     }
     if (options.viewGeoms) {

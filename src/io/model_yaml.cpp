@@ -1,4 +1,5 @@
 #include <Eigen/Eigenvalues>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -16,6 +17,15 @@ namespace {
 using io::ErrorKind;
 using io::YamlNode;
 
+// A direction given by the user: not zero, and made unit unless it is already (to round-off, so
+// that a written model reads back bit for bit).
+Vec3 readDirection(const YamlNode& node) {
+  Vec3 v = node.asVec3();
+  if (!(v.norm() > 0.0)) node.fail("a direction must not be zero");
+  if (std::fabs(v.norm() - 1.0) > 1e-12) v.normalize();
+  return v;
+}
+
 Mat3 readInertia(const YamlNode& node) {
   Mat3 inertia;
   if (node.isMap()) {
@@ -29,22 +39,28 @@ Mat3 readInertia(const YamlNode& node) {
     if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + inertia.cwiseAbs().maxCoeff()))
       node.fail("inertia must be symmetric");
   }
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
-  if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+  if (!inertiaIsPositiveSemiDefinite(inertia)) {
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
     std::ostringstream s;
-    s << "inertia must be symmetric positive definite (eigenvalues " << eig.eigenvalues().transpose() << ")";
+    s << "inertia must be symmetric positive semi-definite, no negative principal moment (eigenvalues "
+      << eig.eigenvalues().transpose() << ")";
     node.fail(s.str());
   }
   return inertia;
 }
 
 Joint readJoint(const YamlNode& node) {
-  node.allowKeys({"type", "location", "q_initial", "q_min", "q_max", "actuated", "effort_min", "effort_max"});
+  node.allowKeys({"type", "location", "axis", "q_initial", "q_min", "q_max", "actuated", "effort_min", "effort_max"});
   Joint j;
   const YamlNode typeNode = node["type"];
   if (!parseJointType(typeNode.asString(), j.type))
     typeNode.fail("unknown joint type '" + typeNode.asString() + "' (expected one of: " + jointTypeNames() + ")");
   const int nd = jointDofs(j.type);
+  if (jointHasAxis(j.type)) {
+    j.axis = readDirection(node["axis"]);
+  } else if (node.has("axis")) {
+    node["axis"].fail(std::string("only an R_AXIS joint has an axis (this one is ") + jointTypeName(j.type) + ")");
+  }
   j.location = node.has("location") ? node["location"].asVec3() : Vec3::Zero();
   j.qInitial = node.has("q_initial") ? node["q_initial"].asVector(nd) : VecX::Zero(nd);
   const double inf = std::numeric_limits<double>::infinity();
@@ -146,7 +162,7 @@ Model readModel(const YamlNode& root) {
     const YamlNode cables = root["cables"];
     for (size_t c = 0; c < cables.size(); ++c) {
       const YamlNode node = cables.at(c);
-      node.allowKeys({"name", "f_min", "f_max", "attachments"});
+      node.allowKeys({"name", "f_min", "f_max", "pulley", "attachments"});
       Cable cable;
       const YamlNode nameNode = node["name"];
       cable.name = nameNode.asString();
@@ -158,6 +174,15 @@ Model readModel(const YamlNode& root) {
       const YamlNode attachments = node["attachments"];
       if (attachments.size() < 2) attachments.fail("a cable needs at least two attachments");
       for (size_t s = 0; s < attachments.size(); ++s) cable.attachments.push_back(readAttachment(attachments.at(s), model));
+      if (node.has("pulley")) {
+        const YamlNode pulley = node["pulley"];
+        pulley.allowKeys({"radius", "entry"});
+        cable.hasPulley = true;
+        cable.pulley.radius = pulley["radius"].asPositive();
+        cable.pulley.entry = readDirection(pulley["entry"]);
+        if (cable.attachments[0].link != 0)
+          attachments.at(0)["link"].fail("a cable with a pulley starts at the pulley, on the base: this attachment must be on 'base'");
+      }
       model.cables.push_back(cable);
     }
   }
@@ -212,6 +237,10 @@ std::string modelToYaml(const Model& model) {
     out << "    parent: " << YAML::Node(model.linkName(link.parent)) << "\n";
     out << "    joint:\n      type: " << jointTypeName(j.type) << "\n      location: ";
     writeVector(out, j.location);
+    if (jointHasAxis(j.type)) {
+      out << "\n      axis: ";
+      writeVector(out, j.axis);
+    }
     out << "\n      q_initial: ";
     writeVector(out, j.qInitial);
     out << "\n      q_min: ";
@@ -237,8 +266,13 @@ std::string modelToYaml(const Model& model) {
   if (!model.cables.empty()) {
     out << "cables:\n";
     for (const Cable& cable : model.cables) {
-      out << "  - name: " << YAML::Node(cable.name) << "\n    f_min: " << cable.fMin << "\n    f_max: " << cable.fMax
-          << "\n    attachments:\n";
+      out << "  - name: " << YAML::Node(cable.name) << "\n    f_min: " << cable.fMin << "\n    f_max: " << cable.fMax << "\n";
+      if (cable.hasPulley) {
+        out << "    pulley: {radius: " << cable.pulley.radius << ", entry: ";
+        writeVector(out, cable.pulley.entry);
+        out << "}\n";
+      }
+      out << "    attachments:\n";
       for (const Attachment& a : cable.attachments) {
         out << "      - {link: " << YAML::Node(model.linkName(a.link)) << ", location: ";
         writeVector(out, a.location);

@@ -17,7 +17,7 @@ size_t maxAttachments(const Model& model) {
 
 // Does dof k come before dof i on the path from the base (so that S_i depends on q_k)?
 bool precedes(const Model& model, int k, int i) {
-  if (k >= i) return false;
+  if (model.dofRank[k] >= model.dofRank[i]) return false;
   const auto& support = model.linkSupport[model.dofLink[i]];
   return std::binary_search(support.begin(), support.end(), k);
 }
@@ -47,7 +47,12 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
       ws.length[s] = d.norm();
       if (ws.length[s] > 0.0) {
         ws.unit[s] = d / ws.length[s];
-        const Mat3 proj = (Mat3::Identity() - ws.unit[s] * ws.unit[s].transpose()) / ws.length[s];
+        // Over a pulley the start point (where the cable leaves it) moves too: the tangent's own
+        // derivative (PulleyWrap::tangentJacobian) replaces the straight segment's.
+        const Mat3 proj = s == 0 && model.cables[c].hasPulley
+                              ? pulleyWrap(model.cables[c].pulley, points[0].location, data.attachmentWorld[first + 1])
+                                    .tangentJacobian()
+                              : Mat3((Mat3::Identity() - ws.unit[s] * ws.unit[s].transpose()) / ws.length[s]);
         ws.segmentJac = ws.pointJac[s + 1] - ws.pointJac[s];
         ws.unitJac[s].noalias() = proj * ws.segmentJac;
       } else {

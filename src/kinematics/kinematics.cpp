@@ -1,5 +1,8 @@
 #include "trispace/kinematics/kinematics.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "trispace/model/spatial.hpp"
 
 namespace trispace {
@@ -16,12 +19,15 @@ void linkPoses(const Model& model, Data& data, ConstVecRef q) {
     }
     // Each dof moves the frame left by the previous ones (as MuJoCo composes joints in a body).
     const int first = model.linkFirstDof[k];
-    for (int i = first; i < first + model.linkNumDofs[k]; ++i) {
-      const DofPrimitive prim = model.dofPrimitive[i];
-      const Vec3 axis = rot.col(prim.axis);
+    for (int s = first; s < first + model.linkNumDofs[k]; ++s) {
+      const int i = model.dofSequence[s];
+      const DofPrimitive& prim = model.dofPrimitive[i];
+      // The coordinate axes exactly as columns (no rounding from a product with a unit vector).
+      const Vec3 axis = prim.axis >= 0 ? Vec3(rot.col(prim.axis)) : Vec3(rot * prim.direction);
       if (prim.revolute) {
         data.S.col(i) << axis, pos.cross(axis);
-        rot = rot * axisRotation(prim.axis, q[i]);
+        rot = rot * (prim.axis >= 0 ? axisRotation(prim.axis, q[i])
+                                    : Mat3(Eigen::AngleAxisd(q[i], prim.direction).toRotationMatrix()));
       } else {
         data.S.col(i) << Vec3::Zero(), axis;
         pos += axis * q[i];
@@ -39,7 +45,8 @@ void linkVelocities(const Model& model, Data& data, ConstVecRef qdot) {
     Vec6 v = parent == 0 ? Vec6::Zero() : data.V[parent - 1];
     Vec6 a = parent == 0 ? Vec6::Zero() : data.Abias[parent - 1];
     const int first = model.linkFirstDof[k];
-    for (int i = first; i < first + model.linkNumDofs[k]; ++i) {
+    for (int seq = first; seq < first + model.linkNumDofs[k]; ++seq) {
+      const int i = model.dofSequence[seq];
       const Vec6 s = data.S.col(i);
       a += crossMotion(v, s) * qdot[i];  // d/dt S_i = V_predecessor x S_i
       v += s * qdot[i];
@@ -62,15 +69,56 @@ void pointJacobian(const Model& model, const Data& data, int link, const Vec3& p
   }
 }
 
+PulleyWrap pulleyWrap(const Pulley& pulley, const Vec3& entryPoint, const Vec3& b) {
+  constexpr double kPi = 3.14159265358979323846;
+  PulleyWrap w;
+  const Vec3& e = pulley.entry;
+  const double r = pulley.radius;
+  const Vec3 d = b - entryPoint;
+  const double along = d.dot(e);
+  const Vec3 across = d - along * e;
+  w.swivel = across.norm();
+  // On the swivel axis every plane holds B: any one will do (never NaN on the real-time path).
+  w.normal = w.swivel > 0.0 ? Vec3(across / w.swivel) : Vec3(e.unitOrthogonal());
+  w.binormal = e.cross(w.normal);
+  const double u = w.swivel - r;
+  const double dist = std::hypot(u, along);
+  // Inside the pulley's circle there is no tangent: the cable is taken to leave at once.
+  const double ratio = dist > r ? r / dist : 1.0;
+  w.free = dist > r ? std::sqrt(dist * dist - r * r) : 0.0;
+  double beta = kPi - std::acos(ratio) - std::atan2(along, u);
+  if (beta < 0.0) beta += 2.0 * kPi;
+  if (beta >= 2.0 * kPi) beta -= 2.0 * kPi;
+  w.wrap = beta;
+  w.arc = r * beta;
+  w.tangent = std::sin(beta) * w.normal + std::cos(beta) * e;
+  w.departure = b - w.free * w.tangent;
+  return w;
+}
+
+Mat3 PulleyWrap::tangentJacobian() const {
+  constexpr double kTiny = 1e-300;
+  const Mat3 inPlane = Mat3::Identity() - tangent * tangent.transpose() - binormal * binormal.transpose();
+  return inPlane / std::max(free, kTiny) + (std::sin(wrap) / std::max(swivel, kTiny)) * binormal * binormal.transpose();
+}
+
 void cableLengths(const Model& model, Data& data) {
   for (int c = 0; c < model.m; ++c) {
-    const auto& points = model.cables[c].attachments;
+    const Cable& cable = model.cables[c];
+    const auto& points = cable.attachments;
     const int first = data.cableFirstAttachment[c];
-    double length = 0.0;
-    for (size_t s = 0; s < points.size(); ++s) {
+    for (size_t s = 0; s < points.size(); ++s)
       data.attachmentWorld[first + s] = pointWorld(data, points[s].link, points[s].location);
-      if (s > 0) length += (data.attachmentWorld[first + s] - data.attachmentWorld[first + s - 1]).norm();
+    double length = 0.0;
+    if (cable.hasPulley) {
+      // The first straight segment starts where the cable leaves the pulley, so that the cable
+      // Jacobian and everything downstream see the tangent; the arc adds to the length.
+      const PulleyWrap w = pulleyWrap(cable.pulley, data.attachmentWorld[first], data.attachmentWorld[first + 1]);
+      data.attachmentWorld[first] = w.departure;
+      length = w.arc;
     }
+    for (size_t s = 1; s < points.size(); ++s)
+      length += (data.attachmentWorld[first + s] - data.attachmentWorld[first + s - 1]).norm();
     data.l[c] = length;
   }
 }

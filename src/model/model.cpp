@@ -12,26 +12,38 @@ namespace {
 struct JointTypeInfo {
   JointType type;
   const char* name;
-  std::vector<DofPrimitive> dofs;
+  std::vector<DofPrimitive> dofs;  // in the order they are applied
 };
+
+DofPrimitive rot(int axis, int coordinate) { return {true, axis, coordinate, Vec3::Unit(axis)}; }
+DofPrimitive slide(int axis, int coordinate) { return {false, axis, coordinate, Vec3::Unit(axis)}; }
 
 const std::vector<JointTypeInfo>& jointTable() {
   static const std::vector<JointTypeInfo> table = {
-      {JointType::R_X, "R_X", {{true, 0}}},
-      {JointType::R_Y, "R_Y", {{true, 1}}},
-      {JointType::R_Z, "R_Z", {{true, 2}}},
-      {JointType::P_X, "P_X", {{false, 0}}},
-      {JointType::P_Y, "P_Y", {{false, 1}}},
-      {JointType::P_Z, "P_Z", {{false, 2}}},
-      {JointType::PLANAR_XY, "PLANAR_XY", {{false, 0}, {false, 1}, {true, 2}}},
-      {JointType::PLANAR_XZ, "PLANAR_XZ", {{false, 0}, {false, 2}, {true, 1}}},
-      {JointType::PLANAR_YZ, "PLANAR_YZ", {{false, 1}, {false, 2}, {true, 0}}},
-      {JointType::S_EULER_XYZ, "S_EULER_XYZ", {{true, 0}, {true, 1}, {true, 2}}},
-      {JointType::T_XYZ, "T_XYZ", {{false, 0}, {false, 1}, {false, 2}}},
+      {JointType::R_X, "R_X", {rot(0, 0)}},
+      {JointType::R_Y, "R_Y", {rot(1, 0)}},
+      {JointType::R_Z, "R_Z", {rot(2, 0)}},
+      {JointType::P_X, "P_X", {slide(0, 0)}},
+      {JointType::P_Y, "P_Y", {slide(1, 0)}},
+      {JointType::P_Z, "P_Z", {slide(2, 0)}},
+      {JointType::PLANAR_XY, "PLANAR_XY", {slide(0, 0), slide(1, 1), rot(2, 2)}},
+      {JointType::PLANAR_XZ, "PLANAR_XZ", {slide(0, 0), slide(2, 1), rot(1, 2)}},
+      {JointType::PLANAR_YZ, "PLANAR_YZ", {slide(1, 0), slide(2, 1), rot(0, 2)}},
+      {JointType::S_EULER_XYZ, "S_EULER_XYZ", {rot(0, 0), rot(1, 1), rot(2, 2)}},
+      {JointType::T_XYZ, "T_XYZ", {slide(0, 0), slide(1, 1), slide(2, 2)}},
       {JointType::SPATIAL_EULER_XYZ,
        "SPATIAL_EULER_XYZ",
-       {{false, 0}, {false, 1}, {false, 2}, {true, 0}, {true, 1}, {true, 2}}},
-      {JointType::UNIVERSAL_XY, "UNIVERSAL_XY", {{true, 0}, {true, 1}}},
+       {slide(0, 0), slide(1, 1), slide(2, 2), rot(0, 3), rot(1, 4), rot(2, 5)}},
+      {JointType::UNIVERSAL_XY, "UNIVERSAL_XY", {rot(0, 0), rot(1, 1)}},
+      {JointType::U_XY, "U_XY", {rot(0, 0), rot(1, 1)}},
+      {JointType::U_XZ, "U_XZ", {rot(0, 0), rot(2, 1)}},
+      {JointType::U_YZ, "U_YZ", {rot(1, 0), rot(2, 1)}},
+      {JointType::P_XY, "P_XY", {slide(0, 0), slide(1, 1)}},
+      {JointType::P_XZ, "P_XZ", {slide(0, 0), slide(2, 1)}},
+      {JointType::P_YZ, "P_YZ", {slide(1, 0), slide(2, 1)}},
+      // R = Rz(c) Ry(b) Rx(a): in the moving frame, c is applied first and a last.
+      {JointType::S_FIXED_XYZ, "S_FIXED_XYZ", {rot(2, 2), rot(1, 1), rot(0, 0)}},
+      {JointType::R_AXIS, "R_AXIS", {{true, -1, 0, Vec3::UnitX()}}},
   };
   return table;
 }
@@ -50,8 +62,15 @@ std::string itemName(const char* kind, size_t index, const std::string& name) {
 
 }  // namespace
 
+bool inertiaIsPositiveSemiDefinite(const Mat3& inertia) {
+  Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
+  // Round-off of a zero moment (from the parallel-axis theorem, say) is not a negative moment.
+  return eig.eigenvalues().minCoeff() >= -1e-12 * std::max(1e-300, eig.eigenvalues().cwiseAbs().maxCoeff());
+}
+
 int jointDofs(JointType type) { return static_cast<int>(info(type).dofs.size()); }
 std::vector<DofPrimitive> dofPrimitives(JointType type) { return info(type).dofs; }
+bool jointHasAxis(JointType type) { return type == JointType::R_AXIS; }
 const char* jointTypeName(JointType type) { return info(type).name; }
 
 bool parseJointType(const std::string& name, JointType& type) {
@@ -115,14 +134,18 @@ void Model::finalize() {
       throw ModelError(item + ": com, end and joint location must be finite");
     if (!link.inertia.allFinite() || (link.inertia - link.inertia.transpose()).norm() > 1e-12 * (1.0 + link.inertia.norm()))
       throw ModelError(item + ": inertia must be a finite symmetric matrix");
-    Eigen::SelfAdjointEigenSolver<Mat3> eig(link.inertia, Eigen::EigenvaluesOnly);
-    if (!(eig.eigenvalues().minCoeff() > 0.0)) throw ModelError(item + ": inertia must be positive definite");
+    // Zero principal moments are allowed (a point mass, a thin rod) when the joints never turn the
+    // link about them; dynamics' checkMassMatrix says so at load time when they do.
+    if (!inertiaIsPositiveSemiDefinite(link.inertia))
+      throw ModelError(item + ": inertia must be positive semi-definite (no negative principal moment)");
 
     const Joint& j = link.joint;
     const int nd = jointDofs(j.type);
     if (j.qInitial.size() != nd || j.qMin.size() != nd || j.qMax.size() != nd)
       throw ModelError(item + ": joint " + jointTypeName(j.type) + " needs " + std::to_string(nd) +
                        " values in q_initial, q_min and q_max");
+    if (jointHasAxis(j.type) && (!j.axis.allFinite() || std::fabs(j.axis.norm() - 1.0) > 1e-9))
+      throw ModelError(item + ": the axis of an " + jointTypeName(j.type) + " joint must be a unit vector");
     if (!allFinite(j.qInitial) || j.qMin.hasNaN() || j.qMax.hasNaN())
       throw ModelError(item + ": q_initial must be finite and the limits must be numbers");
     if ((j.qMin.array() > j.qMax.array()).any()) throw ModelError(item + ": q_min > q_max");
@@ -149,6 +172,13 @@ void Model::finalize() {
       if (a.link < 0 || a.link > numLinks()) throw ModelError(item + ": attachment on a link that does not exist");
       if (!a.location.allFinite()) throw ModelError(item + ": attachment location must be finite");
     }
+    if (cable.hasPulley) {
+      if (cable.attachments[0].link != 0) throw ModelError(item + ": a pulley is on the base: its first attachment must be on the base");
+      if (!(cable.pulley.radius > 0.0) || !std::isfinite(cable.pulley.radius))
+        throw ModelError(item + ": the pulley radius must be positive and finite");
+      if (!cable.pulley.entry.allFinite() || std::fabs(cable.pulley.entry.norm() - 1.0) > 1e-9)
+        throw ModelError(item + ": the pulley's entry direction must be a unit vector");
+    }
     if (!std::isfinite(cable.fMin) || !std::isfinite(cable.fMax)) throw ModelError(item + ": force bounds must be finite");
     if (cable.fMin < 0.0) throw ModelError(item + ": f_min must be >= 0");
     if (cable.fMin > cable.fMax) throw ModelError(item + ": f_min > f_max");
@@ -172,7 +202,9 @@ void Model::finalize() {
   linkFirstDof.assign(links.size(), 0);
   linkNumDofs.assign(links.size(), 0);
   dofLink.clear();
-  dofPrimitive.clear();
+  dofPrimitive.assign(n, DofPrimitive{});
+  dofSequence.clear();
+  dofRank.assign(n, 0);
   activeDofs.clear();
   qInitial.resize(n);
   qMin.resize(n);
@@ -190,9 +222,15 @@ void Model::finalize() {
     qInitial.segment(dof, nd) = j.qInitial;
     qMin.segment(dof, nd) = j.qMin;
     qMax.segment(dof, nd) = j.qMax;
+    for (int s = 0; s < nd; ++s) {
+      DofPrimitive prim = prims[s];
+      if (prim.axis < 0) prim.direction = j.axis;
+      dofPrimitive[dof + prim.coordinate] = prim;
+      dofRank[dof + prim.coordinate] = dof + s;
+      dofSequence.push_back(dof + prim.coordinate);
+    }
     for (int i = 0; i < nd; ++i) {
       dofLink.push_back(static_cast<int>(k));
-      dofPrimitive.push_back(prims[i]);
       if (j.actuated) {
         activeDofs.push_back(dof + i);
         tauMin[active] = j.effortMin[i];

@@ -15,7 +15,7 @@ namespace {
 std::vector<Model> testModels() {
   std::vector<Model> models;
   std::mt19937 rng(21);
-  for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type)
+  for (int type = 0; type < kJointTypeCount; ++type)
     models.push_back(test::randomModel(rng, 3, type));
   for (int i = 0; i < 4; ++i) models.push_back(test::randomModel(rng, 6));
   for (const auto& name : test::shippedModels()) models.push_back(loadModelYaml(test::shippedModelPath(name)));

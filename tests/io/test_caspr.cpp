@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
 #include <random>
 
 #include "io_test_util.hpp"
+#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 
@@ -50,6 +52,74 @@ TEST(CasprFixture, EveryJointTypeMapsOneToOne) {
   EXPECT_EQ(model.links[4].end, Vec3(0.1, 0, 0));
   EXPECT_EQ(model.links[7].com, Vec3(0, 0, 0.35));
   EXPECT_EQ(model.links[7].mass, 10.0);
+}
+
+// The joint types beyond the allkinds fixture, and a cable over a base pulley, in a model
+// written here: each link is a 0.1 m rod on the previous one.
+TEST(CasprFixture, MoreJointTypesAndPulleys) {
+  struct Row {
+    const char* type;
+    const char* values;  // q_initial (q_min, q_max are -+4 each)
+    JointType expected;
+  };
+  const std::vector<Row> rows = {
+      {"U_XY", "0.1 0.2", JointType::U_XY},          {"U_XZ", "0.1 0.2", JointType::U_XZ},
+      {"U_YZ", "0.1 0.2", JointType::U_YZ},          {"P_XY", "0.1 0.2", JointType::P_XY},
+      {"P_XZ", "0.1 0.2", JointType::P_XZ},          {"P_YZ", "0.1 0.2", JointType::P_YZ},
+      {"S_FIXED_XYZ", "0.1 0.2 0.3", JointType::S_FIXED_XYZ},
+      {"R_AXIS", "0.4", JointType::R_AXIS},
+      {"S_QUATERNION", "0.70710678118654752 0.70710678118654752 0 0", JointType::S_EULER_XYZ},
+      {"SPATIAL_QUATERNION", "1 2 3 0.86602540378443865 0 0.5 0", JointType::SPATIAL_EULER_XYZ},
+  };
+  std::string bodies = "<bodies_system><links>\n";
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const int nq = static_cast<int>(std::count(rows[k].values, rows[k].values + std::strlen(rows[k].values), ' ')) + 1;
+    std::string lo, hi;
+    for (int i = 0; i < nq; ++i) {
+      lo += (i ? " " : "") + std::string("-4");
+      hi += (i ? " " : "") + std::string("4");
+    }
+    bodies += "<link_rigid num=\"" + std::to_string(k + 1) + "\" name=\"l" + std::to_string(k + 1) + "\">\n<joint type=\"" +
+              rows[k].type + "\" q_initial=\"" + rows[k].values + "\" q_min=\"" + lo + "\" q_max=\"" + hi + "\"" +
+              (std::string(rows[k].type) == "R_AXIS" ? " axis=\"0 0 2\"" : "") +
+              "/>\n<physical><mass>1</mass><com_location>0.05 0 0</com_location><end_location>0.1 0 0</end_location>"
+              "<inertia ref=\"com\"><Ixx>0.01</Ixx><Iyy>0.01</Iyy><Izz>0.01</Izz></inertia></physical>\n"
+              "<parent><num>" + std::to_string(k) + "</num><location>" + (k ? "0.1 0 0" : "0 0 0") +
+              "</location></parent></link_rigid>\n";
+  }
+  bodies += "</links></bodies_system>\n";
+  const std::string cables = R"(<cables default_cable_set="s"><cable_set id="s">
+<cable_ideal name="over pulley" attachment_reference="joint"><properties><force_min>1</force_min><force_max>10</force_max></properties>
+<attachments><base_rotating_pulley><fixed_location>0 0 2</fixed_location><pulley_radius>0.05</pulley_radius>
+<cable_entry_vector>0 0 3</cable_entry_vector></base_rotating_pulley>
+<attachment><link>10</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
+</cable_set></cables>
+)";
+  const std::string dir = test::scratchDir("caspr_more_kinds");
+  test::writeFile(dir + "/more_bodies.xml", bodies);
+  test::writeFile(dir + "/more_cables.xml", cables);
+  const Model model = loadCasprModel(dir);
+  ASSERT_EQ(model.numLinks(), static_cast<int>(rows.size()));
+  for (size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(model.links[k].joint.type, rows[k].expected) << rows[k].type;
+  EXPECT_EQ(model.n, 6 * 2 + 3 + 1 + 3 + 6);
+  EXPECT_EQ(model.links[7].joint.axis, Vec3(0, 0, 1));
+  // Quaternions (w, x, y, z) become XYZ Euler angles with no limits on the angles.
+  EXPECT_LT((model.links[8].joint.qInitial - Vec3(M_PI / 2, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((model.links[9].joint.qInitial - (VecX(6) << 1, 2, 3, 0, M_PI / 3, 0).finished()).norm(), 1e-12);
+  EXPECT_EQ(model.links[9].joint.qMin.head<3>(), Vec3::Constant(-4));
+  EXPECT_EQ(model.links[9].joint.qMax[4], std::numeric_limits<double>::infinity());
+  ASSERT_TRUE(model.cables[0].hasPulley);
+  EXPECT_EQ(model.cables[0].pulley.radius, 0.05);
+  EXPECT_EQ(model.cables[0].pulley.entry, Vec3(0, 0, 1));
+  EXPECT_EQ(model.cables[0].attachments[0].link, 0);
+  EXPECT_EQ(model.cables[0].attachments[0].location, Vec3(0, 0, 2));
+  // The YAML form keeps all of it.
+  const Model copy = parseModelYaml(modelToYaml(model), "copy.yaml");
+  Data a(model), b(copy);
+  updateCableKinematics(model, a, model.qInitial);
+  updateCableKinematics(copy, b, copy.qInitial);
+  EXPECT_EQ(a.l, b.l);
+  EXPECT_EQ(a.L, b.L);
 }
 
 TEST(CasprFixture, ParentsKeepTheCasprNumbering) {
@@ -330,8 +400,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"MalformedAttribute", "cables", "name=\"at com\"", "name=\"at com", "in element <cable_ideal>",
                 "malformed XML"},
         // Bodies.
-        BadCase{"UnknownJointType", "bodies", "type=\"UNIVERSAL_XY\"", "type=\"S_QUATERNION\"",
-                "bodies_system/links/link_rigid[13]/joint@type", "unknown joint type 'S_QUATERNION'"},
+        BadCase{"UnknownJointType", "bodies", "type=\"UNIVERSAL_XY\"", "type=\"R_W\"",
+                "bodies_system/links/link_rigid[13]/joint@type", "unknown joint type 'R_W'", 0, "", "",
+                "S_QUATERNION, SPATIAL_QUATERNION"},
+        BadCase{"QuaternionNeedsFourValues", "bodies", "type=\"UNIVERSAL_XY\"", "type=\"S_QUATERNION\"",
+                "bodies_system/links/link_rigid[13]/joint@q_initial", "expected 4 numbers, got 2"},
         BadCase{"MissingElement", "bodies", "          <mass>0.8</mass>\n", "", "bodies_system/links/link_rigid[3]/physical",
                 "missing element <mass>", -1},
         BadCase{"GarbageNumber", "bodies", "<mass>0.8</mass>", "<mass>0.8kg</mass>", "link_rigid[3]/physical/mass",
@@ -356,7 +429,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"NegativeMass", "bodies", "<mass>0.8</mass>", "<mass>-0.8</mass>", "link_rigid[3]/physical/mass",
                 "positive mass"},
         BadCase{"InertiaNotPositiveDefinite", "bodies", "<Ixx>0.01</Ixx>", "<Ixx>-0.01</Ixx>",
-                "link_rigid[3]/physical/inertia", "positive definite", -1},
+                "link_rigid[3]/physical/inertia", "positive semi-definite", -1},
         BadCase{"InertiaUnknownReference", "bodies", "<inertia ref=\"joint\">", "<inertia ref=\"origin\">",
                 "link_rigid[11]/physical/inertia@ref", "expected 'com' or 'joint'"},
         BadCase{"UnknownChildElement", "bodies", "<end_location>0 0.3 0</end_location>", "<end_loc>0 0.3 0</end_loc>",
@@ -389,12 +462,24 @@ INSTANTIATE_TEST_SUITE_P(
                 "", "cable_ideal[1]/attachments", "at least two <attachment>s, got 1", -5},
         BadCase{"BadAttachmentReference", "cables", "attachment_reference=\"com\"", "attachment_reference=\"centre\"",
                 "cable_ideal[3]@attachment_reference", "expected 'joint' or 'com'"},
-        BadCase{"PulleyNamesTheReadableSets", "cables", "<base_rotating_pulley>", "<base_rotating_pulley>",
+        BadCase{"ScrewPulleyNamesTheReadableSets", "cables", "<base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>\n"
+                "          <pulley_radius>0.05</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
+                "        </base_rotating_pulley>",
+                "<screw_base_rotating_pulley>\n          <constant_winch_point>0 0 2</constant_winch_point>\n"
+                "        </screw_base_rotating_pulley>",
+                "cables/cable_set[2]/cable_ideal/attachments/screw_base_rotating_pulley",
+                "<screw_base_rotating_pulley> is not supported", 0, "pulleys", "", "can read: main, single"},
+        BadCase{"PulleyNotFirst", "cables", "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",
+                "        <attachment><link>0</link><location>0 0 3</location></attachment>\n"
+                "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",
                 "cables/cable_set[2]/cable_ideal/attachments/base_rotating_pulley",
-                "<base_rotating_pulley> is not supported", 0, "pulleys", "", "can read: main, single"},
+                "must be the cable's first attachment", 1, "pulleys"},
+        BadCase{"PulleyRadiusZero", "cables", "<pulley_radius>0.05</pulley_radius>", "<pulley_radius>0</pulley_radius>",
+                "cables/cable_set[2]/cable_ideal/attachments/base_rotating_pulley/pulley_radius",
+                "the pulley radius must be positive", 0, "pulleys"},
         BadCase{"SpringCableNamesTheReadableSets", "cables", "<cable_vsd_polynomial", "<cable_vsd_polynomial",
                 "cables/cable_set[3]/cable_vsd_polynomial", "<cable_vsd_polynomial> is not supported", 0, "springs", "",
-                "can read: main, single"},
+                "can read: main, pulleys, single"},
         BadCase{"UnknownCableSet", "cables", "<cables default", "<cables default", "cables",
                 "no cable set 'nope' in the file; it has: main, pulleys, springs, single", 0, "nope"},
         BadCase{"UnknownDefaultCableSet", "cables", "default_cable_set=\"main\"", "default_cable_set=\"gone\"",

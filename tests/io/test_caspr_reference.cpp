@@ -4,6 +4,7 @@
 // in <repo>/../shared/reference-models/caspr; when absent these tests are skipped and say so.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 
 #include "io_test_util.hpp"
 #include "support/random_models.hpp"
+#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 
@@ -150,14 +152,81 @@ TEST(CasprReference, ImportedModelsHaveThePapersDimensions) {
   }
 }
 
-TEST(CasprReference, SpiderBotDefaultCableSetNamesThePointAttachmentSet) {
+// SpiderBot_UR3's default cable set leaves the base over pulleys whose entry points are (nearly)
+// the point set's base points: each cable is within a few pulley radii of the point set's length,
+// and pulls the platform in nearly the same direction.
+TEST(CasprReference, SpiderBotPulleySetImports) {
   REQUIRE_REFERENCE_MODELS();
-  const std::string scratch = test::scratchDir("ref_spider_default");
-  const test::CliResult r = test::runCli({"inspect", refDir + "/SpiderBot_UR3", "--model-format", "caspr"}, scratch);
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("SpiderBot_UR3_cables.xml:12:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("base_rotating_pulley> is not supported"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("can read: CUcablerobotWfoutPulley"), std::string::npos) << r.err;
+  const Model pulleys = loadCasprModel(refDir + "/SpiderBot_UR3");
+  CasprOptions options;
+  options.cableSet = "CUcablerobotWfoutPulley";
+  const Model points = loadCasprModel(refDir + "/SpiderBot_UR3", options);
+  ASSERT_EQ(pulleys.m, points.m);
+  for (const Cable& cable : pulleys.cables) EXPECT_TRUE(cable.hasPulley) << cable.name;
+  Data a(pulleys), b(points);
+  updateCableKinematics(pulleys, a, pulleys.qInitial);
+  updateCableKinematics(points, b, points.qInitial);
+  for (int c = 0; c < pulleys.m; ++c) {
+    EXPECT_LT(std::fabs(a.l[c] - b.l[c]), 4 * pulleys.cables[c].pulley.radius) << pulleys.cables[c].name;
+    // The tangent leaves the pulley towards the platform: nearly the straight cable's direction.
+    EXPECT_GT(a.L.row(c).normalized().dot(b.L.row(c).normalized()), 0.95) << pulleys.cables[c].name;
+  }
+}
+
+// Every model of the CASPR library that is here (including ones this test has never seen) imports
+// with its default sets, or, when its default cable set is not ideal, with the ideal set the error
+// names; its terms at the initial state are finite. Only a model with no ideal cable set may fail,
+// and it must say so.
+TEST(CasprReference, WholeLibraryImportsAndIsInspected) {
+  REQUIRE_REFERENCE_MODELS();
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  for (const auto& entry : fs::directory_iterator(refDir))
+    if (entry.is_directory()) dirs.push_back(entry.path());
+  std::sort(dirs.begin(), dirs.end());
+  int imported = 0, refused = 0;
+  for (const fs::path& dir : dirs) {
+    bool hasBodies = false;
+    for (const auto& f : fs::directory_iterator(dir)) hasBodies |= f.path().string().size() > 11 &&
+        f.path().string().compare(f.path().string().size() - 11, 11, "_bodies.xml") == 0;
+    if (!hasBodies) continue;  // templates/
+    const std::string name = dir.filename().string();
+    CasprOptions options;
+    std::string how = "default sets";
+    Model model;
+    try {
+      try {
+        model = loadCasprModel(dir.string(), options);
+      } catch (const ModelError& e) {
+        // A non-ideal default cable set names the sets that can be read: take the first.
+        const std::string what = e.what();
+        const std::string marker = "that trispace can read: ";
+        const size_t at = what.find(marker);
+        if (at == std::string::npos) throw;
+        const size_t from = at + marker.size();
+        options.cableSet = what.substr(from, what.find_first_of(", (", from) - from);
+        how = "cable set " + options.cableSet;
+        model = loadCasprModel(dir.string(), options);
+      }
+    } catch (const ModelError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("No cable set in this file is made of ideal cables"), std::string::npos)
+          << name << ": refused for another reason than non-ideal cables: " << what;
+      std::cout << "[ library  ] " << name << ": refused (no ideal cable set): " << what << "\n";
+      ++refused;
+      continue;
+    }
+    Data data(model);
+    updateModel(model, data, model.qInitial, VecX::Zero(model.n));
+    EXPECT_TRUE(data.l.allFinite() && data.L.allFinite() && data.M.allFinite() && data.G.allFinite()) << name;
+    EXPECT_TRUE((data.l.array() > 0.0).all()) << name;
+    const std::string singular = singularMassMatrixReport(model, model.qInitial);
+    std::cout << "[ library  ] " << name << " (" << how << "): n = " << model.n << ", m = " << model.m
+              << ", p = " << model.p << ", r = " << model.r << (singular.empty() ? "" : "; warning: " + singular) << "\n";
+    ++imported;
+  }
+  std::cout << "[ library  ] " << imported << " imported, " << refused << " refused\n";
+  EXPECT_GT(imported, 0);
 }
 
 TEST(CasprReference, ExampleModels) {
@@ -170,17 +239,16 @@ TEST(CasprReference, ExampleModels) {
   EXPECT_EQ(spatial.n, 6);
   EXPECT_EQ(spatial.m, 7);
   EXPECT_EQ(spatial.r, 0);
-  // A thin rod with a zero moment of inertia: not a model trispace can use; the message says where.
-  try {
-    loadCasprModel(refDir + "/Example_2R_planar_XZ");
-    ADD_FAILURE() << "Example_2R_planar_XZ loaded";
-  } catch (const ModelError& e) {
-    EXPECT_NE(std::string(e.what()).find("Example_2R_planar_XZ_bodies.xml:12: "
-                                         "bodies_system/links/link_rigid[1]/physical/inertia"),
-              std::string::npos)
-        << e.what();
-    EXPECT_NE(std::string(e.what()).find("positive definite"), std::string::npos) << e.what();
-  }
+  // A thin rod with a zero moment of inertia about its own axis, which its R_Y joints never turn
+  // it about: a semi-definite inertia with a positive definite M.
+  const Model rod = loadCasprModel(refDir + "/Example_2R_planar_XZ");
+  EXPECT_EQ(rod.n, 2);
+  EXPECT_EQ(singularMassMatrixReport(rod, rod.qInitial), "");
+  // CAREX's arm hangs straight down at q_initial with no moment about its own axis: it imports,
+  // and what needs M says which direction has no inertia.
+  const Model carex = loadCasprModel(refDir + "/CAREX");
+  EXPECT_NE(singularMassMatrixReport(carex, carex.qInitial).find("link 'upper_arm' q3 (S_EULER_XYZ rotation about z)"),
+            std::string::npos);
 }
 
 TEST(CasprReference, OperationalTrajectoriesLoad) {

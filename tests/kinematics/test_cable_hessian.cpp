@@ -30,8 +30,14 @@ void checkHessians(const Model& model, std::mt19937& rng, const std::string& lab
 
 TEST(CableHessian, EveryJointType) {
   std::mt19937 rng(31);
-  for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type)
+  for (int type = 0; type < kJointTypeCount; ++type)
     checkHessians(test::randomModel(rng, 3, type), rng, jointTypeName(static_cast<JointType>(type)));
+}
+
+TEST(CableHessian, CablesOverPulleys) {
+  std::mt19937 rng(33);
+  for (int trial = 0; trial < 6; ++trial)
+    checkHessians(test::randomModel(rng, 4, -1, true, /*withPulleys=*/true), rng, "pulleys " + std::to_string(trial));
 }
 
 TEST(CableHessian, ShippedRobots) {

@@ -97,10 +97,58 @@ void checkModel(const Model& model, std::mt19937& rng, const std::string& label)
 
 TEST(KinematicDerivatives, EveryJointType) {
   std::mt19937 rng(7);
-  for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type) {
+  for (int type = 0; type < kJointTypeCount; ++type) {
     const Model model = test::randomModel(rng, 3, type);
     checkModel(model, rng, std::string("joint type ") + jointTypeName(static_cast<JointType>(type)));
   }
+}
+
+TEST(KinematicDerivatives, CablesOverPulleys) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Model model = test::randomModel(rng, 4, -1, true, /*withPulleys=*/true);
+    checkModel(model, rng, "pulleys " + std::to_string(trial));
+  }
+}
+
+// A hand-computable pulley: entry point at the origin, entry direction +z, radius 0.5, so the
+// centre is (0.5, 0, 0) while B is on +x. B = (1.5, 0, 0.5): the cable runs up into the pulley,
+// a quarter turn to its top T = (0.5, 0, 0.5), then 1 m horizontally to B.
+TEST(Pulley, QuarterTurnByHand) {
+  Model model;
+  model.name = "pulley";
+  Link link;
+  link.name = "slider";
+  link.joint.type = JointType::T_XYZ;
+  link.joint.qInitial = Vec3(1.5, 0, 0.5);
+  link.joint.qMin = VecX::Constant(3, -10);
+  link.joint.qMax = VecX::Constant(3, 10);
+  link.mass = 1;
+  model.links.push_back(link);
+  Cable cable;
+  cable.name = "c";
+  cable.fMax = 10;
+  cable.attachments = {{0, Vec3::Zero()}, {1, Vec3::Zero()}};
+  cable.hasPulley = true;
+  cable.pulley.radius = 0.5;
+  cable.pulley.entry = Vec3::UnitZ();
+  model.cables.push_back(cable);
+  model.finalize();
+  Data data(model);
+  updateCableKinematics(model, data, model.qInitial);
+  EXPECT_NEAR(data.l[0], 0.5 * M_PI / 2 + 1.0, 1e-14);
+  // The cable pulls B back along the tangent, towards the pulley: dl/dB = t = +x.
+  EXPECT_LT((data.L.row(0).transpose() - Vec3::UnitX()).norm(), 1e-14);
+  EXPECT_LT((data.attachmentWorld[0] - Vec3(0.5, 0, 0.5)).norm(), 1e-14);
+  // Turned about the swivel axis (z) by 90 degrees, the same geometry in the y-z plane.
+  updateCableKinematics(model, data, Vec3(0, 1.5, 0.5));
+  EXPECT_NEAR(data.l[0], 0.5 * M_PI / 2 + 1.0, 1e-14);
+  EXPECT_LT((data.L.row(0).transpose() - Vec3::UnitY()).norm(), 1e-14);
+  // Below the entry point: B = (0.5 + 0.5, 0, -1) hangs straight down from the far side of
+  // the pulley after half a turn.
+  updateCableKinematics(model, data, Vec3(1.0, 0, -1.0));
+  EXPECT_NEAR(data.l[0], 0.5 * M_PI + 1.0, 1e-12);
+  EXPECT_LT((data.L.row(0).transpose() + Vec3::UnitZ()).norm(), 1e-12);
 }
 
 TEST(KinematicDerivatives, BranchingTrees) {

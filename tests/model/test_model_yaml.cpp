@@ -102,7 +102,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"NegativeMass", "mass: 0.5", "mass: -0.5", "links[1].mass", "positive"},
         BadCase{"MissingMass", "    mass: 0.5\n", "", "links[1]", "missing required key 'mass'", -8},
         BadCase{"InertiaNotPositiveDefinite", "inertia: {xx: 0.001, yy: 0.0001, zz: 0.001}",
-                "inertia: {xx: 0.001, yy: 0.0001, zz: -0.001}", "links[1].inertia", "positive definite"},
+                "inertia: {xx: 0.001, yy: 0.0001, zz: -0.001}", "links[1].inertia", "positive semi-definite"},
+        BadCase{"AxisOnAFixedAxisJoint", "type: R_X", "type: R_X\n      axis: [0, 0, 1]", "links[1].joint.axis",
+                "only an R_AXIS joint has an axis", 1},
+        BadCase{"RotationAxisMissing", "type: R_X", "type: R_AXIS", "links[1].joint", "missing required key 'axis'"},
+        BadCase{"RotationAxisZero", "type: R_X", "type: R_AXIS\n      axis: [0, 0, 0]", "links[1].joint.axis",
+                "must not be zero", 1},
+        BadCase{"PulleyNotOnTheBase", "    attachments:\n      - {link: base, location: [-0.1, 0, 0.1]}",
+                "    pulley: {radius: 0.05, entry: [0, 0, 1]}\n    attachments:\n      - {link: upper, location: [-0.1, 0, 0.1]}",
+                "cables[1].attachments[0].link", "must be on 'base'", 2},
+        BadCase{"PulleyRadiusZero", "    attachments:\n      - {link: base, location: [-0.1, 0, 0.1]}",
+                "    pulley: {radius: 0, entry: [0, 0, 1]}\n    attachments:\n      - {link: base, location: [-0.1, 0, 0.1]}",
+                "cables[1].pulley.radius", "positive"},
         BadCase{"InertiaNotSymmetric", "inertia: {xx: 0.01, yy: 0.001, zz: 0.01}",
                 "inertia: [[0.01, 0.001, 0], [0, 0.001, 0], [0, 0, 0.01]]", "links[0].inertia", "symmetric"},
         BadCase{"AttachmentOnMissingLink", "{link: upper, location: [0.02, 0.2, 0]}",
@@ -133,6 +144,34 @@ TEST(ModelYaml, GoodFixtureLoads) {
   EXPECT_EQ(model.p, 0);
   EXPECT_EQ(model.r, 3);
   EXPECT_EQ(model.cables[1].attachments.size(), 3u);
+}
+
+// A point mass on a joint turning about its own centre of mass: no inertia along that direction.
+// The model is a valid description (it loads); what needs M says which direction lacks inertia.
+TEST(ModelYaml, SingularMassMatrixNamesTheJointDirection) {
+  std::string text = kGood;
+  const std::string from = "    mass: 0.5\n    inertia: {xx: 0.001, yy: 0.0001, zz: 0.001}";
+  text.replace(text.find(from), from.size(), "    mass: 0.5\n    inertia: {xx: 0, yy: 0.0001, zz: 0.001}");
+  const Model model = parseModelYaml(text, "robot.yaml");
+  try {
+    checkMassMatrix(model, model.qInitial);
+    FAIL() << "M is singular at q_initial";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("mass matrix is singular at q = [0.1, 0, 0, 0]"), std::string::npos) << what;
+    EXPECT_NE(what.find("1 joint direction moves no mass or inertia"), std::string::npos) << what;
+    EXPECT_NE(what.find("[link 'lower' q4 (R_X rotation about x)]"), std::string::npos) << what;
+  }
+}
+
+// Zero principal moments are fine where no joint turns the link about them: the lower link's
+// elbow (R_X) turns it about x only, and its centre of mass is off that axis.
+TEST(ModelYaml, SemiDefiniteInertiaLoadsWhenMStaysPositiveDefinite) {
+  std::string text = kGood;
+  const std::string from = "    mass: 0.5\n    inertia: {xx: 0.001, yy: 0.0001, zz: 0.001}";
+  text.replace(text.find(from), from.size(), "    mass: 0.5\n    com: [0, 0.1, 0]\n    inertia: {xx: 0, yy: 0, zz: 0}");
+  const Model model = parseModelYaml(text, "robot.yaml");
+  EXPECT_EQ(model.links[1].inertia.norm(), 0.0);
 }
 
 TEST(ModelYaml, MissingFileNamesThePath) {
@@ -167,6 +206,8 @@ TEST(ModelYaml, WriterRoundTrips) {
   std::vector<Model> models;
   for (const auto& name : test::shippedModels()) models.push_back(loadModelYaml(test::shippedModelPath(name)));
   for (int i = 0; i < 5; ++i) models.push_back(test::randomModel(rng, 5));
+  for (int i = 0; i < 3; ++i) models.push_back(test::randomModel(rng, 5, -1, true, /*withPulleys=*/true));
+  for (int type = 0; type < kJointTypeCount; ++type) models.push_back(test::randomModel(rng, 2, type));
   for (const Model& model : models) {
     const Model copy = parseModelYaml(modelToYaml(model), "copy.yaml");
     ASSERT_EQ(copy.n, model.n);

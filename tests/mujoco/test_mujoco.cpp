@@ -142,7 +142,7 @@ void checkCompiledModel(const Model& model, const MjcfLayout& layout, const mjMo
     EXPECT_EQ(m->jnt_dofadr[j], layout.mujocoDof[i]) << label << ": joint " << layout.joints[i];
     const DofPrimitive prim = model.dofPrimitive[i];
     EXPECT_EQ(m->jnt_type[j], prim.revolute ? mjJNT_HINGE : mjJNT_SLIDE) << label;
-    for (int d = 0; d < 3; ++d) EXPECT_EQ(m->jnt_axis[3 * j + d], d == prim.axis ? 1.0 : 0.0) << label;
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(m->jnt_axis[3 * j + d], prim.direction[d], 1e-12) << label;
     EXPECT_EQ(m->jnt_bodyid[j], idOf(m, mjOBJ_BODY, layout.bodies[model.dofLink[i]])) << label;
     EXPECT_EQ(m->jnt_limited[j], 0) << label;
     EXPECT_EQ(m->jnt_stiffness[j], 0.0) << label;
@@ -322,7 +322,7 @@ TEST(MujocoCheck, RandomModelsWithEveryJointType) {
     for (int i = 0; i < model.n; ++i) permuted += dofs[i] != i;
     compareWithMujoco(model, label, rng);
   };
-  for (int type = 0; type <= static_cast<int>(JointType::UNIVERSAL_XY); ++type)
+  for (int type = 0; type < kJointTypeCount; ++type)
     run(test::randomModel(rng, 3, type), std::string("random ") + jointTypeName(static_cast<JointType>(type)));
   for (int i = 0; i < 6; ++i) run(test::randomModel(rng, 6), "random tree " + std::to_string(i));
   std::cout << "[ mujoco   ] " << permuted << " dofs sit elsewhere in MuJoCo's qpos\n";

@@ -28,8 +28,10 @@ inline Vec3 randomVec3(std::mt19937& rng, double scale) {
   return Vec3(u(rng), u(rng), u(rng));
 }
 
-// A link with the given joint type (all joint types when cycling through them).
-inline Model randomModel(std::mt19937& rng, int numLinks, int firstJointType = -1, bool withCables = true) {
+// A link with the given joint type (all joint types when cycling through them). withPulleys:
+// cables whose second point is on a link leave the base over a pulley (random radius and entry).
+inline Model randomModel(std::mt19937& rng, int numLinks, int firstJointType = -1, bool withCables = true,
+                         bool withPulleys = false) {
   Model model;
   model.name = "random";
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -37,10 +39,11 @@ inline Model randomModel(std::mt19937& rng, int numLinks, int firstJointType = -
     Link link;
     link.name = "link" + std::to_string(k + 1);
     link.parent = k == 0 ? 0 : std::uniform_int_distribution<int>(0, k)(rng);
-    const int type = (k == 0 && firstJointType >= 0) ? firstJointType : std::uniform_int_distribution<int>(0, 12)(rng);
+    const int type = (k == 0 && firstJointType >= 0) ? firstJointType : std::uniform_int_distribution<int>(0, kJointTypeCount - 1)(rng);
     link.joint.type = static_cast<JointType>(type);
     const int nd = jointDofs(link.joint.type);
     link.joint.location = randomVec3(rng, 0.4);
+    if (jointHasAxis(link.joint.type)) link.joint.axis = randomVec3(rng, 1.0).normalized();
     link.joint.qInitial = VecX::Zero(nd);
     link.joint.qMin = VecX::Constant(nd, -3.0);
     link.joint.qMax = VecX::Constant(nd, 3.0);
@@ -67,6 +70,11 @@ inline Model randomModel(std::mt19937& rng, int numLinks, int firstJointType = -
         // First point on the base, the others anywhere (so cables span several links).
         const int link = s == 0 ? 0 : std::uniform_int_distribution<int>(0, numLinks)(rng);
         cable.attachments.push_back({link, randomVec3(rng, 1.0) + (link == 0 ? Vec3(0, 0, 2.0) : Vec3::Zero())});
+      }
+      if (withPulleys && cable.attachments[1].link != 0) {
+        cable.hasPulley = true;
+        cable.pulley.radius = 0.02 + 0.2 * u01(rng);
+        cable.pulley.entry = randomVec3(rng, 1.0).normalized();
       }
       model.cables.push_back(cable);
     }

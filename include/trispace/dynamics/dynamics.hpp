@@ -3,6 +3,8 @@
 //   M(q) qdd + C(q, qdot) + G(q) = B(q) a,   B = [-L^T  A]      eqs (3), (11), (12)
 // Pure functions of (Model, Data, ...); none allocates.
 
+#include <string>
+
 #include "trispace/kinematics/kinematics.hpp"
 
 namespace trispace {
@@ -40,6 +42,15 @@ void forwardDynamics(const Model& model, Data& data, ConstVecRef a, Eigen::Ref<V
 // Generalized forces tau = M qdd + C + G by recursive Newton-Euler at the state of the last
 // linkPoses/linkVelocities. Result in data.tau.
 void inverseDynamics(const Model& model, Data& data, ConstVecRef qdd);
+
+// Load-time check of the mass matrix at a state (a run's initial state). A link inertia may have
+// zero principal moments (a point mass, a thin rod) as long as the joints never turn the link
+// about them; where they do, M(q) is singular. The report is empty when M(q) is positive
+// definite, else it names the joint directions that move no inertia (the null space of M, as
+// combinations of "link 'name' q<i> (S_EULER_XYZ rotation about z)"). checkMassMatrix throws it
+// as a ModelError: what a simulation needs; inspecting or converting a model only warns.
+std::string singularMassMatrixReport(const Model& model, const VecX& q);
+void checkMassMatrix(const Model& model, const VecX& q);
 
 // Kinetic energy 1/2 qdot^T M qdot and potential energy -sum m_k g . c_k, at the last update.
 double kineticEnergy(const Model& model, const Data& data);

@@ -32,6 +32,27 @@ void operationalJacobian(const Model& model, Data& data);
 // Jdot qdot, eq (7), and Jtaskdot qdot. Requires operationalJacobian and linkVelocities.
 void operationalBias(const Model& model, Data& data);
 
+// How a cable leaves a base pulley (Pulley, model.hpp) for its next point B, all world frame.
+// A is the entry point and e the entry direction. The pulley's centre is C = A + r n, n the unit
+// direction from the swivel axis (A, e) towards B; with (u, w) = ((B - A).n - r, (B - A).e) the
+// coordinates of B - C in the pulley plane, D = |(u, w)| and psi = atan2(w, u):
+//   free length   l_t = sqrt(D^2 - r^2),   wrap angle  beta = pi - acos(r / D) - psi  (in [0, 2 pi))
+//   length        l = r beta + l_t,        dl/dB = t = sin(beta) n + cos(beta) e
+// (the arc's and the swivel's first-order changes cancel: the force on B is along the tangent).
+struct PulleyWrap {
+  Vec3 departure;         // T = B - l_t t: where the cable leaves the pulley
+  Vec3 tangent;           // t, unit, from T towards B
+  Vec3 normal;            // n
+  Vec3 binormal;          // b = e x n: the axis the pulley turns about
+  double wrap = 0.0;      // beta, rad
+  double arc = 0.0;       // r beta, m
+  double free = 0.0;      // l_t, m
+  double swivel = 0.0;    // rho = |(B - A) - ((B - A).e) e|: B's distance from the swivel axis
+  // d t / dB = d^2 l / dB^2 = (I - t t^T - b b^T) / l_t + sin(beta) / rho b b^T (symmetric).
+  Mat3 tangentJacobian() const;
+};
+PulleyWrap pulleyWrap(const Pulley& pulley, const Vec3& entryPoint, const Vec3& b);
+
 // World position of a point given in the frame of link number `link` (0 = base).
 Vec3 pointWorld(const Data& data, int link, const Vec3& local);
 

@@ -22,37 +22,53 @@ using MatX = Eigen::MatrixXd;
 // Joint types, as in the reference (CASPR) models. Each is a sequence of elementary one-degree-
 // of-freedom motions applied one after the other in the moving frame (see dofPrimitives):
 //   R_X/R_Y/R_Z        rotation about the local axis
+//   R_AXIS             rotation about the joint's own `axis` (a unit vector, parent frame)
 //   P_X/P_Y/P_Z        translation along the local axis
+//   P_XY/P_XZ/P_YZ     q = (first, second): translation in a plane
 //   PLANAR_XY          q = (x, y, theta_z);  PLANAR_XZ (x, z, theta_y);  PLANAR_YZ (y, z, theta_x)
 //   S_EULER_XYZ        q = (a, b, c), R = Rx(a) Ry(b) Rz(c)
+//   S_FIXED_XYZ        q = (a, b, c), R = Rz(c) Ry(b) Rx(a) (rotations about the fixed axes x, y, z)
 //   T_XYZ              q = (x, y, z)
 //   SPATIAL_EULER_XYZ  q = (x, y, z, a, b, c): translation, then Rx(a) Ry(b) Rz(c)
-//   UNIVERSAL_XY       q = (a, b), R = Rx(a) Ry(b)
+//   UNIVERSAL_XY, U_XY q = (a, b), R = Rx(a) Ry(b);  U_XZ R = Rx(a) Rz(b);  U_YZ R = Ry(a) Rz(b)
 enum class JointType {
   R_X, R_Y, R_Z, P_X, P_Y, P_Z,
   PLANAR_XY, PLANAR_XZ, PLANAR_YZ,
   S_EULER_XYZ, T_XYZ, SPATIAL_EULER_XYZ, UNIVERSAL_XY,
+  U_XY, U_XZ, U_YZ, P_XY, P_XZ, P_YZ, S_FIXED_XYZ, R_AXIS,
 };
+// Number of joint types (they are numbered 0 .. kJointTypeCount - 1).
+constexpr int kJointTypeCount = static_cast<int>(JointType::R_AXIS) + 1;
 
 // One elementary motion of a joint: a rotation about, or a translation along, a local axis.
 struct DofPrimitive {
   bool revolute = true;
-  int axis = 0;  // 0 = x, 1 = y, 2 = z
+  int axis = 0;          // 0 = x, 1 = y, 2 = z; -1: the joint's own axis (R_AXIS), in `direction`
+  int coordinate = 0;    // which of the joint's coordinates drives it (S_FIXED_XYZ applies c first)
+  Vec3 direction = Vec3::UnitX();  // the unit axis in the frame it is applied in (every kind)
 };
 
 // Number of degrees of freedom of a joint type.
 int jointDofs(JointType type);
-// The elementary motions of a joint type, in the order they are applied.
+// The elementary motions of a joint type, in the order they are applied (R_AXIS: axis -1 and a
+// direction of x until the model gives the joint's axis).
 std::vector<DofPrimitive> dofPrimitives(JointType type);
+// Whether the type needs Joint::axis (R_AXIS).
+bool jointHasAxis(JointType type);
 // "R_X", ..., and back; parseJointType returns false on an unknown name.
 const char* jointTypeName(JointType type);
 bool parseJointType(const std::string& name, JointType& type);
 // Every joint type name, for error messages ("expected one of ...").
 std::string jointTypeNames();
 
+// A symmetric 3 x 3 inertia with no negative principal moment (zero moments allowed, up to
+// round-off).
+bool inertiaIsPositiveSemiDefinite(const Mat3& inertia);
+
 struct Joint {
   JointType type = JointType::R_Z;
   Vec3 location = Vec3::Zero();  // joint origin in the parent link's frame
+  Vec3 axis = Vec3::UnitZ();     // R_AXIS only: the rotation axis (unit length), parent frame
   VecX qInitial, qMin, qMax;     // one entry per degree of freedom
   bool actuated = false;         // an active joint of an HCDR
   VecX effortMin, effortMax;     // per dof, when actuated (N or N m)
@@ -64,7 +80,7 @@ struct Link {
   Joint joint;
   double mass = 0.0;
   Vec3 com = Vec3::Zero();          // centre of mass, link frame
-  Mat3 inertia = Mat3::Identity();  // about the centre of mass, link frame
+  Mat3 inertia = Mat3::Identity();  // about the centre of mass, link frame; positive semi-definite
   Vec3 end = Vec3::Zero();          // end location, link frame: the link segment is joint -> end
 };
 
@@ -74,11 +90,23 @@ struct Attachment {
   Vec3 location = Vec3::Zero();
 };
 
-// An ideal cable: straight segments between consecutive attachment points.
+// A pulley on the base that a cable leaves over (CASPR's base_rotating_pulley). The cable runs
+// from its winch along `entry` into the pulley at the cable's first attachment point (on the
+// base); the pulley swivels about that line, so its plane always holds the cable's second point,
+// wraps the cable over an arc of `radius` and lets it go on the tangent towards that point.
+struct Pulley {
+  double radius = 0.0;         // > 0, m
+  Vec3 entry = Vec3::UnitZ();  // unit: the direction the cable runs in as it reaches the pulley
+};
+
+// An ideal cable: straight segments between consecutive attachment points, the first of them
+// over a base pulley when the cable has one.
 struct Cable {
   std::string name;
   std::vector<Attachment> attachments;  // at least two
   double fMin = 0.0, fMax = 0.0;        // 0 <= fMin <= fMax
+  bool hasPulley = false;               // attachments[0] is on the base: the pulley's entry point
+  Pulley pulley;
 };
 
 enum class OpSpaceKind { Position, Orientation, Pose };
@@ -119,6 +147,9 @@ class Model {
   std::vector<int> linkNumDofs;                 // per link
   std::vector<int> dofLink;                     // per dof: 0-based link index
   std::vector<DofPrimitive> dofPrimitive;       // per dof
+  // Per link, the dofs in the order their motions are applied: entries linkFirstDof[k] ..
+  // + linkNumDofs[k] - 1 of dofSequence (the identity but for S_FIXED_XYZ); dofRank inverts it.
+  std::vector<int> dofSequence, dofRank;
   std::vector<int> activeDofs;                  // p entries: dof index of each active effort
   std::vector<int> passiveDofs;                 // n - p entries: the dofs only the cables drive
   std::vector<std::vector<int>> linkSupport;    // per link: all dofs that move it, ascending
