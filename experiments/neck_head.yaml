@@ -1,7 +1,11 @@
-# CASPR's 8S neck (n = 24, m = 76): the centre of the skull draws a small star in the horizontal
-# plane through its start, with 1e-5 m noise on every measured cable length.
+# CASPR's 8S neck (n = 24 joints, m = 76 cables): the centre of the skull draws a 1 cm star in the
+# horizontal plane through its start in 10 s, with 1e-5 m noise on every measured cable length.
+# Two things make it run (docs/caspr.md, "The 8S neck"): the null-space stabilisation, an
+# extension beyond the paper that holds the vertebral column (its self-motions buckle under the
+# skull's weight, growing about 100-fold per second), and a 1 kHz control rate, fast enough for
+# that; the length-mode prediction starts from the last command, not from the noisy estimate.
 name: neck_head
-description: 8S neck, head star (position space on the skull, noisy lengths)
+description: 8S neck, head star (position space on the skull, noisy lengths, null-space stabilisation)
 model: ../models/neck_8s.yaml
 seed: 1
 trajectory:
@@ -12,16 +16,19 @@ trajectory:
   radius: 0.01                         # m
   duration: 10                         # s
 control:
-  frequency: 100
+  frequency: 1000                      # Hz
   kp: 200
   kd: 28
   alpha: 1.0e-6
   beta: 0
+  null_space:                          # extension (off unless given): joint PD towards q_initial,
+    kp: 30000                          # 1/s^2, in the task's null space; above the buckling
+    kd: 350                            # 1/s    rate squared (~1e4 1/s^2)
 plant:
   mode: length
-  predict_from: estimate
+  predict_from: command                # the smooth commanded motion (see the header)
   substeps: 2
 sensing:
-  length_noise_std: 1.0e-5
+  length_noise_std: 1.0e-5             # m
 failure:
   max_error: 0.005                     # m: half the star's radius

@@ -107,6 +107,9 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
   if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
   if (!(settings.pinvEpsilon > 0.0) || !(settings.pinvDamping > 0.0))
     throw ConfigError("controller.pinv: epsilon and damping must be positive");
+  if (!(settings.nullSpaceKp >= 0.0) || !(settings.nullSpaceKd >= 0.0) || !std::isfinite(settings.nullSpaceKp) ||
+      !std::isfinite(settings.nullSpaceKd))
+    throw ConfigError("controller.null_space: kp and kd must be finite and >= 0");
   settings_.kp = orDefault(settings.kp, model.r, 200.0, "kp");
   settings_.kd = orDefault(settings.kd, model.r, 28.0, "kd");
   settings_.wq = orDefault(settings.wq, model.n, 1.0, "wq");
@@ -192,8 +195,12 @@ void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta,
   tmpR_ = b_;
   jwjLlt_.solveInPlace(tmpR_);
   y_.noalias() = Jw_.transpose() * tmpR_;
-  // qdd_T = y + (I - J_W+ J) D y (eq 23).
+  // qdd_T = y + (I - J_W+ J) D y (eq 23), and the null-space stabilisation when it is on.
   dy_ = theta.head(model.n).cwiseProduct(y_);
+  if (settings_.nullSpaceKp != 0.0 || settings_.nullSpaceKd != 0.0) {
+    dy_.noalias() -= settings_.nullSpaceKd * d.qdot;
+    dy_.noalias() -= settings_.nullSpaceKp * (d.q - model.qInitial);
+  }
   tmpR_.noalias() = d.Jtask * dy_;
   jwjLlt_.solveInPlace(tmpR_);
   qddT_ = y_ + dy_;

@@ -310,7 +310,7 @@ void readInterference(const YamlNode& node, const Model& model, InterferenceSett
 }
 
 void readController(const YamlNode& node, const Model& model, Experiment& ex) {
-  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "manipulability",
+  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "null_space", "manipulability",
                   "interference", "joint_limits", "qp"});
   ControllerSettings& c = ex.controller;
   if (node.has("frequency")) ex.run.frequency = node["frequency"].asPositive();
@@ -327,6 +327,12 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
     p.allowKeys({"epsilon", "damping"});
     if (p.has("epsilon")) c.pinvEpsilon = p["epsilon"].asPositive();
     if (p.has("damping")) c.pinvDamping = p["damping"].asPositive();  // 0 would leave a singular J undamped
+  }
+  if (node.has("null_space")) {  // an extension beyond the paper, off by default (docs/controller.md)
+    const YamlNode ns = node["null_space"];
+    ns.allowKeys({"kp", "kd"});
+    if (ns.has("kp")) c.nullSpaceKp = ns["kp"].asNonNegative();
+    if (ns.has("kd")) c.nullSpaceKd = ns["kd"].asNonNegative();
   }
   if (node.has("manipulability")) {
     const YamlNode m = node["manipulability"];

@@ -116,6 +116,37 @@ TEST(Controller, NullSpaceParameterMovesOnlyTheNullSpace) {
   }
 }
 
+// The null-space stabilisation (an extension, off by default) adds exactly the projection of the
+// joint-space PD -kd qdot - kp (q - q_initial) onto the task's null space: J qdd_T is unchanged,
+// and the rest is the projector (independently: I - J^+ J by complete orthogonal decomposition,
+// W_q = I) applied to the PD.
+TEST(Controller, NullSpaceStabilisationIsTheProjectedJointPd) {
+  std::mt19937 rng(54);
+  for (const auto& name : test::shippedModels()) {
+    const Model model = shipped(name);
+    const VecX q = model.qInitial + test::randomVector(rng, model.n, 0.02);
+    const VecX qd = test::randomVector(rng, model.n, 0.05);
+    const Reference ref = nearbyReference(model, q, rng);
+    const VecX theta = ReactiveController::defaultTheta(model, 1e-6, 0.0);
+    ReactiveController plain(model, gainsFor(model));
+    StepOutput out(model);
+    plain.step(q, qd, ref, theta, 0.01, out);
+    const VecX qddPlain = plain.trackingAcceleration();
+    ControllerSettings settings = gainsFor(model);
+    settings.nullSpaceKp = 400;
+    settings.nullSpaceKd = 40;
+    ReactiveController stabilised(model, settings);
+    stabilised.step(q, qd, ref, theta, 0.01, out);
+    const Data& d = stabilised.data();
+    const MatX Jpinv = d.Jtask.completeOrthogonalDecomposition().pseudoInverse();
+    const MatX projector = MatX::Identity(model.n, model.n) - Jpinv * d.Jtask;
+    const VecX expected = qddPlain + projector * (-40 * qd - 400 * (q - model.qInitial));
+    EXPECT_LT((stabilised.trackingAcceleration() - expected).norm(), 1e-9 * std::max(1.0, expected.norm())) << name;
+    EXPECT_LT((d.Jtask * (stabilised.trackingAcceleration() - qddPlain)).norm(), 1e-9 * std::max(1.0, expected.norm()))
+        << name;
+  }
+}
+
 TEST(OrientationError, ZeroForEqualRotationsWithDifferentEulerTriples) {
   std::mt19937 rng(54);
   for (int i = 0; i < 100; ++i) {

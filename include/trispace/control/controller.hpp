@@ -36,6 +36,13 @@ struct ControllerSettings {
   // when the smallest singular value of J W_q^-1/2 falls below pinvEpsilon, else 0.
   double pinvEpsilon = 1e-3;
   double pinvDamping = 1e-2;
+  // Extension beyond the paper (docs/controller.md, "Null-space stabilisation"): a joint-space PD
+  // towards the model's q_initial, projected into the null space of the task, added to the
+  // tracking target qdd_T. Off (0, 0) by default: the paper's controller, bit for bit. A robot
+  // whose self-motions are unstable under load (the 8S neck's vertebral column buckles under the
+  // skull) needs it: eq (23) alone puts nothing into the null space but D y.
+  double nullSpaceKp = 0.0;  // 1/s^2
+  double nullSpaceKd = 0.0;  // 1/s
   ManipulabilitySettings manipulability;
   InterferenceSettings interference;
   JointLimitSettings jointLimits;
