@@ -1,6 +1,7 @@
 // One full control step (model update, avoidance, QP) per shipped robot, over the states of a
 // whole trajectory run (so warm starts see realistic step-to-step changes). Goal (issue 4):
-// median <= 20 us for BMArm and <= 60 us for SpiderArm, 99th percentile within 3x the median.
+// median <= 20 us for BMArm and <= 60 us for SpiderArm, 99th percentile within 3x the median;
+// median <= 150 us for the 8S neck (issue 14).
 // Reported: the mean from Google Benchmark, and p50/p99 of the per-step times as counters.
 #include <benchmark/benchmark.h>
 
@@ -68,6 +69,8 @@ void controlStep(benchmark::State& state, const char* name) {
 BENCHMARK_CAPTURE(controlStep, BMArm_star_row3, "bmarm_star_row3")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(controlStep, SpiderArm_rose, "spiderarm_rose")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(controlStep, FASTKIT_star, "fastkit_star")->Unit(benchmark::kMicrosecond);
+// The 8S neck (n = 24, m = 76) at 1 kHz; goal (issue 14): median <= 150 us.
+BENCHMARK_CAPTURE(controlStep, Neck_head, "neck_head")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

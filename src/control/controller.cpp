@@ -285,7 +285,9 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
     }
   }
   out.hardRows = problem_.nin;
-  out.manipulability = manipulabilityIsTerm_ ? terms_.front()->state().h : manipulability_.evaluate(model, data_, false);
+  out.manipulability = manipulabilityIsTerm_            ? terms_.front()->state().h
+                       : settings_.monitorManipulability ? manipulability_.evaluate(model, data_, false)
+                                                         : std::numeric_limits<double>::quiet_NaN();
   out.minDistance = interference_ ? interference_->state().h : std::numeric_limits<double>::quiet_NaN();
 
   // The QP over z = [qdd; a]: 1/2 z^T H z + c^T z equals V of eq (21) up to a constant.

@@ -310,8 +310,8 @@ void readInterference(const YamlNode& node, const Model& model, InterferenceSett
 }
 
 void readController(const YamlNode& node, const Model& model, Experiment& ex) {
-  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "null_space", "manipulability",
-                  "interference", "joint_limits", "qp"});
+  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "null_space",
+                  "monitor_manipulability", "manipulability", "interference", "joint_limits", "qp"});
   ControllerSettings& c = ex.controller;
   if (node.has("frequency")) ex.run.frequency = node["frequency"].asPositive();
   if (node.has("kp")) c.kp = readPerRow(node["kp"], model.r);
@@ -328,6 +328,7 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
     if (p.has("epsilon")) c.pinvEpsilon = p["epsilon"].asPositive();
     if (p.has("damping")) c.pinvDamping = p["damping"].asPositive();  // 0 would leave a singular J undamped
   }
+  if (node.has("monitor_manipulability")) c.monitorManipulability = node["monitor_manipulability"].asBool();
   if (node.has("null_space")) {  // an extension beyond the paper, off by default (docs/controller.md)
     const YamlNode ns = node["null_space"];
     ns.allowKeys({"kp", "kd"});

@@ -43,6 +43,10 @@ struct ControllerSettings {
   // skull) needs it: eq (23) alone puts nothing into the null space but D y.
   double nullSpaceKp = 0.0;  // 1/s^2
   double nullSpaceKd = 0.0;  // 1/s
+  // K(q) is evaluated every step for the log and the run summary even when its avoidance term is
+  // off; false skips that (StepOutput::manipulability is then NaN). Its eigen-decomposition of
+  // L^T L over the cable-driven dofs is a third of a step for a large robot (the 8S neck, n = 24).
+  bool monitorManipulability = true;
   ManipulabilitySettings manipulability;
   InterferenceSettings interference;
   JointLimitSettings jointLimits;
