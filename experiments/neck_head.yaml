@@ -21,6 +21,7 @@ control:
   kd: 28
   alpha: 1.0e-6
   beta: 0
+  monitor_manipulability: false        # skip the K(q) diagnostic (a 24 x 24 eigen-decomposition)
   null_space:                          # extension (off unless given): joint PD towards q_initial,
     kp: 30000                          # 1/s^2, in the task's null space; above the buckling
     kd: 350                            # 1/s    rate squared (~1e4 1/s^2)

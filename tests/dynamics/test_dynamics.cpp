@@ -12,8 +12,37 @@
 namespace trispace {
 namespace {
 
+// Link inertias with zero principal moments that no joint motion needs: a rod turned about y but
+// not about its own x axis, a forearm on a U_XZ joint with only Ixx (its Rz moves its centre of
+// mass), and a point mass on a T_XYZ slider. M is positive definite everywhere.
+Model semiDefiniteModel() {
+  Model model;
+  model.name = "semi-definite";
+  auto add = [&](const char* name, int parent, JointType type, const Vec3& location, const Vec3& com, const Mat3& inertia) {
+    Link link;
+    link.name = name;
+    link.parent = parent;
+    link.joint.type = type;
+    link.joint.location = location;
+    const int nd = jointDofs(type);
+    link.joint.qInitial = VecX::Zero(nd);
+    link.joint.qMin = VecX::Constant(nd, -1.5);
+    link.joint.qMax = VecX::Constant(nd, 1.5);
+    link.mass = 0.7;
+    link.com = com;
+    link.inertia = inertia;
+    model.links.push_back(link);
+  };
+  add("rod", 0, JointType::R_Y, Vec3::Zero(), Vec3(0.3, 0, 0), Vec3(0, 0.02, 0.02).asDiagonal());
+  add("forearm", 1, JointType::U_XZ, Vec3(0.6, 0, 0), Vec3(0.2, 0, 0), Vec3(0.01, 0, 0).asDiagonal());
+  add("point", 0, JointType::T_XYZ, Vec3(0, 0, 1), Vec3::Zero(), Mat3::Zero());
+  model.finalize();
+  return model;
+}
+
 std::vector<Model> testModels() {
   std::vector<Model> models;
+  models.push_back(semiDefiniteModel());
   std::mt19937 rng(21);
   for (int type = 0; type < kJointTypeCount; ++type)
     models.push_back(test::randomModel(rng, 3, type));

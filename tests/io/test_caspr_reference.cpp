@@ -229,6 +229,22 @@ TEST(CasprReference, WholeLibraryImportsAndIsInspected) {
   EXPECT_GT(imported, 0);
 }
 
+// 2_DoF_VSD's default cable set is made of springs: a located error that names the ideal set.
+TEST(CasprReference, NonIdealDefaultSetNamesTheIdealSet) {
+  REQUIRE_REFERENCE_MODELS();
+  try {
+    loadCasprModel(refDir + "/2_DoF_VSD");
+    ADD_FAILURE() << "2_DoF_VSD's spring cables loaded";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("2_DoF_VSD_cables.xml:5: cables/cable_set[1]/cable_vsd_torsion_spring[1]"), std::string::npos) << what;
+    EXPECT_NE(what.find("Cable sets in this file that trispace can read: stiff"), std::string::npos) << what;
+  }
+  CasprOptions options;
+  options.cableSet = "stiff";
+  EXPECT_EQ(loadCasprModel(refDir + "/2_DoF_VSD", options).m, 4);
+}
+
 TEST(CasprReference, ExampleModels) {
   REQUIRE_REFERENCE_MODELS();
   const Model twoS = loadCasprModel(refDir + "/Example_2S");  // com-referenced attachments

@@ -228,6 +228,27 @@ TEST(ExperimentErrors, ModelFileErrorCarriesTheModelFilesOwnLocation) {
   }
 }
 
+// A model may have zero principal moments; a run needs M positive definite at its initial state.
+// The BMArm's forearm as a point mass on its elbow axis: the elbow (q4) moves no inertia.
+TEST(ExperimentErrors, SingularMassMatrixAtTheInitialStateNamesTheJointDirection) {
+  const std::string dir = test::scratchDir("experiment_singular_mass");
+  std::string model = test::readFile(std::string(TRISPACE_SOURCE_DIR) + "/models/bmarm.yaml");
+  int modelLine = 0;
+  model = mutate(model,
+                 "    com: [1.56661e-07, 0.0801433, -1.28202e-07]\n"
+                 "    inertia: {xx: 4.9116366e-04, yy: 1.9877175e-05, zz: 4.9029819e-04, xy: 0, xz: 6.5012847e-07",
+                 "    com: [0, 0, 0]\n    inertia: {xx: 0, yy: 1.9877175e-05, zz: 4.9029819e-04, xy: 0, xz: 0", modelLine);
+  test::writeFile(dir + "/point_forearm.yaml", model);
+  int line = 0;
+  const std::string text = mutate(kGood, "model: ../models/bmarm.yaml", "model: point_forearm.yaml", line);
+  // The initial_state mapping starts on the line after its key.
+  const int stateLine =
+      2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("initial_state:")), '\n'));
+  const std::string what = parseError(text, {}, dir);
+  expectLocated(what, stateLine, "initial_state", "the mass matrix is singular at q = [0.18, 0, 0, -0.45]");
+  EXPECT_NE(what.find("[link 'lower_arm' q4 (R_X rotation about x)]"), std::string::npos) << what;
+}
+
 TEST(ExperimentErrors, MissingCasprTrajectoryFileNamesTheExperimentLine) {
   int line = 0;
   const std::string text = mutate(kGood, "  type: star\n  centre: [0, 0.5953, 0]\n  normal: [0, -1, 0]\n"
