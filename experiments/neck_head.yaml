@@ -1,9 +1,10 @@
 # CASPR's 8S neck (n = 24 joints, m = 76 cables): the centre of the skull draws a 1 cm star in the
 # horizontal plane through its start in 10 s, with 1e-5 m noise on every measured cable length.
-# Two things make it run (docs/caspr.md, "The 8S neck"): the null-space stabilisation, an
+# What makes it run (docs/caspr.md, "The 8S neck"): the null-space stabilisation, an
 # extension beyond the paper that holds the vertebral column (its self-motions buckle under the
 # skull's weight, growing about 100-fold per second), and a 1 kHz control rate, fast enough for
-# that; the length-mode prediction starts from the last command, not from the noisy estimate.
+# that; the length-mode prediction starts from the last command, not from the noisy estimate, and
+# the velocity estimate is low-pass filtered at 200 Hz.
 name: neck_head
 description: 8S neck, head star (position space on the skull, noisy lengths, null-space stabilisation)
 model: ../models/neck_8s.yaml
@@ -31,5 +32,6 @@ plant:
   substeps: 2
 sensing:
   length_noise_std: 1.0e-5             # m
+  velocity_cutoff_hz: 200              # without it seed 2 of 1..6 fails at 3.9 s; with it all succeed
 failure:
   max_error: 0.005                     # m: half the star's radius
