@@ -2,7 +2,7 @@
 # horizontal plane through its start in 10 s, with 1e-5 m noise on every measured cable length.
 # What makes it run (docs/caspr.md, "The 8S neck"): the null-space stabilisation, an
 # extension beyond the paper that holds the vertebral column (its self-motions buckle under the
-# skull's weight, growing about 100-fold per second), and a 1 kHz control rate, fast enough for
+# skull's weight, growing e-fold about every 10 ms), and a 1 kHz control rate, fast enough for
 # that; the length-mode prediction starts from the last command, not from the noisy estimate, and
 # the velocity estimate is low-pass filtered at 200 Hz.
 name: neck_head
