@@ -234,7 +234,8 @@ bool isReadableCableSet(const XmlElement& set) {
     if (cable.name() != "cable_ideal") return false;
     if (const auto attachments = cable.optionalChild("attachments"))
       for (const XmlElement& a : attachments->children())
-        if (a.name() != "attachment" && a.name() != "base_rotating_pulley") return false;
+        if (a.name() != "attachment" && a.name() != "base_rotating_pulley" && a.name() != "screw_base_rotating_pulley")
+          return false;
   }
   return true;
 }
@@ -284,25 +285,40 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
 
   const XmlElement attachments = node.child("attachments");
   for (const XmlElement& a : attachments.children()) {
-    if (a.name() == "base_rotating_pulley") {
+    const bool screw = a.name() == "screw_base_rotating_pulley";
+    if (screw || a.name() == "base_rotating_pulley") {
       if (!cable.attachments.empty())
-        a.fail("a <base_rotating_pulley> must be the cable's first attachment: the cable leaves the base over it");
-      a.allowChildren({"fixed_location", "pulley_radius", "cable_entry_vector"});
+        a.fail("a <" + a.name() + "> must be the cable's first attachment: the cable leaves the base over it");
+      // The screw variant's winch moves along its axis as it turns (its groove's lead), so that
+      // the cable leaves it at the constant winch point: from there on it is the same pulley.
+      // The winch's own numbers are checked but do not enter l (docs/caspr.md).
+      if (screw) {
+        a.allowChildren({"constant_winch_point", "winch_vector", "cable_pulley_entry_vector", "pulley_radius",
+                         "winch_radius", "winch_groove_width"});
+        const XmlElement axis = a.child("winch_vector");
+        if (!(axis.vec3().norm() > 0.0)) axis.fail("the winch vector must not be zero");
+        for (const char* positive : {"winch_radius", "winch_groove_width"}) {
+          const XmlElement e = a.child(positive);
+          if (!(e.number() > 0.0)) e.fail(std::string(positive) + " must be positive, got " + str(e.number()));
+        }
+      } else {
+        a.allowChildren({"fixed_location", "pulley_radius", "cable_entry_vector"});
+      }
       cable.hasPulley = true;
       const XmlElement radius = a.child("pulley_radius");
       cable.pulley.radius = radius.number();
       if (!(cable.pulley.radius > 0.0)) radius.fail("the pulley radius must be positive, got " + str(cable.pulley.radius));
-      const XmlElement entry = a.child("cable_entry_vector");
+      const XmlElement entry = a.child(screw ? "cable_pulley_entry_vector" : "cable_entry_vector");
       cable.pulley.entry = entry.vec3();
       if (!(cable.pulley.entry.norm() > 0.0)) entry.fail("the cable entry vector must not be zero");
       cable.pulley.entry.normalize();
       // The pulley is on the base: its location is in the base frame whatever the reference.
-      cable.attachments.push_back(Attachment{0, a.child("fixed_location").vec3()});
+      cable.attachments.push_back(Attachment{0, a.child(screw ? "constant_winch_point" : "fixed_location").vec3()});
       continue;
     }
     if (a.name() != "attachment")
       a.fail("<" + a.name() + "> is not supported: trispace models ideal cables between fixed points (<attachment>), " +
-             "the first of them possibly a <base_rotating_pulley>." + hint);
+             "the first of them possibly a <base_rotating_pulley> or <screw_base_rotating_pulley>." + hint);
     cable.attachments.push_back(readAttachment(a, model, ref == "com"));
   }
   if (cable.attachments.size() < 2)

@@ -93,6 +93,11 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
 <attachments><base_rotating_pulley><fixed_location>0 0 2</fixed_location><pulley_radius>0.05</pulley_radius>
 <cable_entry_vector>0 0 3</cable_entry_vector></base_rotating_pulley>
 <attachment><link>10</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
+<cable_ideal name="over screw pulley" attachment_reference="joint"><properties><force_min>1</force_min><force_max>10</force_max></properties>
+<attachments><screw_base_rotating_pulley><constant_winch_point>0 0 2</constant_winch_point><winch_vector>1 0 0</winch_vector>
+<cable_pulley_entry_vector>0 0 3</cable_pulley_entry_vector><pulley_radius>0.05</pulley_radius><winch_radius>0.06</winch_radius>
+<winch_groove_width>0.002</winch_groove_width></screw_base_rotating_pulley>
+<attachment><link>10</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
 </cable_set></cables>
 )";
   const std::string dir = test::scratchDir("caspr_more_kinds");
@@ -113,6 +118,12 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
   EXPECT_EQ(model.cables[0].pulley.entry, Vec3(0, 0, 1));
   EXPECT_EQ(model.cables[0].attachments[0].link, 0);
   EXPECT_EQ(model.cables[0].attachments[0].location, Vec3(0, 0, 2));
+  // The screw variant is the same pulley from its constant winch point on.
+  ASSERT_EQ(model.m, 2);
+  EXPECT_TRUE(model.cables[1].hasPulley);
+  EXPECT_EQ(model.cables[1].attachments[0].location, model.cables[0].attachments[0].location);
+  EXPECT_EQ(model.cables[1].pulley.entry, model.cables[0].pulley.entry);
+  EXPECT_EQ(model.cables[1].pulley.radius, model.cables[0].pulley.radius);
   // The YAML form keeps all of it.
   const Model copy = parseModelYaml(modelToYaml(model), "copy.yaml");
   Data a(model), b(copy);
@@ -462,13 +473,23 @@ INSTANTIATE_TEST_SUITE_P(
                 "", "cable_ideal[1]/attachments", "at least two <attachment>s, got 1", -5},
         BadCase{"BadAttachmentReference", "cables", "attachment_reference=\"com\"", "attachment_reference=\"centre\"",
                 "cable_ideal[3]@attachment_reference", "expected 'joint' or 'com'"},
-        BadCase{"ScrewPulleyNamesTheReadableSets", "cables", "<base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>\n"
+        BadCase{"UnknownPulleyKindNamesTheReadableSets", "cables",
+                "<base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>\n"
+                "          <pulley_radius>0.05</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
+                "        </base_rotating_pulley>",
+                "<base_fixed_pulley>\n          <fixed_location>0 0 2</fixed_location>\n        </base_fixed_pulley>",
+                "cables/cable_set[2]/cable_ideal/attachments/base_fixed_pulley", "<base_fixed_pulley> is not supported",
+                0, "pulleys", "", "can read: main, single"},
+        BadCase{"ScrewPulleyWinchRadiusZero", "cables",
+                "<base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>\n"
                 "          <pulley_radius>0.05</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
                 "        </base_rotating_pulley>",
                 "<screw_base_rotating_pulley>\n          <constant_winch_point>0 0 2</constant_winch_point>\n"
-                "        </screw_base_rotating_pulley>",
-                "cables/cable_set[2]/cable_ideal/attachments/screw_base_rotating_pulley",
-                "<screw_base_rotating_pulley> is not supported", 0, "pulleys", "", "can read: main, single"},
+                "          <winch_vector>1 0 0</winch_vector>\n          <cable_pulley_entry_vector>0 0 1</cable_pulley_entry_vector>\n"
+                "          <pulley_radius>0.05</pulley_radius>\n          <winch_radius>0</winch_radius>\n"
+                "          <winch_groove_width>0.002</winch_groove_width>\n        </screw_base_rotating_pulley>",
+                "cables/cable_set[2]/cable_ideal/attachments/screw_base_rotating_pulley/winch_radius",
+                "winch_radius must be positive", 5, "pulleys"},
         BadCase{"PulleyNotFirst", "cables", "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",
                 "        <attachment><link>0</link><location>0 0 3</location></attachment>\n"
                 "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",
