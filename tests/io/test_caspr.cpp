@@ -13,6 +13,7 @@
 #include "io_test_util.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
+#include "trispace/io/mjcf.hpp"
 #include "trispace/io/model_io.hpp"
 
 namespace trispace {
@@ -124,6 +125,13 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
   EXPECT_EQ(model.cables[1].attachments[0].location, model.cables[0].attachments[0].location);
   EXPECT_EQ(model.cables[1].pulley.entry, model.cables[0].pulley.entry);
   EXPECT_EQ(model.cables[1].pulley.radius, model.cables[0].pulley.radius);
+  // MJCF cannot follow a swivelling pulley: export refuses, naming the cable.
+  try {
+    modelToMjcf(model);
+    ADD_FAILURE() << "a model with pulleys was exported to MJCF";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("cable 'over_pulley' leaves the base over a pulley"), std::string::npos) << e.what();
+  }
   // The YAML form keeps all of it.
   const Model copy = parseModelYaml(modelToYaml(model), "copy.yaml");
   Data a(model), b(copy);
