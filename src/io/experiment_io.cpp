@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
 #include "trispace/learning/learning.hpp"
@@ -309,8 +310,8 @@ void readInterference(const YamlNode& node, const Model& model, InterferenceSett
 }
 
 void readController(const YamlNode& node, const Model& model, Experiment& ex) {
-  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "manipulability",
-                  "interference", "joint_limits", "qp"});
+  node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "null_space",
+                  "monitor_manipulability", "manipulability", "interference", "joint_limits", "qp"});
   ControllerSettings& c = ex.controller;
   if (node.has("frequency")) ex.run.frequency = node["frequency"].asPositive();
   if (node.has("kp")) c.kp = readPerRow(node["kp"], model.r);
@@ -326,6 +327,13 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
     p.allowKeys({"epsilon", "damping"});
     if (p.has("epsilon")) c.pinvEpsilon = p["epsilon"].asPositive();
     if (p.has("damping")) c.pinvDamping = p["damping"].asPositive();  // 0 would leave a singular J undamped
+  }
+  if (node.has("monitor_manipulability")) c.monitorManipulability = node["monitor_manipulability"].asBool();
+  if (node.has("null_space")) {  // an extension beyond the paper, off by default (docs/controller.md)
+    const YamlNode ns = node["null_space"];
+    ns.allowKeys({"kp", "kd"});
+    if (ns.has("kp")) c.nullSpaceKp = ns["kp"].asNonNegative();
+    if (ns.has("kd")) c.nullSpaceKd = ns["kd"].asNonNegative();
   }
   if (node.has("manipulability")) {
     const YamlNode m = node["manipulability"];
@@ -512,6 +520,12 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     s.allowKeys({"q", "qdot"});
     if (s.has("q")) ex.run.q0 = s["q"].asVector(model.n);
     if (s.has("qdot")) ex.run.qdot0 = s["qdot"].asVector(model.n);
+  }
+  // A model may have zero principal moments of inertia; a run needs M positive definite.
+  try {
+    checkMassMatrix(model, ex.run.q0.size() == model.n ? ex.run.q0 : model.qInitial);
+  } catch (const ModelError& e) {
+    (root.has("initial_state") ? root["initial_state"] : modelNode).fail(e.what());
   }
   ex.trajectory = readTrajectory(root["trajectory"], baseDir, model);
   ex.theta0 = ReactiveController::defaultTheta(model, 1e-6, 0.0);
