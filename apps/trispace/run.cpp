@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "progress.hpp"
+#include "run_trials.hpp"
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/io/log_writer.hpp"
 #include "trispace/io/online_io.hpp"
@@ -31,6 +32,7 @@ struct RunOptions {
   double duration = 0.0;
   bool realtime = false, asFast = false, quiet = false, noPriority = false;
   double maxAge = 0.0;
+  TrialCliOptions trials;
 };
 
 // Exit codes: 0 success; 4 a safe stop (lost feedback, a failed run); 130 / 143 stopped by SIGINT / SIGTERM.
@@ -80,9 +82,18 @@ void registerRun(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  cmd->add_option("--trials", opts->trials.trials, "Run the trajectory N times (the robot returned to its start between)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--learn", opts->trials.learn, "Learn theta over the trials with the experiment's search");
+  cmd->add_option("--resume", opts->trials.resume, "Continue the trial session in DIR from its last finished trial");
+  cmd->add_option("--return-time", opts->trials.returnTime, "Seconds of the move back to the start between trials")
+      ->check(CLI::PositiveNumber);
   cmd->callback([opts] {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
-    const std::string dir = opts->output.empty() ? "results/" + ex.name + "-run" : opts->output;
+    std::string dir = opts->output.empty() ? "results/" + ex.name + "-run" : opts->output;
+    if (!opts->trials.resume.empty()) dir = opts->trials.resume;
+    const bool session = opts->trials.trials > 0 || opts->trials.learn || !opts->trials.resume.empty();
+    if (session && opts->trials.trials == 0) opts->trials.trials = ex.learning.particles * ex.learning.iterations;
     OnlineSettings settings;
     settings.realtime = opts->robot == "ros" ? !opts->asFast : opts->realtime;
     if (opts->robot == "ros" && opts->asFast)
@@ -99,10 +110,19 @@ void registerRun(CLI::App& app) {
     if (settings.realtime && settings.realtimeScheduling)
       ioPriority = enterRealtime(false, true, settings.priority - 10);
     std::unique_ptr<Robot> robot = makeRobot(ex, opts->robot, opts->ns);
-    OnlineRunner runner(ex, *robot, settings);
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
+    if (session) {
+      std::signal(SIGINT, onStopSignal);
+      std::signal(SIGTERM, onStopSignal);
+      opts->trials.quiet = opts->quiet;
+      const int code = runTrials(ex, *robot, settings, opts->trials, dir, opts->robot);
+      leaveRealtime(ioPriority);
+      if (code != 0) throw CLI::RuntimeError(gStopSignal.load() == SIGINT ? 130 : gStopSignal.load() == SIGTERM ? 143 : code);
+      return;
+    }
+    OnlineRunner runner(ex, *robot, settings);
     CsvLogWriter log(dir + "/log.csv", ex, true);
     const int pairs = ex.controller.interference.common.enabled
                           ? static_cast<int>(ex.controller.interference.pairs.size()) : 0;

@@ -22,13 +22,20 @@ Command::Command(const Model& model)
       qEstimate(model.qInitial),
       xDesired(VecX::Zero(model.r)) {}
 
+namespace {
+
+// Room in a delay line for every item pushed within the delay (one per tick at most), and slack.
+int delayCapacity(double delay, double rate) { return static_cast<int>(std::ceil(delay * rate)) + 4; }
+
+}  // namespace
+
 RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
                        const RobotSettings& robot)
     : model_(model),
       plant_(plant),
       sensing_(sensing),
       robot_(robot),
-      truth_(std::make_unique<Model>(perturbedModel(model, plant))),
+      truth_(std::make_unique<Model>(robotTruthModel(model, plant, robot.mismatch))),
       data_(*truth_),
       integrator_(*truth_),
       fk_(std::make_unique<ForwardKinematicsSolver>(*truth_)),
@@ -44,8 +51,24 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
       activeNow_(VecX::Zero(model.p)),
       a_(VecX::Zero(model.m + model.p)),
       lengthsSample_(VecX::Zero(model.m)),
-      activeSample_(VecX::Zero(model.p)) {
+      activeSample_(VecX::Zero(model.p)),
+      w_(VecX::Zero(model.m)),
+      wdot_(VecX::Zero(model.m)),
+      tension_(VecX::Zero(model.m)),
+      armForce_(VecX::Zero(model.m)),
+      winchTarget_(VecX::Zero(model.m)),
+      commandDelay_(robot.commandLatency, delayCapacity(robot.commandLatency, robot.rate), Command(model)),
+      feedbackDelay_(robot.feedbackLatency, delayCapacity(robot.feedbackLatency, robot.rate), Feedback(model)),
+      taken_(model),
+      visible_(model) {
   if (!(robot_.rate > 0.0) || !std::isfinite(robot_.rate)) throw ConfigError("robot: the rate must be positive");
+  if (robot_.elastic()) {
+    if (plant_.mode != ActuationMode::Length)
+      throw ConfigError("robot: elastic cables model length-controlled winches; use plant mode length");
+    if (model.p > 0)
+      throw ConfigError("robot: elastic cables are modelled for robots without active joints (an MCDR)");
+    elastic_ = std::make_unique<ElasticCableArm>(*truth_, robot_);
+  }
 }
 
 RobotPlant::~RobotPlant() = default;
@@ -65,6 +88,24 @@ void RobotPlant::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
   activeStart_ = activeTarget_ = activeNow_;
   segmentStart_ = segmentEnd_ = 0.0;
   sensor_.reset(seed);
+  hardwareRng_.seed(seed ^ 0x4841'5244'5741'5245ull);  // "HARDWARE": its own stream beside the sensor's
+  normal_.reset();
+  commandDelay_.clear();
+  feedbackDelay_.clear();
+  if (elastic_) {
+    substeps_ = robot_.substeps > 0 ? robot_.substeps : elastic_->stableSubsteps(data_, q_, tickPeriod());
+    w_ = lengthNow_;
+    wdot_.setZero();
+    // The arm settles on its cables (it sags until they carry it), then the clock starts.
+    const long long settleTicks = std::llround(robot_.settleTime * robot_.rate);
+    for (long long k = 0; k < settleTicks; ++k) tickElastic();
+    ticks_ = 0;
+    time_ = 0.0;
+  }
+  if (robot_.feedbackLatency > 0.0) {
+    measure(taken_);
+    visible_ = taken_;  // before any delayed sample arrives, the controller sees the robot at rest
+  }
 }
 
 void RobotPlant::command(const Command& c, Seconds now) noexcept {
@@ -72,7 +113,12 @@ void RobotPlant::command(const Command& c, Seconds now) noexcept {
   if (!c.lengths.allFinite() || !c.activePositions.allFinite() || !c.forces.allFinite() ||
       !c.activeEfforts.allFinite())
     return;
-  if (c.hold) hold_ = true;
+  if (robot_.commandLatency > 0.0) commandDelay_.push(now, c);
+  else apply(c, now);
+}
+
+void RobotPlant::apply(const Command& c, Seconds now) noexcept {
+  hold_ = c.hold;  // a safe stop holds until the next ordinary command (the next trial)
   if (plant_.mode == ActuationMode::Length || hold_) {
     lengthStart_ = lengthNow_;
     lengthTarget_ = c.lengths;
@@ -80,20 +126,61 @@ void RobotPlant::command(const Command& c, Seconds now) noexcept {
     activeTarget_ = c.activePositions;
     segmentStart_ = now;
     segmentEnd_ = now + std::max(c.period, 0.0);
+    if (elastic_) a_.head(model_.m) = c.forces;  // the winches' feed-forward
   } else {
     a_.head(model_.m) = c.forces;
     a_.tail(model_.p) = c.activeEfforts;
   }
 }
 
+void RobotPlant::segmentAt(Seconds t) noexcept {
+  const double span = segmentEnd_ - segmentStart_;
+  const double s = span > 0.0 ? std::clamp((t - segmentStart_) / span, 0.0, 1.0) : 1.0;
+  lengthNow_ = lengthStart_ + s * (lengthTarget_ - lengthStart_);
+  activeNow_ = activeStart_ + s * (activeTarget_ - activeStart_);
+}
+
+bool RobotPlant::tickElastic() noexcept {
+  const double dt = tickPeriod(), h = dt / substeps_;
+  const double k = robot_.cables.stiffness;
+  const RobotWinch& winch = robot_.winch;
+  const double follow = winch.bandwidthHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * winch.bandwidthHz * h) : 1.0;
+  qPrev_ = q_;
+  for (int s = 0; s < substeps_; ++s) {
+    // The driver's interpolated command at the end of the substep is its loop's target.
+    segmentAt(time_ + (s + 1) * h);
+    winchTarget_ = lengthNow_;
+    if (winch.forceFeedforward && !hold_) winchTarget_ -= a_.head(model_.m) / k;
+    // The position loop: first order with the set bandwidth (exact over h), then the rate limit.
+    for (int i = 0; i < model_.m; ++i) {
+      double dw = follow * (winchTarget_[i] - w_[i]);
+      if (winch.rateLimit > 0.0) dw = std::clamp(dw, -winch.rateLimit * h, winch.rateLimit * h);
+      wdot_[i] = dw / h;
+    }
+    if (!elastic_->step(data_, q_, qdot_, w_, wdot_, h)) {
+      q_ = qPrev_;
+      qdot_.setZero();
+      return false;
+    }
+    w_ += h * wdot_;
+    updateCableKinematics(*truth_, data_, q_);
+    // The current limit: a winch pulled harder than tension_max yields (pays cable out).
+    if (winch.tensionMax > 0.0)
+      for (int i = 0; i < model_.m; ++i) w_[i] = std::max(w_[i], data_.l[i] - winch.tensionMax / k);
+  }
+  elastic_->forces(data_, qdot_, w_, wdot_, tension_, armForce_);
+  return true;
+}
+
 bool RobotPlant::tick() noexcept {
   const double dt = tickPeriod();
   const Seconds next = static_cast<double>(ticks_ + 1) / robot_.rate;
-  if (plant_.mode == ActuationMode::Length || hold_) {
-    const double span = segmentEnd_ - segmentStart_;
-    const double s = span > 0.0 ? std::clamp((next - segmentStart_) / span, 0.0, 1.0) : 1.0;
-    lengthNow_ = lengthStart_ + s * (lengthTarget_ - lengthStart_);
-    activeNow_ = activeStart_ + s * (activeTarget_ - activeStart_);
+  if (robot_.commandLatency > 0.0)
+    if (const Command* due = commandDelay_.release(time_)) apply(*due, time_);
+  if (elastic_) {
+    if (!tickElastic()) return false;
+  } else if (plant_.mode == ActuationMode::Length || hold_) {
+    segmentAt(next);
     qPrev_ = q_;
     const FkResult fk = fk_->solve(lengthNow_, activeNow_, q_);
     if (!fk.converged || !q_.allFinite()) {
@@ -108,14 +195,47 @@ bool RobotPlant::tick() noexcept {
   }
   ++ticks_;
   time_ = next;
+  if (robot_.feedbackLatency > 0.0) {
+    measure(taken_);
+    feedbackDelay_.push(time_, taken_);
+    if (const Feedback* due = feedbackDelay_.release(time_)) visible_ = *due;
+  }
   return true;
 }
 
-void RobotPlant::sample(Feedback& out) noexcept {
+void RobotPlant::measure(Feedback& out) noexcept {
   sensor_.measure(q_, out.lengths, out.active);
+  const RobotSensors& s = robot_.sensors;
+  if (elastic_) {
+    // The encoders read the winches, not the stretched cables: replace s1(q) by w, keep the noise.
+    updateCableKinematics(*truth_, data_, q_);
+    out.lengths += w_ - data_.l;
+  }
+  if (s.encoderNoiseStd > 0.0)
+    for (int i = 0; i < model_.m; ++i) out.lengths[i] += s.encoderNoiseStd * normal_(hardwareRng_);
+  if (s.encoderResolution > 0.0)
+    for (int i = 0; i < model_.m; ++i)
+      out.lengths[i] = std::round(out.lengths[i] / s.encoderResolution) * s.encoderResolution;
+  out.hasTensions = s.loadCells;
+  if (s.loadCells) {
+    out.tensions = elastic_ ? tension_ : a_.head(model_.m);
+    for (int i = 0; i < model_.m; ++i) out.tensions[i] += s.loadCellNoiseStd * normal_(hardwareRng_);
+  }
   out.stamp = time_;
   out.activeStamp = time_;
-  out.hasTensions = false;
+}
+
+void RobotPlant::sample(Feedback& out) noexcept {
+  if (robot_.feedbackLatency > 0.0) {
+    out.lengths = visible_.lengths;
+    out.active = visible_.active;
+    out.tensions = visible_.tensions;
+    out.hasTensions = visible_.hasTensions;
+    out.stamp = visible_.stamp;
+    out.activeStamp = visible_.activeStamp;
+    return;
+  }
+  measure(out);
 }
 
 SimulatedRobot::SimulatedRobot(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
@@ -126,6 +246,7 @@ void SimulatedRobot::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed
   plant_.reset(q0, qdot0, seed);
   sequence_ = 0;
   sampledAt_ = kNoTime;
+  origin_ = 0.0;
   healthy_ = true;
 }
 
@@ -133,7 +254,9 @@ bool SimulatedRobot::latest(Feedback& out) noexcept {
   // A robot whose plant failed sends nothing new (as a crashed driver would): the watchdog sees it.
   if (healthy_ && sampledAt_ != plant_.time()) {
     plant_.sample(sample_);
-    sample_.arrival = sample_.stamp;
+    sample_.stamp -= origin_;
+    sample_.activeStamp -= origin_;
+    sample_.arrival = plant_.time() - origin_;  // the stamp, unless the feedback is delayed
     sample_.sequence = ++sequence_;
     sampledAt_ = plant_.time();
   }
@@ -154,7 +277,12 @@ void SimulatedRobot::send(const Command& command) noexcept { plant_.command(comm
 void SimulatedRobot::advanceTo(Seconds now) noexcept {
   // Whole ticks only; the small slack absorbs rounding of now = k Ts.
   const double dt = plant_.tickPeriod();
-  while (healthy_ && plant_.time() + dt <= now + 1e-6 * dt) healthy_ = plant_.tick();
+  while (healthy_ && plant_.time() + dt <= now + origin_ + 1e-6 * dt) healthy_ = plant_.tick();
+}
+
+void SimulatedRobot::setClockOrigin(Seconds monotonicOrigin) noexcept {
+  (void)monotonicOrigin;  // its clock is the plant's
+  origin_ = plant_.time();
 }
 
 bool SimulatedRobot::groundTruth(VecX& q, VecX& qdot) const noexcept {

@@ -9,10 +9,21 @@
 // were when it arrived, and the arm goes where the lengths put it (forward kinematics).
 // Force mode: the plant's own (possibly perturbed) dynamics driven by the commanded forces and
 // efforts, held between commands. A hold command (safe stop) holds its lengths and joints.
+//
+// Hardware-like (robot settings, every effect off by default; docs/experiment-format.md): the
+// true model differs from the controller's (robot.mismatch); with elastic cables
+// (robot.cables.stiffness > 0) the interpolated length command is the target of each winch's
+// position loop (bandwidth, rate and tension limits), the cables stretch between winch and
+// attachment and the arm moves by the true dynamics under their tensions and the routing
+// friction (hardware.hpp), integrated at substeps that keep it stable; the encoders then read
+// the winch, quantised and noisy, optional load cells the tension; feedback and commands may be
+// delayed.
 
 #include <cstdint>
 #include <memory>
+#include <random>
 
+#include "trispace/online/hardware.hpp"
 #include "trispace/online/robot.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/plant.hpp"
@@ -24,13 +35,16 @@ class RobotPlant {
   RobotPlant(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
              const RobotSettings& robot);
   ~RobotPlant();
+  // Starts at rest at q0 (elastic cables: the winches hold s1(q0) and the arm settles on its
+  // cables for robot.settle_time first; the clock then starts at 0).
   void reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed);
-  // The newest command, received at `now` (robot clock).
+  // The newest command, received at `now` (robot clock; it acts robot.command_latency later).
   void command(const Command& command, Seconds now) noexcept;
   // Advances the physics by one tick (1 / rate) to time() + dt. False when the state became
   // non-finite or the lengths could not be reached (the robot then stays where it was).
   bool tick() noexcept;
-  // The sensors at the current state, stamped with the current time.
+  // The sensors (as the controller receives them: robot.feedback_latency old), stamped with the
+  // time the sample was taken.
   void sample(Feedback& out) noexcept;
 
   Seconds time() const { return time_; }
@@ -38,7 +52,11 @@ class RobotPlant {
   const VecX& q() const { return q_; }
   const VecX& qdot() const { return qdot_; }
   const Model& truth() const { return *truth_; }
-  const VecX& cableLengths() const { return lengthNow_; }
+  const VecX& cableLengths() const { return lengthNow_; }  // the (interpolated) length command
+  // Elastic cables: the winches' unstretched lengths and the cables' tensions (N).
+  const VecX& winchLengths() const { return w_; }
+  const VecX& tensions() const { return tension_; }
+  int substeps() const { return substeps_; }
 
  private:
   const Model& model_;
@@ -50,15 +68,28 @@ class RobotPlant {
   Integrator integrator_;
   std::unique_ptr<ForwardKinematicsSolver> fk_;
   Sensor sensor_;
+  std::unique_ptr<ElasticCableArm> elastic_;
+  int substeps_ = 1;
   long long ticks_ = 0;
   Seconds time_ = 0.0;
   VecX q_, qdot_, qPrev_;
   // Length following: from (lengthStart_, activeStart_) at segmentStart_ to the command at segmentEnd_.
   VecX lengthStart_, lengthTarget_, lengthNow_, activeStart_, activeTarget_, activeNow_;
   Seconds segmentStart_ = 0.0, segmentEnd_ = 0.0;
-  VecX a_;  // held forces and efforts (force mode)
+  VecX a_;  // held forces and efforts (force mode; the feed-forward of elastic winches)
   bool hold_ = false;
   VecX lengthsSample_, activeSample_;
+  // Elastic cables: winch lengths and rates, tensions, arm-side forces, winch targets.
+  VecX w_, wdot_, tension_, armForce_, winchTarget_;
+  std::mt19937_64 hardwareRng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  DelayLine<Command> commandDelay_;
+  DelayLine<Feedback> feedbackDelay_;
+  Feedback taken_, visible_;  // the newest sample taken and the newest the controller can see
+  void apply(const Command& command, Seconds now) noexcept;
+  void measure(Feedback& out) noexcept;
+  bool tickElastic() noexcept;
+  void segmentAt(Seconds t) noexcept;
 };
 
 // RobotPlant in this process: advanceTo() runs its ticks; latest() samples the sensors once per
@@ -73,13 +104,17 @@ class SimulatedRobot : public Robot {
   void send(const Command& command) noexcept override;
   void advanceTo(Seconds now) noexcept override;
   bool groundTruth(VecX& q, VecX& qdot) const noexcept override;
+  // The runner's clock starts again (a new trial): the robot keeps running, its time now is 0.
+  void setClockOrigin(Seconds monotonicOrigin) noexcept override;
   bool healthy() const { return healthy_; }
+  const RobotPlant& plant() const { return plant_; }
 
  private:
   RobotPlant plant_;
   Feedback sample_;
   unsigned long long sequence_ = 0;
   Seconds sampledAt_ = kNoTime;
+  Seconds origin_ = 0.0;  // plant time at the runner's time 0
   bool healthy_ = true;
 };
 

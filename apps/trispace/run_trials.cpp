@@ -1,0 +1,83 @@
+#include "run_trials.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "trispace/io/log_writer.hpp"
+#include "trispace/io/online_io.hpp"
+#include "trispace/io/run_io.hpp"
+#include "trispace/io/trials_io.hpp"
+#include "trispace/online/async_recorder.hpp"
+
+namespace trispace::cli {
+
+int runTrials(const Experiment& ex, Robot& robot, const OnlineSettings& settings, const TrialCliOptions& o,
+              const std::string& dir, const std::string& robotKind) {
+  if (o.learn && !ex.hasLearning)
+    std::cerr << "trispace run: the experiment has no learning section; learning with the defaults\n";
+  const std::string csvPath = dir + "/trials.csv";
+  const std::vector<TrialRecord> previous = o.resume.empty() ? std::vector<TrialRecord>{} : readTrialsCsv(csvPath);
+  if (!o.resume.empty()) std::cout << "  resuming after " << previous.size() << " finished trials in " << dir << "\n";
+  if (previous.empty()) {  // a fresh session starts the file; a resumed one appends to it
+    std::ofstream csv(csvPath, std::ios::trunc);
+    if (!csv) throw ConfigError(SourceLocation{csvPath, 0, 0, ""}, "cannot write file");
+    csv << trialsCsvHeader(static_cast<int>(ex.theta0.size())) << "\n";
+  }
+  TrialSettings ts;
+  ts.trials = o.trials;
+  ts.learn = o.learn;
+  ts.returnDuration = o.returnTime;
+  ts.settleDuration = o.settleTime;
+
+  std::unique_ptr<CsvLogWriter> log;
+  std::unique_ptr<AsyncRecorder> recorder;
+  const int pairs =
+      ex.controller.interference.common.enabled ? static_cast<int>(ex.controller.interference.pairs.size()) : 0;
+  TrialCallbacks cb;
+  cb.recorderFor = [&](int index) -> RunRecorder* {
+    std::ostringstream name;
+    name << dir << "/trial_" << std::setw(3) << std::setfill('0') << index;
+    std::filesystem::create_directories(name.str());
+    recorder.reset();
+    log = std::make_unique<CsvLogWriter>(name.str() + "/log.csv", ex, true);
+    recorder = std::make_unique<AsyncRecorder>(*log, *ex.model, pairs);
+    return recorder.get();
+  };
+  cb.trialDone = [&](int) {
+    recorder.reset();  // joins the writer: the log is complete
+    log.reset();
+  };
+  cb.afterTrial = [&](const std::vector<TrialRecord>& trials) {
+    const TrialRecord& t = trials.back();
+    std::ofstream(csvPath, std::ios::app) << trialsCsvRow(t) << "\n";
+    writeJson(dir + "/learn.json", trialSessionJson(ex, trials, nullptr, o.learn));
+    if (!o.quiet)
+      std::cout << std::setprecision(4) << "  trial " << t.index << " (iteration " << t.iteration << "): "
+                << (t.success ? "ok" : "FAILED " + t.failureReason) << ", max |e| " << t.maxErrorNorm
+                << ", P_E " << t.PE << ", P_C " << t.PC << ", forces [" << t.minCableForce << ", "
+                << t.maxCableForce << "] N, " << t.wallTimeS << " s" << std::endl;
+  };
+  const TrialSessionResult r = runTrialSession(ex, robot, settings, ts, previous, cb);
+  nlohmann::json j = trialSessionJson(ex, r.trials, r.learned ? &r.learning : nullptr, o.learn);
+  j["robot"] = robotKind;
+  if (r.interrupted) j["interrupted"] = r.interruption;
+  writeJson(dir + "/learn.json", j);
+  int failed = 0;
+  for (const auto& t : r.trials) failed += t.success ? 0 : 1;
+  std::cout << "  " << r.trials.size() << " trials, " << failed << " failed";
+  if (!r.trials.empty())
+    std::cout << std::setprecision(4) << "; P0 " << j["P0"].dump() << ", P* " << j["P_star"].dump()
+              << "; theta update " << j["theta_update_time_us"].dump() << " us, P evaluated in "
+              << j["score_time_us"].dump() << " us per trial";
+  std::cout << "\n  wrote " << csvPath << " and " << dir << "/learn.json\n";
+  if (r.interrupted) {
+    std::cerr << "trispace run: the session stopped: " << r.interruption << " (continue with --resume " << dir << ")\n";
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace trispace::cli

@@ -1,0 +1,25 @@
+#pragma once
+// What a trial session writes (`trispace run --trials N [--learn]`, docs/online.md): DIR/trials.csv,
+// one row per finished trial, appended as each ends, and DIR/learn.json (learn's keys plus
+// `trials`), rewritten after every trial; --resume DIR reads trials.csv back.
+
+#include <string>
+#include <vector>
+
+#include "trispace/io/json.hpp"
+#include "trispace/online/trials.hpp"
+
+namespace trispace {
+
+// The header line of trials.csv for a model with n joints.
+std::string trialsCsvHeader(int thetaSize);
+std::string trialsCsvRow(const TrialRecord& trial);
+// Reads DIR/trials.csv (empty when it does not exist). Throws ConfigError (file, line) when malformed.
+std::vector<TrialRecord> readTrialsCsv(const std::string& path);
+
+// learn.json of a session: learn's keys (P under the running-best normalisers of the trials so
+// far while it runs; the search's own at the end) plus `trials` (one object per trial).
+nlohmann::json trialSessionJson(const Experiment& experiment, const std::vector<TrialRecord>& trials,
+                                const LearningResult* finished, bool learning);
+
+}  // namespace trispace

@@ -1,0 +1,92 @@
+#pragma once
+// The pieces that make the simulated robot behave like hardware (RobotPlant, sim_robot.hpp; the
+// experiment's `robot:` section, docs/experiment-format.md): the robot's true model against the
+// controller's, elastic cables driven by winches with routing friction, and delay lines for
+// latency. Allocation-free after construction.
+
+#include <cmath>
+#include <vector>
+
+#include "trispace/model/data.hpp"
+#include "trispace/online/robot.hpp"
+#include "trispace/sim/plant.hpp"
+
+namespace trispace {
+
+// The robot's true model: the controller's with the plant's inertial perturbation (plant:) and
+// the robot's mismatch (robot.mismatch): masses and inertias scaled per link, centres of mass
+// offset, attachment points offset by U(-a, a) per coordinate (drawn from mismatch.seed).
+Model robotTruthModel(const Model& model, const PlantSettings& plant, const RobotMismatch& mismatch);
+
+// Routing friction on a cable moving at v (m/s, positive when it lengthens), N: it opposes the
+// motion, Fc tanh(v / eps) + b v, and is zero at rest.
+inline double routingFriction(const RobotFriction& f, double v) {
+  return f.coulomb * std::tanh(v / f.velocityEpsilon) + f.viscous * v;
+}
+
+// The arm on elastic cables (robot.cables.stiffness > 0). Cable i has unstretched length w_i
+// (set by its winch) and geometric length l_i(q) on the true model; its tension is
+// T_i = max(0, k (l_i - w_i) + c (ldot_i - wdot_i)) (only when taut); the routing friction of its
+// motion ldot_i = L_i qdot adds to it at the arm, f_i = max(0, T_i + F(ldot_i)); the arm moves by
+// the true model's dynamics M qdd + C + G = -L^T f.
+class ElasticCableArm {
+ public:
+  ElasticCableArm(const Model& truth, const RobotSettings& settings);
+  // Needs updateDynamics at (q, qdot) in `data`; writes the cable tensions T and arm forces f.
+  void forces(const Data& data, const VecX& qdot, const VecX& w, const VecX& wdot, VecX& T, VecX& f) const noexcept;
+  // One RK4 step of length h with the winches moving at wdot from w (w advances with them).
+  bool step(Data& data, VecX& q, VecX& qdot, const VecX& w, const VecX& wdot, double h) noexcept;
+  // Steps per period dt that keep RK4 stable and accurate at q: h times the fastest rate of the
+  // cables' stiffness and damping (friction's slope included) stays below 1.
+  int stableSubsteps(Data& data, const VecX& q, double dt) const;
+
+ private:
+  const Model& truth_;
+  RobotSettings settings_;
+  mutable VecX T_, f_, a_;
+  VecX k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, qs_, vs_, ws_;
+  void derivative(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot, VecX& dq,
+                  VecX& dv) noexcept;
+};
+
+// A fixed-capacity delay line: items pushed at time t are released at t + delay. release(now)
+// gives the newest item due by now (older due items are passed over, as a robot acts on the
+// newest command it has). When full, the oldest item is dropped.
+template <class T>
+class DelayLine {
+ public:
+  DelayLine(double delay, int capacity, const T& prototype)
+      : delay_(delay), items_(static_cast<size_t>(std::max(capacity, 1)), prototype),
+        times_(items_.size(), 0.0) {}
+  void clear() noexcept { head_ = count_ = 0; }
+  void push(Seconds t, const T& item) noexcept {
+    if (count_ == items_.size()) {
+      head_ = (head_ + 1) % items_.size();
+      --count_;
+    }
+    const size_t slot = (head_ + count_) % items_.size();
+    items_[slot] = item;
+    times_[slot] = t;
+    ++count_;
+  }
+  // The newest item due by now (nullptr if none); it and the older ones leave the line. The
+  // pointer is valid until the next push.
+  const T* release(Seconds now) noexcept {
+    const T* out = nullptr;
+    while (count_ > 0 && times_[head_] + delay_ <= now + 1e-9) {
+      out = &items_[head_];
+      head_ = (head_ + 1) % items_.size();
+      --count_;
+    }
+    return out;
+  }
+  double delay() const { return delay_; }
+
+ private:
+  double delay_;
+  std::vector<T> items_;
+  std::vector<Seconds> times_;
+  size_t head_ = 0, count_ = 0;
+};
+
+}  // namespace trispace

@@ -1,0 +1,82 @@
+#pragma once
+// Trials online (paper Section IX-B): the experiment's trajectory run again and again on a robot,
+// the robot brought back to its start between trials by a smooth joint-space move sent through
+// the Robot seam (so it works the same over ROS), each trial scored by the performance function
+// of Section VI, and, when learning, theta updated between trials by the experiment's search
+// (optimiseTheta; each theta it asks for is one online trial, one after the other). The online
+// area sits above learning: it uses the search, learning knows nothing of robots.
+//
+// A session can resume: the trials already done are given back (read from DIR/trials.csv); the
+// search is deterministic given its evaluations, so it asks for the same thetas again and is
+// answered from the record until the record runs out, then the robot runs the rest.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "trispace/learning/learning.hpp"
+#include "trispace/online/online_runner.hpp"
+
+namespace trispace {
+
+struct TrialSettings {
+  int trials = 1;                // trials to run in all (with those resumed)
+  bool learn = false;            // update theta between trials (else every trial uses theta0)
+  double returnDuration = 3.0;   // s: the joint-space move back to the start
+  double settleDuration = 1.0;   // s: holding at the start before the next trial
+};
+
+// One trial, as trials.csv keeps it.
+struct TrialRecord {
+  int index = 0;       // 0-based
+  int iteration = 0;   // the search's iteration that asked for it (0 without learning)
+  VecX theta;
+  bool success = false;
+  std::string failureReason;
+  double PE = 0, PC = 0, PD = 0;
+  int steps = 0, plannedSteps = 0;
+  double maxErrorNorm = 0;          // m (or the space's units): max_k ||e_k||
+  double minCableForce = 0, maxCableForce = 0;  // N: over the trial's commands a*
+  double rmseNorm = 0;              // ||rmse||
+  double stepMeanUs = 0, stepP99Us = 0, stepMaxUs = 0;
+  double scoreTimeUs = 0;           // the time to evaluate P from the finished trial
+  double wallTimeS = 0;             // the trial's loop
+  double returnErrorNorm = 0;       // rad: ||q_est - q0|| after the return move (NaN on the first)
+};
+
+struct TrialSessionResult {
+  std::vector<TrialRecord> trials;
+  bool learned = false;
+  LearningResult learning;        // when learned
+  OnlineResult firstOnline;       // the loop and feedback statistics of the first trial run here
+  // The session stopped before its end: feedback lost, or a stop requested (SIGINT, SIGTERM).
+  // The trials finished so far are in `trials`; --resume continues from there.
+  bool interrupted = false;
+  std::string interruption;
+};
+
+struct TrialCallbacks {
+  // After each trial (resumed ones are not repeated): the trials so far.
+  std::function<void(const std::vector<TrialRecord>&)> afterTrial;
+  // A trial's step recorder (a log file), or nullptr; called before the trial starts.
+  std::function<RunRecorder*(int index)> recorderFor;
+  std::function<void(int index)> trialDone;  // after its recorder's end()
+};
+
+// An Evaluation (the search's view) of a trial.
+Evaluation trialEvaluation(const TrialRecord& trial);
+
+// Runs the session on `robot`, which is at the experiment's start when it begins (or, resuming,
+// wherever the last session left it: it is brought back first). Throws ConfigError when a
+// resumed record does not match the experiment (a different theta asked for).
+TrialSessionResult runTrialSession(const Experiment& experiment, Robot& robot, const OnlineSettings& online,
+                                   const TrialSettings& settings, const std::vector<TrialRecord>& previous,
+                                   const TrialCallbacks& callbacks = {});
+
+// Moves the robot from where its feedback says it is to q over `duration` (a minimum-jerk
+// joint-space path, as cable-length commands at the control rate), then holds for `settle`.
+// Returns the estimate's distance to q at the end; NaN when the feedback was lost.
+double returnToStart(const Experiment& experiment, Robot& robot, const OnlineSettings& online, const VecX& q,
+                     double duration, double settle);
+
+}  // namespace trispace

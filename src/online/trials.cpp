@@ -1,0 +1,267 @@
+#include "trispace/online/trials.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/sim/estimation.hpp"
+
+namespace trispace {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using Clock = std::chrono::steady_clock;
+
+// What the summary of a trial needs beyond the run's metrics, watched on the loop thread; every
+// step is passed on to the trial's own recorder (its log).
+class TrialMonitor final : public RunRecorder {
+ public:
+  explicit TrialMonitor(RunRecorder* inner) : inner_(inner) {}
+  void begin(int planned) override {
+    maxError_ = 0.0;
+    minForce_ = std::numeric_limits<double>::infinity();
+    maxForce_ = -std::numeric_limits<double>::infinity();
+    if (inner_) inner_->begin(planned);
+  }
+  void record(const StepRecord& step) override {
+    maxError_ = std::max(maxError_, step.e->norm());
+    const int m = static_cast<int>(forces_);
+    if (m > 0) {
+      minForce_ = std::min(minForce_, step.a->head(m).minCoeff());
+      maxForce_ = std::max(maxForce_, step.a->head(m).maxCoeff());
+    }
+    if (inner_) inner_->record(step);
+  }
+  void end(int steps) override {
+    if (inner_) inner_->end(steps);
+  }
+  void flush() override {
+    if (inner_) inner_->flush();
+  }
+  void setCables(int m) { forces_ = m; }
+  double maxError() const { return maxError_; }
+  double minForce() const { return minForce_; }
+  double maxForce() const { return maxForce_; }
+
+ private:
+  RunRecorder* inner_;
+  int forces_ = 0;
+  double maxError_ = 0.0, minForce_ = 0.0, maxForce_ = 0.0;
+};
+
+// A trial that did not end by the run's own outcome (lost feedback, a stop signal): the session
+// stops there, so that a resumed session runs it again.
+struct SessionInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+bool interruptsSession(const OnlineResult& r) {
+  const std::string& why = r.safeStop.reason;
+  return r.safeStop.triggered && (why.rfind("stopped by", 0) == 0 || why.rfind("no valid feedback", 0) == 0);
+}
+
+bool sameTheta(const VecX& a, const VecX& b) {
+  if (a.size() != b.size()) return false;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    if (a[i] == b[i]) continue;  // also -inf == -inf (beta = 0)
+    if (!(std::abs(a[i] - b[i]) <= 1e-9 * (1.0 + std::abs(a[i])))) return false;
+  }
+  return true;
+}
+
+// Minimum jerk: s in [0, 1] -> (sigma, dsigma/ds).
+void minimumJerk(double s, double& sigma, double& dsigma) {
+  s = std::clamp(s, 0.0, 1.0);
+  sigma = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+  dsigma = 30.0 * s * s * (1.0 - s) * (1.0 - s);
+}
+
+}  // namespace
+
+Evaluation trialEvaluation(const TrialRecord& t) {
+  Evaluation e;
+  e.index = t.index;
+  e.iteration = t.iteration;
+  e.theta = t.theta;
+  e.success = t.success;
+  e.failureReason = t.failureReason;
+  e.PE = t.PE;
+  e.PC = t.PC;
+  e.PD = t.PD;
+  e.metrics.steps = t.steps;
+  e.metrics.PE = t.PE;
+  e.metrics.PC = t.PC;
+  e.metrics.PD = t.PD;
+  e.plannedSteps = t.plannedSteps;
+  e.wallTimeS = t.wallTimeS;
+  return e;
+}
+
+double returnToStart(const Experiment& ex, Robot& robot, const OnlineSettings& online, const VecX& q,
+                     double duration, double settle) {
+  const Model& model = *ex.model;
+  const double Ts = 1.0 / ex.run.frequency;
+  const bool realtime = online.realtime;
+  const Seconds origin = realtime ? monotonicNow() : 0.0;
+  robot.setClockOrigin(origin);
+  auto now = [&](Seconds virtualTime) { return realtime ? monotonicNow() - origin : virtualTime; };
+  Feedback fb(model);
+  ForwardKinematicsSolver fk(model, ex.sensing.fk);
+  Data data(model);
+  robot.advanceTo(now(0.0));
+  while (!robot.latest(fb)) {
+    if (!realtime || now(0.0) > online.watchdog.startupTimeout) return kNaN;
+    sleepUntil(monotonicNow() + 1e-3);
+  }
+  VecX qStart = q;  // warm start: the trials end near where they begin
+  if (!fk.solve(fb.lengths, fb.active, qStart).converged && !qStart.allFinite()) return kNaN;
+  const double maxAge = online.watchdog.maxAgePeriods * Ts;
+  unsigned long long lastSequence = fb.sequence;
+  Seconds lastArrival = now(0.0);
+  Command c(model);
+  c.period = Ts;
+  c.forces = model.fMin;  // pretension for winches that take a force feed-forward
+  VecX qc(model.n), qdc(model.n);
+  const int steps = static_cast<int>(std::ceil((duration + settle) / Ts));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * Ts;
+    if (realtime) sleepUntil(origin + t);
+    const Seconds wake = now(t);
+    robot.advanceTo(wake);
+    if (online.stopSignal && online.stopSignal->load()) return kNaN;
+    if (robot.latest(fb) && fb.sequence != lastSequence) {
+      lastSequence = fb.sequence;
+      lastArrival = wake;
+    }
+    if (wake - lastArrival > maxAge + 1e-9) return kNaN;  // the robot is gone: stop commanding it
+    // The lengths are for the end of this period.
+    double sigma = 1.0, dsigma = 0.0;
+    if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma);
+    qc = qStart + sigma * (q - qStart);
+    qdc = (duration > 0.0 ? dsigma / duration : 0.0) * (q - qStart);
+    updateCableKinematics(model, data, qc);
+    c.stamp = wake;
+    c.lengths = data.l;
+    c.rates.noalias() = data.L * qdc;
+    for (int j = 0; j < model.p; ++j) {
+      c.activePositions[j] = qc[model.activeDofs[j]];
+      c.activeRates[j] = qdc[model.activeDofs[j]];
+    }
+    c.qEstimate = qc;
+    c.feedbackSourceStamp = fb.sourceStamp;
+    robot.send(c);
+  }
+  VecX qEnd = q;
+  fk.solve(fb.lengths, fb.active, qEnd);
+  return (qEnd - q).norm();
+}
+
+TrialSessionResult runTrialSession(const Experiment& ex, Robot& robot, const OnlineSettings& online,
+                                   const TrialSettings& settings, const std::vector<TrialRecord>& previous,
+                                   const TrialCallbacks& callbacks) {
+  const Model& model = *ex.model;
+  const VecX q0 = ex.run.q0.size() ? ex.run.q0 : model.qInitial;
+  TrialSessionResult out;
+  OnlineRunner runner(ex, robot, online);
+  std::vector<TrialRecord>& trials = out.trials;
+  bool ranOne = false;
+  // The running-best normalisers of the trials so far, for the P printed after each trial.
+  Normalisers running;
+  bool haveRunning = false;
+
+  // One online trial with theta (or the record of it, resuming).
+  auto trial = [&](const VecX& theta, int iteration) -> TrialRecord {
+    const int index = static_cast<int>(trials.size());
+    if (index < static_cast<int>(previous.size())) {
+      const TrialRecord& done = previous[index];
+      if (!sameTheta(done.theta, theta))
+        throw ConfigError("--resume: trial " + std::to_string(index) +
+                          " in trials.csv has another theta than the search asks for now (a different "
+                          "experiment or learning section?)");
+      trials.push_back(done);
+      return done;
+    }
+    TrialRecord rec;
+    rec.index = index;
+    rec.iteration = iteration;
+    rec.theta = theta;
+    // Every trial starts from the start: the first of a fresh session is there already.
+    rec.returnErrorNorm = kNaN;
+    if (index > 0 || ranOne) {
+      rec.returnErrorNorm = returnToStart(ex, robot, online, q0, settings.returnDuration, settings.settleDuration);
+      if (!std::isfinite(rec.returnErrorNorm))
+        throw SessionInterrupted("the robot's feedback was lost (or a stop was requested) during the move back "
+                                 "to the start");
+    }
+    TrialMonitor monitor(callbacks.recorderFor ? callbacks.recorderFor(index) : nullptr);
+    monitor.setCables(model.m);
+    const OnlineResult r = runner.run(theta, &monitor);
+    if (callbacks.trialDone) callbacks.trialDone(index);
+    if (!ranOne) out.firstOnline = r;
+    ranOne = true;
+    if (interruptsSession(r)) throw SessionInterrupted(r.safeStop.reason);
+    const auto scoreStart = Clock::now();
+    rec.success = r.run.success;
+    rec.failureReason = r.run.failureReason;
+    rec.PE = r.run.metrics.PE;
+    rec.PC = r.run.metrics.PC;
+    rec.PD = r.run.metrics.PD;
+    rec.steps = r.run.metrics.steps;
+    rec.plannedSteps = runner.steps();
+    rec.maxErrorNorm = monitor.maxError();
+    rec.minCableForce = monitor.minForce();
+    rec.maxCableForce = monitor.maxForce();
+    rec.rmseNorm = r.run.metrics.rmse.size() ? r.run.metrics.rmse.norm() : kNaN;
+    rec.stepMeanUs = r.run.metrics.stepMeanUs;
+    rec.stepP99Us = r.run.metrics.stepP99Us;
+    rec.stepMaxUs = r.run.metrics.stepMaxUs;
+    rec.wallTimeS = r.run.wallTimeS;
+    // Evaluating P (eq 43) from the finished trial, as the paper timed it.
+    const Evaluation e = trialEvaluation(rec);
+    if (e.success) {
+      if (!haveRunning) running = {e.PE, e.PC, e.PD};
+      running.E = std::min(running.E, e.PE);
+      running.C = std::min(running.C, e.PC);
+      running.D = std::min(running.D, e.PD);
+      haveRunning = true;
+    }
+    (void)performance(e, running, ex.learning);
+    rec.scoreTimeUs = std::chrono::duration<double, std::micro>(Clock::now() - scoreStart).count();
+    trials.push_back(rec);
+    if (callbacks.afterTrial) callbacks.afterTrial(trials);
+    return rec;
+  };
+
+  try {
+    if (settings.learn) {
+      LearningSettings ls = ex.learning;
+      VecX lower, upper;
+      learningBounds(ex, lower, upper);
+      // --trials caps the search's budget.
+      const int free = static_cast<int>((lower.array() != upper.array()).count());
+      if (ls.method == LearningSettings::Method::ParticleSwarm)
+        ls.iterations = std::max(1, std::min(ls.iterations, settings.trials / std::max(1, ls.particles)));
+      else
+        ls.iterations = std::max(1, std::min(ls.iterations, (settings.trials - 1) / (2 * free + 1)));
+      const BatchFunction batch = [&](const std::vector<VecX>& thetas, int iteration) {
+        std::vector<Evaluation> evals;
+        for (const VecX& theta : thetas) evals.push_back(trialEvaluation(trial(theta, iteration)));
+        return evals;
+      };
+      out.learning = optimiseTheta(ls, ex.theta0, lower, upper, model.p > 0, ex.seed, batch);
+      out.learned = true;
+    } else {
+      for (int k = 0; k < settings.trials; ++k) trial(ex.theta0, 0);
+    }
+  } catch (const SessionInterrupted& e) {
+    out.interrupted = true;
+    out.interruption = e.what();
+  }
+  return out;
+}
+
+}  // namespace trispace
