@@ -1,0 +1,90 @@
+// Trial sessions (online/trials.hpp): the return move brings the robot back to where a fresh one
+// starts, and a resumed session asks for and gets what an uninterrupted one does.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/io/trials_io.hpp"
+#include "trispace/online/sim_robot.hpp"
+#include "trispace/online/trials.hpp"
+
+using namespace trispace;
+
+namespace {
+
+// Table I row 3, shortened, without sensor noise: every trial on the ideal robot is deterministic.
+Experiment shortStar(std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = {"duration=1.5", "sensing.length_noise_std=0"};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return loadExperiment(paths::sourceDir() + "/experiments/bmarm_star_row3.yaml", o);
+}
+
+std::unique_ptr<SimulatedRobot> robotFor(const Experiment& ex) {
+  auto r = std::make_unique<SimulatedRobot>(*ex.model, ex.plant, ex.sensing, ex.robot);
+  r->reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
+  return r;
+}
+
+OnlineSettings fast() {
+  OnlineSettings s;
+  s.realtime = false;
+  return s;
+}
+
+}  // namespace
+
+TEST(Trials, ReturnMoveRestoresTheStartSoTheNextTrialRepeatsTheFirst) {
+  const Experiment ex = shortStar();
+  auto robot = robotFor(ex);
+  TrialSettings ts;
+  ts.trials = 3;
+  ts.returnDuration = 2.0;
+  ts.settleDuration = 0.2;
+  const TrialSessionResult r = runTrialSession(ex, *robot, fast(), ts, {});
+  ASSERT_EQ(r.trials.size(), 3u);
+  EXPECT_FALSE(r.interrupted);
+  for (const auto& t : r.trials) EXPECT_TRUE(t.success) << t.failureReason;
+  // The trial ends away from the start (the star's first segments), the move brings it back.
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_LT(r.trials[k].returnErrorNorm, 1e-9);
+    EXPECT_NEAR(r.trials[k].PE, r.trials[0].PE, 1e-9 * r.trials[0].PE);
+    EXPECT_NEAR(r.trials[k].PC, r.trials[0].PC, 1e-9 * r.trials[0].PC);
+  }
+}
+
+TEST(Trials, LearningLowersPAndAResumedSessionContinuesTheSameSearch) {
+  const Experiment ex = shortStar({"learning.method=pso", "learning.particles=3", "learning.iterations=2"});
+  TrialSettings ts;
+  ts.trials = 6;
+  ts.learn = true;
+  ts.returnDuration = 1.0;
+  ts.settleDuration = 0.1;
+  auto robot = robotFor(ex);
+  const TrialSessionResult full = runTrialSession(ex, *robot, fast(), ts, {});
+  ASSERT_TRUE(full.learned);
+  ASSERT_EQ(full.trials.size(), 6u);
+  EXPECT_LE(full.learning.PStar, full.learning.P0);
+  // trials.csv round trip, then a new session (a new robot) from the first four.
+  const std::string path = ::testing::TempDir() + "/trispace_trials.csv";
+  {
+    std::ofstream csv(path);
+    csv << trialsCsvHeader(static_cast<int>(ex.theta0.size())) << "\n";
+    for (int k = 0; k < 4; ++k) csv << trialsCsvRow(full.trials[k]) << "\n";
+  }
+  const std::vector<TrialRecord> previous = readTrialsCsv(path);
+  ASSERT_EQ(previous.size(), 4u);
+  auto fresh = robotFor(ex);
+  const TrialSessionResult resumed = runTrialSession(ex, *fresh, fast(), ts, previous);
+  ASSERT_EQ(resumed.trials.size(), 6u);
+  for (int k = 4; k < 6; ++k) {
+    EXPECT_LT((resumed.trials[k].theta - full.trials[k].theta).norm(), 1e-12) << k;
+    EXPECT_NEAR(resumed.trials[k].PE, full.trials[k].PE, 1e-9 * full.trials[k].PE) << k;
+  }
+  EXPECT_NEAR(resumed.learning.PStar, full.learning.PStar, 1e-9 * full.learning.PStar);
+  // A record that does not belong to this search is refused.
+  std::vector<TrialRecord> wrong = previous;
+  wrong[1].theta[0] += 0.5;
+  auto other = robotFor(ex);
+  EXPECT_THROW(runTrialSession(ex, *other, fast(), ts, wrong), ConfigError);
+}
