@@ -123,6 +123,9 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
     const ros::Time now = ros::Time::now();
     cableMsg.header.stamp = now;
     for (int i = 0; i < model.m; ++i) cableMsg.position[i] = sample.lengths[i];
+    // Load cells (robot.load_cells): the measured tensions as effort.
+    cableMsg.effort.resize(sample.hasTensions ? model.m : 0);
+    for (int i = 0; sample.hasTensions && i < model.m; ++i) cableMsg.effort[i] = sample.tensions[i];
     if (model.p > 0) {
       jointMsg.header.stamp = now;
       for (int j = 0; j < model.p; ++j) jointMsg.position[j] = sample.active[j];
