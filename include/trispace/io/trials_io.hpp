@@ -1,5 +1,5 @@
 #pragma once
-// What a trial session writes (`trispace run --trials N [--learn]`, docs/online.md): DIR/trials.csv,
+// What a trial session writes (`trispace run --trials N [--learn]`, docs/trials.md): DIR/trials.csv,
 // one row per finished trial, appended as each ends, and DIR/learn.json (learn's keys plus
 // `trials`), rewritten after every trial; --resume DIR reads trials.csv back.
 
