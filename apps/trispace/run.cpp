@@ -93,7 +93,8 @@ void registerRun(CLI::App& app) {
     std::string dir = opts->output.empty() ? "results/" + ex.name + "-run" : opts->output;
     if (!opts->trials.resume.empty()) dir = opts->trials.resume;
     const bool session = opts->trials.trials > 0 || opts->trials.learn || !opts->trials.resume.empty();
-    if (session && opts->trials.trials == 0) opts->trials.trials = ex.learning.particles * ex.learning.iterations;
+    // Without --trials: the search's own budget (learning), or one trial.
+    if (session && opts->trials.trials == 0) opts->trials.trials = opts->trials.learn ? (1 << 30) : 1;
     OnlineSettings settings;
     settings.realtime = opts->robot == "ros" ? !opts->asFast : opts->realtime;
     if (opts->robot == "ros" && opts->asFast)
