@@ -458,8 +458,9 @@ void readRobot(const YamlNode& node, Experiment& ex) {
   }
   if (node.has("encoder")) {
     const YamlNode e = node["encoder"];
-    e.allowKeys({"resolution", "noise_std"});
+    e.allowKeys({"resolution", "noise_std", "stretch_compensation"});
     if (e.has("resolution")) r.sensors.encoderResolution = e["resolution"].asPositive();
+    if (e.has("stretch_compensation")) r.sensors.stretchCompensation = e["stretch_compensation"].asBool();
     if (e.has("noise_std")) r.sensors.encoderNoiseStd = e["noise_std"].asNonNegative();
   }
   if (node.has("load_cells")) {

@@ -210,6 +210,7 @@ void RobotPlant::measure(Feedback& out) noexcept {
     // The encoders read the winches, not the stretched cables: replace s1(q) by w, keep the noise.
     updateCableKinematics(*truth_, data_, q_);
     out.lengths += w_ - data_.l;
+    if (s.stretchCompensation) out.lengths += tension_ / robot_.cables.stiffness;
   }
   if (s.encoderNoiseStd > 0.0)
     for (int i = 0; i < model_.m; ++i) out.lengths[i] += s.encoderNoiseStd * normal_(hardwareRng_);

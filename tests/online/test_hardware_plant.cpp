@@ -301,6 +301,16 @@ TEST(HardwarePlant, EncodersReadTheWinchesAndLoadCellsTheTension) {
   }
   // The arm hangs on its cables: some carry it.
   EXPECT_GT(fb.tensions.maxCoeff(), 1.0);
+
+  // A drive that corrects its encoder by the load cell reports the stretched length: s1(q) up to
+  // the damping of the motion left.
+  r.sensors.stretchCompensation = true;
+  RobotPlant corrected(model, lengthMode(), SensingSettings{}, r);
+  corrected.reset(q0(), VecX::Zero(4), 1);
+  corrected.sample(fb);
+  const VecX lc = lengthsAt(corrected.truth(), corrected.q());
+  for (int i = 0; i < model.m; ++i)
+    if (fb.tensions[i] > 0.0) EXPECT_NEAR(fb.lengths[i], lc[i], 5e-6) << i;
 }
 
 TEST(HardwarePlant, ExperimentRobotSectionIsReadAndChecked) {

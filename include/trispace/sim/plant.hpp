@@ -66,6 +66,7 @@ struct RobotWinch {               // each winch's position loop (the motor drive
 struct RobotSensors {
   double encoderResolution = 0.0;  // m per count of the cable-length encoders (0: continuous)
   double encoderNoiseStd = 0.0;    // m, added before quantisation
+  bool stretchCompensation = false;  // elastic cables: report w + T / k (the drive corrects by its load cell)
   bool loadCells = false;          // publish measured tensions
   double loadCellNoiseStd = 0.0;   // N
 };
