@@ -13,6 +13,7 @@ void registerRun(CLI::App& app);
 void registerVirtualRobot(CLI::App& app);
 void registerLearn(CLI::App& app);
 void registerStudy(CLI::App& app);
+void registerWorkspace(CLI::App& app);
 
 // Runs tools/plot.py on a directory (see plot.cpp); returns its exit code.
 int runPlotScript(const std::string& directory, const std::string& output);

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cluster.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trispace/io/experiment_io.hpp"
@@ -36,18 +37,21 @@ void registerLearn(CLI::App& app) {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
     const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
     const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
-    ProgressBar bar("learn " + ex.name, !opts->quiet);
+    // Under mpirun every rank runs the same search and evaluates its share of each batch.
+    const auto sharing = cluster::size() > 1 ? cluster::makeEvaluationSharing() : nullptr;
+    ProgressBar bar("learn " + ex.name, !opts->quiet && cluster::root());
     const LearnOutputs out = learnAndCompare(ex, jobs, [&](const LearningProgress& p) {
       std::ostringstream extra;
       extra << "iteration " << p.iteration << "/" << p.iterations << ", " << p.evaluations << " evaluations, best P "
             << std::setprecision(4) << p.bestP;
       bar.update(p.evaluations, p.plannedEvaluations, extra.str());
-    });
+    }, sharing.get());
     bar.finish();
+    if (!cluster::root()) return;
     writeLearnOutputs(dir, ex, out);
     const LearningResult& l = out.learning;
     std::cout << std::setprecision(4) << ex.name << ": learned theta in " << l.iterationsRun << " iterations ("
-              << l.evaluations.size() << " evaluations, " << l.wallTimeS << " s on " << jobs << " jobs; "
+              << l.evaluations.size() << " evaluations, " << l.wallTimeS << " s on " << cluster::describe() << " x " << jobs << " jobs; "
               << l.stopReason << ")\n  P(theta0) = " << l.P0 << "  ->  P(theta*) = " << l.PStar << "\n  theta* = ["
               << l.thetaStar.transpose() << "]\n";
     std::cout << "before learning:\n";

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cluster.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trispace/io/experiment_io.hpp"
@@ -20,6 +21,34 @@ struct StudyOptions {
   int jobs = 0;
   bool quiet = false, noPlots = false;
 };
+
+// The table lines of the rows one rank learned: "index\n" then each line as "size\nbytes".
+std::string packLines(const std::vector<std::pair<size_t, StudyTableLines>>& rows) {
+  std::string out;
+  for (const auto& [i, l] : rows) {
+    out += std::to_string(i) + "\n";
+    for (const std::string* s : {&l.markdown, &l.learning, &l.csv}) out += std::to_string(s->size()) + "\n" + *s;
+  }
+  return out;
+}
+
+void unpackLines(const std::string& in, std::vector<StudyTableLines>& rows) {
+  size_t at = 0;
+  auto number = [&] {
+    const size_t nl = in.find('\n', at);
+    const size_t v = std::stoull(in.substr(at, nl - at));
+    at = nl + 1;
+    return v;
+  };
+  while (at < in.size()) {
+    StudyTableLines& l = rows.at(number());
+    for (std::string* s : {&l.markdown, &l.learning, &l.csv}) {
+      const size_t n = number();
+      *s = in.substr(at, n);
+      at += n;
+    }
+  }
+}
 
 }  // namespace
 
@@ -37,12 +66,15 @@ void registerStudy(CLI::App& app) {
     const Study study = loadStudy(opts->study);
     const std::string dir = opts->output.empty() ? "results/" + study.name : opts->output;
     const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
-    std::vector<StudyRowResult> results;
-    for (const auto& row : study.rows) {
+    // Under mpirun, row i is learned by rank i mod size; rank 0 gathers the table lines.
+    std::vector<std::pair<size_t, StudyTableLines>> mine;
+    for (size_t i = 0; i < study.rows.size(); ++i) {
+      if (static_cast<int>(i % static_cast<size_t>(cluster::size())) != cluster::rank()) continue;
+      const StudyRow& row = study.rows[i];
       std::vector<std::string> overrides = row.overrides;
       overrides.insert(overrides.end(), opts->overrides.begin(), opts->overrides.end());
       StudyRowResult r{row, loadExperiment(row.experimentPath, overrides), {}};
-      ProgressBar bar(row.name, !opts->quiet);
+      ProgressBar bar(row.name, !opts->quiet && cluster::size() == 1);
       r.outputs = learnAndCompare(r.experiment, jobs, [&](const LearningProgress& p) {
         std::ostringstream extra;
         extra << "iteration " << p.iteration << "/" << p.iterations << ", best P " << p.bestP;
@@ -53,11 +85,15 @@ void registerStudy(CLI::App& app) {
       std::cout << row.name << ": P " << r.outputs.learning.P0 << " -> " << r.outputs.learning.PStar << " ("
                 << r.outputs.learning.wallTimeS << " s); before " << (r.outputs.before.success ? "success" : "FAILURE")
                 << ", after " << (r.outputs.after.success ? "success" : "FAILURE") << "\n";
-      results.push_back(std::move(r));
+      mine.emplace_back(i, studyTableLines(r));
     }
+    const std::vector<std::string> parts = cluster::gather(packLines(mine));
+    if (!cluster::root()) return;
+    std::vector<StudyTableLines> lines(study.rows.size());
+    for (const std::string& part : parts) unpackLines(part, lines);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::ofstream(dir + "/table.md") << studyTableMarkdown(study, results, wall);
-    std::ofstream(dir + "/table.csv") << studyTableCsv(results);
+    std::ofstream(dir + "/table.md") << studyTableMarkdown(study, lines, wall);
+    std::ofstream(dir + "/table.csv") << studyTableCsv(lines);
     std::cout << "wrote " << dir << "/table.md and table.csv (" << wall << " s)\n";
     if (!opts->noPlots) {
       const int code = runPlotScript(dir, "");

@@ -35,6 +35,7 @@ Manipulability::Manipulability(const Model& model)
 double Manipulability::evaluate(const Model& model, const Data& data, bool withGradient) noexcept {
   gradient_.setZero();
   value_ = 0.0;
+  ratio_ = 0.0;
   if (nm_ == 0 || m_ <= nm_) return value_;  // no actuation redundancy: K is not defined
   for (int j = 0; j < nm_; ++j) LM_.col(j) = data.L.col(dofs_[j]);
   gram_.noalias() = LM_.transpose() * LM_;
@@ -43,6 +44,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   const double lmin = eigValues_[0], lmax = eigValues_[nm_ - 1];
   if (!(lmax > 0.0) || !(lmin > 1e-24 * lmax)) return value_;  // rank deficient: K = 0
   const double smin = std::sqrt(lmin), smax = std::sqrt(lmax);
+  ratio_ = smin / smax;
   vMin_ = eigVectors_.col(0);
   vMax_ = eigVectors_.col(nm_ - 1);
   uMin_.noalias() = LM_ * vMin_;

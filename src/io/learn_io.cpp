@@ -8,9 +8,10 @@
 
 namespace trispace {
 
-LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress) {
+LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress,
+                             EvaluationSharing* sharing) {
   LearnOutputs out;
-  out.learning = learnTheta(experiment, jobs, progress);
+  out.learning = learnTheta(experiment, jobs, progress, sharing);
   Simulation sim = experiment.makeSimulation();
   out.before = sim.run(out.learning.theta0, experiment.seed, true);
   out.after = sim.run(out.learning.thetaStar, experiment.seed, true);

@@ -81,13 +81,11 @@ Study loadStudy(const std::string& path) {
   return study;
 }
 
-std::string studyTableCsv(const std::vector<StudyRowResult>& rows) {
-  std::ostringstream s;
-  s << "robot,trajectory,success_before,success_after,rmse_x_before,rmse_y_before,rmse_z_before,rmse_x_after,"
-       "rmse_y_after,rmse_z_after,force_before,force_after,direct_before,direct_after,controller_time_s,"
-       "net_time_s,learning_time_s,P0,P_star,evaluations\n";
-  s << std::setprecision(6);
-  for (const auto& r : rows) {
+StudyTableLines studyTableLines(const StudyRowResult& r) {
+  StudyTableLines lines;
+  {
+    std::ostringstream s;
+    s << std::setprecision(6);
     const RunMetrics& b = r.outputs.before.metrics;
     const RunMetrics& a = r.outputs.after.metrics;
     auto val = [&](double v) -> std::string { return std::isfinite(v) ? std::to_string(v) : ""; };
@@ -99,11 +97,51 @@ std::string studyTableCsv(const std::vector<StudyRowResult>& rows) {
       << val(r.outputs.learning.wallTimeS) << ","
       << val(r.outputs.learning.P0) << "," << val(r.outputs.learning.PStar) << "," << r.outputs.learning.evaluations.size()
       << "\n";
+    lines.csv = s.str();
   }
-  return s.str();
+  std::ostringstream s;
+  const RunResult& before = r.outputs.before;
+  const RunResult& after = r.outputs.after;
+  auto rmse = [&](const RunResult& run, const std::optional<VecX>& paper, bool paperFailed) {
+    std::string ours;
+    if (!run.success) ours = "Fail (t = " + fmt(run.failureTime, 3, false) + " s)";
+    else
+      for (int i = 0; i < 3 && i < run.metrics.rmse.size(); ++i) ours += (i ? ", " : "") + fmt(run.metrics.rmse[i]);
+    std::string theirs = paperFailed ? "Fail" : "-";
+    if (paper && !paperFailed) theirs = fmt((*paper)[0]) + ", " + fmt((*paper)[1]) + ", " + fmt((*paper)[2]);
+    return ours + " / " + theirs;
+  };
+  auto num = [&](const RunResult& run, double ours, const std::optional<double>& paper, bool paperFailed) {
+    const std::string o = run.success ? fmt(ours, 3, false) : "Fail";
+    return o + " / " + (paperFailed ? std::string("Fail") : fmtOpt(paper));
+  };
+  const bool direct = r.experiment.model->p > 0;
+  s << "| " << r.row.robot << " | " << r.row.trajectory << " | " << rmse(before, r.row.paper.rmseBefore, r.row.paper.failedBefore)
+    << " | " << rmse(after, r.row.paper.rmseAfter, false) << " | "
+    << num(before, before.metrics.avgCableForceNorm, r.row.paper.forceBefore, false) << " | "
+    << num(after, after.metrics.avgCableForceNorm, r.row.paper.forceAfter, false) << " | "
+    << (direct ? num(before, before.metrics.avgDirectNorm, r.row.paper.directBefore, r.row.paper.failedBefore) : "- / -")
+    << " | " << (direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -") << " | "
+    << fmt(before.metrics.stepMeanUs * 1e-6, 2) << " / " << fmtOpt(r.row.paper.controllerTime) << " | "
+    << fmt(before.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " | "
+    << fmt(r.outputs.learning.wallTimeS, 3, false) << " |\n";
+  lines.markdown = s.str();
+  lines.learning = "- " + r.row.robot + " " + r.row.trajectory + ": " + fmt(r.outputs.learning.P0, 4, false) + " -> " +
+                   fmt(r.outputs.learning.PStar, 4, false) + " (" + std::to_string(r.outputs.learning.evaluations.size()) +
+                   " evaluations, " + fmt(r.outputs.learning.wallTimeS, 3, false) + " s)\n";
+  return lines;
 }
 
-std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowResult>& rows, double wallTimeS) {
+std::string studyTableCsv(const std::vector<StudyTableLines>& rows) {
+  std::string s =
+      "robot,trajectory,success_before,success_after,rmse_x_before,rmse_y_before,rmse_z_before,rmse_x_after,"
+      "rmse_y_after,rmse_z_after,force_before,force_after,direct_before,direct_after,controller_time_s,"
+      "net_time_s,learning_time_s,P0,P_star,evaluations\n";
+  for (const auto& r : rows) s += r.csv;
+  return s;
+}
+
+std::string studyTableMarkdown(const Study& study, const std::vector<StudyTableLines>& rows, double wallTimeS) {
   std::ostringstream s;
   s << "# " << study.name << "\n\n";
   if (!study.description.empty()) s << study.description << "\n\n";
@@ -113,38 +151,9 @@ std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowRes
   s << "| Robot | Trajectory | RMSE before (x, y, z) | RMSE after (x, y, z) | Cable force before | Cable force after | "
        "Direct before | Direct after | Controller time (s) | Net time (s) | Learning (s) |\n";
   s << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : rows) {
-    const RunResult& before = r.outputs.before;
-    const RunResult& after = r.outputs.after;
-    auto rmse = [&](const RunResult& run, const std::optional<VecX>& paper, bool paperFailed) {
-      std::string ours;
-      if (!run.success) ours = "Fail (t = " + fmt(run.failureTime, 3, false) + " s)";
-      else
-        for (int i = 0; i < 3 && i < run.metrics.rmse.size(); ++i) ours += (i ? ", " : "") + fmt(run.metrics.rmse[i]);
-      std::string theirs = paperFailed ? "Fail" : "-";
-      if (paper && !paperFailed) theirs = fmt((*paper)[0]) + ", " + fmt((*paper)[1]) + ", " + fmt((*paper)[2]);
-      return ours + " / " + theirs;
-    };
-    auto num = [&](const RunResult& run, double ours, const std::optional<double>& paper, bool paperFailed) {
-      const std::string o = run.success ? fmt(ours, 3, false) : "Fail";
-      return o + " / " + (paperFailed ? std::string("Fail") : fmtOpt(paper));
-    };
-    const bool direct = r.experiment.model->p > 0;
-    s << "| " << r.row.robot << " | " << r.row.trajectory << " | " << rmse(before, r.row.paper.rmseBefore, r.row.paper.failedBefore)
-      << " | " << rmse(after, r.row.paper.rmseAfter, false) << " | "
-      << num(before, before.metrics.avgCableForceNorm, r.row.paper.forceBefore, false) << " | "
-      << num(after, after.metrics.avgCableForceNorm, r.row.paper.forceAfter, false) << " | "
-      << (direct ? num(before, before.metrics.avgDirectNorm, r.row.paper.directBefore, r.row.paper.failedBefore) : "- / -")
-      << " | " << (direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -") << " | "
-      << fmt(before.metrics.stepMeanUs * 1e-6, 2) << " / " << fmtOpt(r.row.paper.controllerTime) << " | "
-      << fmt(before.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " | "
-      << fmt(r.outputs.learning.wallTimeS, 3, false) << " |\n";
-  }
+  for (const auto& r : rows) s << r.markdown;
   s << "\nLearning: P(theta0) -> P(theta*) per row (lower is better; evaluations):\n\n";
-  for (const auto& r : rows)
-    s << "- " << r.row.robot << " " << r.row.trajectory << ": " << fmt(r.outputs.learning.P0, 4, false) << " -> "
-      << fmt(r.outputs.learning.PStar, 4, false) << " (" << r.outputs.learning.evaluations.size() << " evaluations, "
-      << fmt(r.outputs.learning.wallTimeS, 3, false) << " s)\n";
+  for (const auto& r : rows) s << r.learning;
   s << "\nWhole study: " << fmt(wallTimeS, 4, false) << " s wall time.\n";
   return s.str();
 }

@@ -241,7 +241,8 @@ double performance(const Evaluation& e, const Normalisers& n, const LearningSett
   return p;
 }
 
-Evaluator::Evaluator(const Experiment& experiment, int jobs) : experiment_(experiment) {
+Evaluator::Evaluator(const Experiment& experiment, int jobs, EvaluationSharing* sharing)
+    : experiment_(experiment), sharing_(sharing) {
   jobs = std::max(1, jobs);
   for (int j = 0; j < jobs; ++j)
     sims_.push_back(std::make_unique<Simulation>(experiment.model, experiment.trajectory, experiment.controller,
@@ -263,9 +264,13 @@ std::uint64_t Evaluator::noiseSeed(int evaluation, int iteration) const {
 std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int iteration) {
   std::vector<Evaluation> out(thetas.size());
   const int first = done_;
+  std::vector<size_t> here;
+  for (size_t k = 0; k < thetas.size(); ++k)
+    if (!sharing_ || sharing_->evaluatesHere(static_cast<int>(k), static_cast<int>(thetas.size()))) here.push_back(k);
   std::atomic<size_t> next{0};
   auto worker = [&](Simulation& sim) {
-    for (size_t k = next.fetch_add(1); k < thetas.size(); k = next.fetch_add(1)) {
+    for (size_t h = next.fetch_add(1); h < here.size(); h = next.fetch_add(1)) {
+      const size_t k = here[h];
       Evaluation& e = out[k];
       e.index = first + static_cast<int>(k);
       e.iteration = iteration;
@@ -281,7 +286,7 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
       e.wallTimeS = r.wallTimeS;
     }
   };
-  const size_t threads = std::min(sims_.size(), thetas.size());
+  const size_t threads = std::min(sims_.size(), here.size());
   if (threads <= 1) {
     worker(*sims_[0]);
   } else {
@@ -289,6 +294,7 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
     for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, std::ref(*sims_[t]));
     for (auto& th : pool) th.join();
   }
+  if (sharing_) sharing_->share(out);
   done_ += static_cast<int>(thetas.size());
   return out;
 }
@@ -413,8 +419,8 @@ LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, cons
   return result;
 }
 
-LearningResult learnTheta(const Experiment& ex, int jobs, const LearningCallback& progress) {
-  Evaluator evaluator(ex, jobs);
+LearningResult learnTheta(const Experiment& ex, int jobs, const LearningCallback& progress, EvaluationSharing* sharing) {
+  Evaluator evaluator(ex, jobs, sharing);
   VecX lower, upper;
   learningBounds(ex, lower, upper);
   const BatchFunction batch = [&](const std::vector<VecX>& thetas, int iteration) {

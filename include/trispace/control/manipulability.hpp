@@ -22,6 +22,8 @@ class Manipulability {
   double evaluate(const Model& model, const Data& data, bool withGradient) noexcept;
 
   double value() const { return value_; }
+  // sigma_min / sigma_max of L_M at the last evaluate (0 when rank deficient or not redundant).
+  double conditionRatio() const { return ratio_; }
   const VecX& gradient() const { return gradient_; }
   // The dofs whose columns form L_M.
   const std::vector<int>& cableDofs() const { return dofs_; }
@@ -29,7 +31,7 @@ class Manipulability {
  private:
   std::vector<int> dofs_;
   int m_ = 0, nm_ = 0;
-  double value_ = 0.0;
+  double value_ = 0.0, ratio_ = 0.0;
   VecX gradient_;
   CableHessianWorkspace hessian_;
   MatX LM_, dLM_, gram_;

@@ -15,8 +15,10 @@ struct LearnOutputs {
   RunResult before, after;  // full runs with theta0 and theta*, on the experiment's own noise seed
 };
 
-// Learns theta, then runs theta0 and theta* again with full logs.
-LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress = {});
+// Learns theta (each batch spread over processes by `sharing`, when given), then runs theta0 and
+// theta* again with full logs.
+LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress = {},
+                             EvaluationSharing* sharing = nullptr);
 
 nlohmann::json learnSummary(const Experiment& experiment, const LearnOutputs& outputs);
 

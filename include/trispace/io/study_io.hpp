@@ -38,8 +38,15 @@ struct StudyRowResult {
   LearnOutputs outputs;
 };
 
+// One row's lines of the tables: its Markdown table row, its learning line and its CSV row. Rows
+// learned by other processes arrive as these lines.
+struct StudyTableLines {
+  std::string markdown, learning, csv;
+};
+StudyTableLines studyTableLines(const StudyRowResult& row);
+
 // Markdown and CSV tables: ours beside the paper's, the Table II columns.
-std::string studyTableMarkdown(const Study& study, const std::vector<StudyRowResult>& rows, double wallTimeS);
-std::string studyTableCsv(const std::vector<StudyRowResult>& rows);
+std::string studyTableMarkdown(const Study& study, const std::vector<StudyTableLines>& rows, double wallTimeS);
+std::string studyTableCsv(const std::vector<StudyTableLines>& rows);
 
 }  // namespace trispace

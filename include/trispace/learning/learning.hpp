@@ -43,10 +43,22 @@ struct Normalisers {
 // Terms whose normaliser is 0 (no direct actuation: P_D = P_D* = 0) are left out.
 double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s);
 
-// Runs batches of thetas on `jobs` threads, each with its own Simulation.
+// Spreads each batch's evaluations over several processes (the MPI adapter, mpi/, implements it):
+// this process runs the evaluations k of the batch with evaluatesHere(k, size), then share() fills
+// in the others from the processes that ran them, so that every process holds the whole batch
+// and the search goes on identically everywhere.
+class EvaluationSharing {
+ public:
+  virtual ~EvaluationSharing() = default;
+  virtual bool evaluatesHere(int k, int size) const = 0;
+  virtual void share(std::vector<Evaluation>& batch) = 0;
+};
+
+// Runs batches of thetas on `jobs` threads, each with its own Simulation (and, given a sharing,
+// only this process's part of each batch).
 class Evaluator {
  public:
-  Evaluator(const Experiment& experiment, int jobs);
+  Evaluator(const Experiment& experiment, int jobs, EvaluationSharing* sharing = nullptr);
   ~Evaluator();
   // Evaluates every theta; evaluation k of the whole search (counting across batches), made in
   // iteration i, uses the noise stream noiseSeed(k, i). Results come back in the order of `thetas`.
@@ -57,6 +69,7 @@ class Evaluator {
 
  private:
   const Experiment& experiment_;
+  EvaluationSharing* sharing_;
   std::vector<std::unique_ptr<Simulation>> sims_;
   int done_ = 0;
 };
@@ -95,6 +108,7 @@ LearningResult optimiseTheta(const LearningSettings& settings, const VecX& theta
 void learningBounds(const Experiment& experiment, VecX& lower, VecX& upper);
 
 // Learns theta for the experiment (which must have a learning section or use the defaults).
-LearningResult learnTheta(const Experiment& experiment, int jobs, const LearningCallback& progress = {});
+LearningResult learnTheta(const Experiment& experiment, int jobs, const LearningCallback& progress = {},
+                          EvaluationSharing* sharing = nullptr);
 
 }  // namespace trispace
