@@ -162,7 +162,7 @@ void PointEvaluator::evaluate(const Eigen::Ref<const VecX>& q, PointResult& out)
   }
   if (c & kWrenchClosure) {
     const double ratio = manipulability_.conditionRatio();
-    out.tensionFactor = ratio > 0.0 ? tensionFactor() : 0.0;
+    out.tensionFactor = model_.passiveDofs.empty() ? kNaN : ratio > 0.0 ? tensionFactor() : 0.0;
     out.wrenchClosure = out.tensionFactor > settings_.tolerance;
   }
   if (c & kInterference) {
