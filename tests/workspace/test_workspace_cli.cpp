@@ -1,0 +1,119 @@
+// trispace workspace, study and learn give the same outputs on 1 process and under mpirun -np N
+// (loopback only). The mpirun cases skip when mpirun is not installed.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "support/files_and_cli.hpp"
+
+namespace trispace {
+namespace {
+
+using test::readFile;
+using test::runCli;
+using test::scratchDir;
+using test::shellQuote;
+
+bool haveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+// mpirun -np N trispace ARGS on this machine only; returns the exit code.
+int runMpi(int ranks, const std::vector<std::string>& args, const std::string& scratch) {
+  std::string cmd = "OMPI_MCA_btl=self,vader OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
+                    "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
+                    shellQuote(TRISPACE_CLI);
+  for (const auto& a : args) cmd += " " + shellQuote(a);
+  cmd += " >" + shellQuote(scratch + "/mpi_out.txt") + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+nlohmann::json withoutTimes(const std::string& path) {
+  nlohmann::json j = nlohmann::json::parse(readFile(path));
+  for (const char* k : {"wall_time_s", "points_per_second", "ranks", "jobs_per_rank"}) j.erase(k);
+  return j;
+}
+
+const std::string kGrid = "q1=-1:1:7,q2=-1:1:5,q4=-1:1:9";
+
+TEST(WorkspaceCli, WritesOneRowPerPointAndASummary) {
+  const std::string dir = scratchDir("ws_single");
+  const auto r = runCli({"workspace", paths::sourceDir() + "/models/bmarm.yaml", "--grid", kGrid, "-o", dir + "/out",
+                         "--no-plots", "-q", "-j", "2"}, dir);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string csv = readFile(dir + "/out/workspace.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7 * 5 * 9 + 1);
+  const nlohmann::json s = nlohmann::json::parse(readFile(dir + "/out/summary.json"));
+  EXPECT_EQ(s["points"], 315);
+  // The initial state (q1 = 0.18 is not on the grid, but the grid's centre is near it) is
+  // statically feasible, and the grid reaches configurations that are not.
+  const double f = s["fraction"]["static"];
+  EXPECT_GT(f, 0.0);
+  EXPECT_LT(f, 1.0);
+}
+
+TEST(WorkspaceCli, BadGridSpecIsAClearError) {
+  const std::string dir = scratchDir("ws_bad");
+  const auto r = runCli({"workspace", paths::sourceDir() + "/models/bmarm.yaml", "--grid", "q7=0:1:3", "-o",
+                         dir + "/out", "--no-plots"}, dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--grid: 'q7=0:1:3': 'q7' is not a joint coordinate of BMArm (it has q1..q4)"),
+            std::string::npos) << r.err;
+  const auto c = runCli({"workspace", paths::sourceDir() + "/models/bmarm.yaml", "--grid", "q1=0:1:3", "--conditions",
+                         "static,reach", "-o", dir + "/out", "--no-plots"}, dir);
+  EXPECT_EQ(c.exitCode, 2);
+  EXPECT_NE(c.err.find("unknown condition 'reach'"), std::string::npos) << c.err;
+}
+
+TEST(WorkspaceCli, ThreeRanksGiveTheOneProcessOutputs) {
+  if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
+  const std::string dir = scratchDir("ws_mpi");
+  const std::string model = paths::sourceDir() + "/models/bmarm.yaml";
+  const auto one = runCli({"workspace", model, "--grid", kGrid, "-o", dir + "/one", "--no-plots", "-q", "-j", "2"}, dir);
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  ASSERT_EQ(runMpi(3, {"workspace", model, "--grid", kGrid, "-o", dir + "/three", "--no-plots", "-q", "-j", "1"}, dir), 0)
+      << readFile(dir + "/mpi_out.txt");
+  EXPECT_EQ(readFile(dir + "/one/workspace.csv"), readFile(dir + "/three/workspace.csv"));
+  EXPECT_EQ(withoutTimes(dir + "/one/summary.json"), withoutTimes(dir + "/three/summary.json"));
+}
+
+// table.md without what the clock decides: the last three cells of each row, the seconds of each
+// learning line, and the whole study's wall time.
+std::string withoutTimings(const std::string& table) {
+  std::string t = std::regex_replace(table, std::regex(R"((\|[^|\n]*){3}\|\n)"), "|\n");
+  t = std::regex_replace(t, std::regex(R"(evaluations, [^ ]+ s\))"), "evaluations)");
+  return std::regex_replace(t, std::regex(R"(Whole study: .*)"), "");
+}
+
+TEST(StudyCli, TwoRanksGiveTheOneProcessTable) {
+  if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
+  const std::string dir = scratchDir("study_mpi");
+  const std::string ex = paths::sourceDir() + "/experiments/table2/";
+  std::string study = "name: tiny\nrows:\n";
+  for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
+    study += std::string("  - name: ") + row + "\n    experiment: " + ex + row + ".yaml\n    set: [learning.iterations=1]\n";
+  test::writeFile(dir + "/tiny.yaml", study);
+  const auto one = runCli({"study", dir + "/tiny.yaml", "-o", dir + "/one", "--no-plots", "-q", "-j", "2"}, dir);
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  ASSERT_EQ(runMpi(2, {"study", dir + "/tiny.yaml", "-o", dir + "/two", "--no-plots", "-q", "-j", "1"}, dir), 0)
+      << readFile(dir + "/mpi_out.txt");
+  const std::string a = readFile(dir + "/one/table.md"), b = readFile(dir + "/two/table.md");
+  EXPECT_NE(a.find("| bmarm_star | "), std::string::npos) << a;
+  EXPECT_EQ(withoutTimings(a), withoutTimings(b));
+  for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
+    EXPECT_EQ(readFile(dir + "/one/" + row + "/iterations.csv"), readFile(dir + "/two/" + row + "/iterations.csv")) << row;
+}
+
+TEST(LearnCli, TwoRanksGiveTheOneProcessSearch) {
+  if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
+  const std::string dir = scratchDir("learn_mpi");
+  const std::string ex = paths::sourceDir() + "/experiments/table2/bmarm_star.yaml";
+  const auto one = runCli({"learn", ex, "--set", "learning.iterations=2", "-o", dir + "/one", "-q", "-j", "2"}, dir);
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  ASSERT_EQ(runMpi(2, {"learn", ex, "--set", "learning.iterations=2", "-o", dir + "/two", "-q", "-j", "1"}, dir), 0)
+      << readFile(dir + "/mpi_out.txt");
+  EXPECT_EQ(readFile(dir + "/one/iterations.csv"), readFile(dir + "/two/iterations.csv"));
+}
+
+}  // namespace
+}  // namespace trispace
