@@ -4,7 +4,8 @@
 DIR is one of
   a run directory    (log.csv, summary.json)          written by `trispace simulate`,
   a learn directory  (learn.json, iterations.csv, before/, after/)  by `trispace learn`,
-  a study directory  (table.md or table.csv, one learn directory per row)  by `trispace study`.
+  a study directory  (table.md or table.csv, one learn directory per row)  by `trispace study`,
+  a workspace directory (workspace.csv, summary.json)  by `trispace workspace`.
 PNGs go into OUTDIR (default: DIR); the paths written are printed one per line. What each
 figure shows: docs/plots.md.
 
@@ -849,7 +850,95 @@ def plot_study_overview(directory, rows, out):
 # ---------------------------------------------------------------------------------------------
 
 
+WORKSPACE_CONDITIONS = [("static", "statically feasible"), ("wrench_closure", "wrench closure"),
+                        ("interference_free", "interference-free")]
+WORKSPACE_METRICS = [("capacity_margin", "capacity margin"), ("tension_factor", "tension factor"),
+                     ("min_distance", "smallest distance (m)"), ("manipulability", "manipulability K"),
+                     ("condition_number", "condition number of L_M")]
+MAX_SCATTER_POINTS = 40000
+
+
+def read_workspace(directory):
+    """Columns of workspace.csv by name (rows in grid-index order) and summary.json."""
+    path = os.path.join(directory, "workspace.csv")
+    summary = read_json(os.path.join(directory, "summary.json"))
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    if not {"index", "px", "py", "pz"} <= set(names):
+        raise PlotError(f"{path}: no index, px, py, pz columns (is this a trispace workspace?)")
+    values = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if values.shape[0] == 0:
+        raise PlotError(f"{path}: no points")
+    return {n: values[:, i] for i, n in enumerate(names)}, summary
+
+
+def plot_workspace(directory, out):
+    try:
+        columns, summary = read_workspace(directory)
+    except (OSError, ValueError) as error:
+        raise PlotError(str(error))
+    title = f"{summary.get('model', '')} workspace ({summary.get('points', len(columns['index']))} points)"
+    # 3D scatter of the operational positions, one figure per condition and metric; long grids
+    # are thinned with a fixed stride so the figure stays readable and the same on every run.
+    stride = max(1, len(columns["index"]) // MAX_SCATTER_POINTS)
+    pos = [columns[k][::stride] for k in ("px", "py", "pz")]
+    for name, label in WORKSPACE_CONDITIONS + WORKSPACE_METRICS:
+        if name not in columns:
+            continue
+        value = columns[name][::stride]
+        fig = plt.figure(figsize=(6.4, 5.2))
+        ax = fig.add_subplot(projection="3d")
+        if name in dict(WORKSPACE_CONDITIONS):
+            ok = value > 0.5
+            ax.scatter(pos[0][~ok], pos[1][~ok], pos[2][~ok], s=3, c="#bbbbbb", alpha=0.35, label="no")
+            ax.scatter(pos[0][ok], pos[1][ok], pos[2][ok], s=4, c="#1a7f37", label="yes")
+            ax.legend(loc="upper left", title=label, fontsize=8)
+        else:
+            finite = np.isfinite(value)
+            sc = ax.scatter(pos[0][finite], pos[1][finite], pos[2][finite], s=4, c=value[finite], cmap="viridis")
+            fig.colorbar(sc, ax=ax, shrink=0.7, label=label)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_zlabel("z (m)")
+        ax.set_title(f"{title}: {label}", fontsize=9)
+        out.save(fig, f"workspace_3d_{name}")
+    # 2D slices over the first two moving axes, the others at their middle sample.
+    axes = [a for a in summary.get("grid", {}).get("axes", []) if a["count"] > 1]
+    if len(axes) < 2:
+        return
+    counts = [a["count"] for a in summary["grid"]["axes"]]
+    moving = [i for i, a in enumerate(summary["grid"]["axes"]) if a["count"] > 1]
+    first, second = moving[0], moving[1]
+    index = tuple(slice(None) if i in (first, second) else counts[i] // 2 for i in range(len(counts)))
+    fixed = ", ".join(f"{a['name']} = {np.linspace(a['min'], a['max'], a['count'])[a['count'] // 2]:.3g}"
+                      for i, a in enumerate(summary["grid"]["axes"]) if i in moving[2:])
+    ax1, ax2 = summary["grid"]["axes"][first], summary["grid"]["axes"][second]
+    u = np.linspace(ax1["min"], ax1["max"], ax1["count"])
+    v = np.linspace(ax2["min"], ax2["max"], ax2["count"])
+    for name, label in WORKSPACE_METRICS:
+        if name not in columns:
+            continue
+        grid = columns[name].reshape(counts)[index]
+        fig, ax = plt.subplots(figsize=(6.4, 4.8))
+        ax.grid(False)
+        shown = np.where(np.isfinite(grid), grid, np.nan)
+        mesh = ax.pcolormesh(v, u, shown, shading="nearest", cmap="viridis")
+        fig.colorbar(mesh, ax=ax, label=label)
+        for cond, cond_label in WORKSPACE_CONDITIONS:
+            if cond in columns:
+                mask = columns[cond].reshape(counts)[index]
+                if 0 < mask.sum() < mask.size:
+                    ax.contour(v, u, mask, levels=[0.5], colors="white", linewidths=1.0)
+        ax.set_xlabel(ax2["name"])
+        ax.set_ylabel(ax1["name"])
+        ax.set_title(f"{title}: {label}" + (f"\n({fixed}; white: condition boundaries)" if fixed
+                                              else "\n(white: condition boundaries)"), fontsize=9)
+        out.save(fig, f"workspace_slice_{name}")
+
+
 def kind_of(directory):
+    if os.path.isfile(os.path.join(directory, "workspace.csv")):
+        return "workspace"
     if is_learn_dir(directory) and not os.path.isfile(os.path.join(directory, "log.csv")):
         return "learn"
     if os.path.isfile(os.path.join(directory, "log.csv")):
@@ -871,12 +960,12 @@ def main():
     kind = kind_of(directory)
     if kind is None:
         fail(f"{directory}: not a run directory (log.csv), a learn directory (learn.json, iterations.csv, "
-             f"before/, after/) or a study directory (table.md, table.csv)")
+             f"before/, after/), a study directory (table.md, table.csv) or a workspace directory (workspace.csv)")
     import_plotting()
     out = Writer(args.output or directory)
     error = None
     try:
-        {"run": plot_run, "learn": plot_learn, "study": plot_study}[kind](directory, out)
+        {"run": plot_run, "learn": plot_learn, "study": plot_study, "workspace": plot_workspace}[kind](directory, out)
     except PlotError as e:
         error = str(e)
     except OSError as e:
