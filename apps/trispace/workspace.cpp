@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <thread>
 
 #include "cli_util.hpp"
 #include "cluster.hpp"
@@ -98,33 +99,49 @@ void run(const WorkspaceOptions& opts) {
               << jobs << " threads\n";
   }
   ProgressBar bar("workspace " + model->name, !opts.quiet && cluster::root());
+  // Each rank evaluates and formats its share of every chunk on its threads; rank 0 writes the
+  // parts in rank order, so the file is the same whatever the number of ranks and threads.
   WorkspaceStats stats;
   std::vector<PointResult> mine;
-  std::string text;
-  VecX q(model->n);
+  std::vector<std::string> texts(static_cast<size_t>(jobs));
+  std::vector<WorkspaceStats> partStats(static_cast<size_t>(jobs));
   for (std::uint64_t begin = 0; begin < total; begin += kChunk) {
     const std::uint64_t len = std::min(kChunk, total - begin);
     const std::uint64_t from = begin + len * me / ranks, to = begin + len * (me + 1) / ranks;
     mine.resize(to - from);
     evaluator.evaluate(grid, from, to, mine.data());
-    const std::vector<std::string> parts =
-        cluster::gather(std::string(reinterpret_cast<const char*>(mine.data()), mine.size() * sizeof(PointResult)));
-    if (!cluster::root()) continue;
-    text.clear();
-    std::uint64_t index = begin;
-    for (const std::string& part : parts)
-      for (size_t at = 0; at < part.size(); at += sizeof(PointResult), ++index) {
-        PointResult r;
-        std::memcpy(&r, part.data() + at, sizeof r);
-        grid.point(index, q);
-        appendWorkspaceCsvRow(text, index, q, r, settings.conditions);
-        stats.add(r, settings.conditions);
+    auto format = [&](size_t t) {
+      texts[t].clear();
+      VecX q(model->n);
+      const std::uint64_t a = mine.size() * t / texts.size(), b = mine.size() * (t + 1) / texts.size();
+      for (std::uint64_t i = a; i < b; ++i) {
+        grid.point(from + i, q);
+        appendWorkspaceCsvRow(texts[t], from + i, q, mine[i], settings.conditions);
+        partStats[t].add(mine[i], settings.conditions);
       }
-    csv << text;
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < texts.size(); ++t) pool.emplace_back(format, t);
+    format(0);
+    for (auto& th : pool) th.join();
+    std::string text;
+    for (const auto& t : texts) text += t;
+    const std::vector<std::string> parts = cluster::gather(text);
+    if (!cluster::root()) continue;
+    for (const std::string& part : parts) csv << part;
     bar.update(static_cast<double>(begin + len), static_cast<double>(total));
   }
   bar.finish();
+  for (const auto& p : partStats) stats.merge(p);
+  const std::vector<std::string> allStats =
+      cluster::gather(std::string(reinterpret_cast<const char*>(&stats), sizeof stats));
   if (!cluster::root()) return;
+  stats = WorkspaceStats{};
+  for (const std::string& part : allStats) {
+    WorkspaceStats s;
+    std::memcpy(&s, part.data(), sizeof s);
+    stats.merge(s);
+  }
   csv.close();
   WorkspaceRunInfo info{opts.source, opts.grid,
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), ranks, jobs};

@@ -39,6 +39,26 @@ void MetricRange::add(double v) {
   ++finite;
 }
 
+void MetricRange::merge(const MetricRange& o) {
+  if (o.finite == 0) return;
+  min = finite == 0 ? o.min : std::min(min, o.min);
+  max = finite == 0 ? o.max : std::max(max, o.max);
+  finite += o.finite;
+}
+
+void WorkspaceStats::merge(const WorkspaceStats& o) {
+  points += o.points;
+  staticFeasible += o.staticFeasible;
+  wrenchClosure += o.wrenchClosure;
+  interferenceFree += o.interferenceFree;
+  all += o.all;
+  capacityMargin.merge(o.capacityMargin);
+  tensionFactor.merge(o.tensionFactor);
+  minDistance.merge(o.minDistance);
+  manipulability.merge(o.manipulability);
+  conditionNumber.merge(o.conditionNumber);
+}
+
 void WorkspaceStats::add(const PointResult& r, unsigned conditions) {
   ++points;
   staticFeasible += r.staticFeasible;

@@ -29,14 +29,18 @@ struct MetricRange {
   double min = 0, max = 0;
   std::uint64_t finite = 0;
   void add(double v);
+  void merge(const MetricRange& other);
 };
 
-// Counts and ranges over a grid, accumulated point by point in index order.
+// Counts and ranges over a grid, accumulated point by point; counts, minima and maxima do not
+// depend on the order, so the stats of parts merge into exactly the stats of the whole. Plain
+// data, so ranks exchange it as bytes.
 struct WorkspaceStats {
   std::uint64_t points = 0;
   std::uint64_t staticFeasible = 0, wrenchClosure = 0, interferenceFree = 0, all = 0;
   MetricRange capacityMargin, tensionFactor, minDistance, manipulability, conditionNumber;
   void add(const PointResult& r, unsigned conditions);
+  void merge(const WorkspaceStats& other);
 };
 
 }  // namespace trispace
