@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libalglib-dev
+  libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
 )
 
