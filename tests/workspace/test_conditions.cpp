@@ -9,6 +9,7 @@
 
 #include "trispace/io/model_io.hpp"
 #include "trispace/workspace/conditions.hpp"
+#include "support/alloc_counter.hpp"
 #include "workspace_alglib.hpp"
 
 namespace trispace {
@@ -256,6 +257,30 @@ TEST(LinearProgram, RandomProblemsAgreeWithAlglib) {
       EXPECT_GE(z[i], p.lb[i] - 1e-9);
       EXPECT_LE(z[i], p.ub[i] + 1e-9);
     }
+  }
+}
+
+}  // namespace
+}  // namespace trispace
+
+namespace trispace {
+namespace {
+
+TEST(PointEvaluator, EvaluatesWithoutAllocating) {
+  for (const char* name : {"bmarm.yaml", "spiderarm.yaml", "fastkit_planar.yaml"}) {
+    const Model m = loadModel(paths::sourceDir() + "/models/" + name);
+    WorkspaceSettings s;
+    s.wrenches.push_back({m.numLinks(), Vec3(0.1, 0, 0), Vec3(0, 0, -1), Vec3(0, 0.1, 0)});
+    PointEvaluator ev(m, s);
+    PointResult r;
+    VecX q = m.qInitial;
+    ev.evaluate(q, r);
+    test::AllocationScope scope;
+    for (int k = 0; k < 10; ++k) {
+      q[k % m.n] += 0.01;
+      ev.evaluate(q, r);
+    }
+    EXPECT_EQ(scope.count(), 0u) << name;
   }
 }
 

@@ -39,17 +39,19 @@ const std::string kGrid = "q1=-1:1:7,q2=-1:1:5,q4=-1:1:9";
 TEST(WorkspaceCli, WritesOneRowPerPointAndASummary) {
   const std::string dir = scratchDir("ws_single");
   const auto r = runCli({"workspace", paths::sourceDir() + "/models/bmarm.yaml", "--grid", kGrid, "-o", dir + "/out",
-                         "--no-plots", "-q", "-j", "2"}, dir);
+                         "-q", "-j", "2"}, dir);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string csv = readFile(dir + "/out/workspace.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7 * 5 * 9 + 1);
   const nlohmann::json s = nlohmann::json::parse(readFile(dir + "/out/summary.json"));
   EXPECT_EQ(s["points"], 315);
-  // The initial state (q1 = 0.18 is not on the grid, but the grid's centre is near it) is
-  // statically feasible, and the grid reaches configurations that are not.
+  // Some of the grid is statically feasible (its centre, near the initial state) and some not.
   const double f = s["fraction"]["static"];
   EXPECT_GT(f, 0.0);
   EXPECT_LT(f, 1.0);
+  // The figures of trispace plot: a 3D scatter per condition, a slice per metric.
+  for (const char* png : {"workspace_3d_static.png", "workspace_3d_manipulability.png", "workspace_slice_capacity_margin.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + png)) << png << "\n" << r.out << r.err;
 }
 
 TEST(WorkspaceCli, BadGridSpecIsAClearError) {
