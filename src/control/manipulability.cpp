@@ -65,8 +65,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   const double eta = nhat_.minCoeff(&jmin);
   const double root = std::sqrt(static_cast<double>(m_) + 1.0);
   const double g = root * eta / std::sqrt(eta * eta + 1.0);
-  const double ratio = smin / smax;
-  value_ = ratio * g;
+  value_ = ratio_ * g;
   if (!withGradient) return value_;
 
   const double dg = root / std::pow(eta * eta + 1.0, 1.5);
@@ -88,7 +87,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
     gramLlt_.solveInPlace(tmpN_);
     dn_.noalias() += LM_ * tmpN_;
     const double deta = (dn_[jmin] - nhat_[jmin] * nhat_.dot(dn_)) / nnorm;
-    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio * dg * deta;
+    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio_ * dg * deta;
   }
   return value_;
 }
