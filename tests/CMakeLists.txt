@@ -25,10 +25,12 @@ endforeach()
 if(TARGET test_mujoco)
   target_link_libraries(test_mujoco PRIVATE mujoco::mujoco)
 endif()
-if(TARGET test_qp)
-  target_include_directories(test_qp PRIVATE ${ALGLIB_INCLUDE_DIRS})
-  target_link_libraries(test_qp PRIVATE ${ALGLIB_LIB})
-endif()
+foreach(target test_qp test_workspace)
+  if(TARGET ${target})
+    target_include_directories(${target} PRIVATE ${ALGLIB_INCLUDE_DIRS})
+    target_link_libraries(${target} PRIVATE ${ALGLIB_LIB})
+  endif()
+endforeach()
 
 # The online runner through ROS against the virtual robot (pytest; each test starts its own
 # roscore on a free loopback port). Serial: the loops are paced to the wall clock.

@@ -35,6 +35,7 @@ Manipulability::Manipulability(const Model& model)
 double Manipulability::evaluate(const Model& model, const Data& data, bool withGradient) noexcept {
   gradient_.setZero();
   value_ = 0.0;
+  ratio_ = 0.0;
   if (nm_ == 0 || m_ <= nm_) return value_;  // no actuation redundancy: K is not defined
   for (int j = 0; j < nm_; ++j) LM_.col(j) = data.L.col(dofs_[j]);
   gram_.noalias() = LM_.transpose() * LM_;
@@ -43,6 +44,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   const double lmin = eigValues_[0], lmax = eigValues_[nm_ - 1];
   if (!(lmax > 0.0) || !(lmin > 1e-24 * lmax)) return value_;  // rank deficient: K = 0
   const double smin = std::sqrt(lmin), smax = std::sqrt(lmax);
+  ratio_ = smin / smax;
   vMin_ = eigVectors_.col(0);
   vMax_ = eigVectors_.col(nm_ - 1);
   uMin_.noalias() = LM_ * vMin_;
@@ -63,8 +65,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   const double eta = nhat_.minCoeff(&jmin);
   const double root = std::sqrt(static_cast<double>(m_) + 1.0);
   const double g = root * eta / std::sqrt(eta * eta + 1.0);
-  const double ratio = smin / smax;
-  value_ = ratio * g;
+  value_ = ratio_ * g;
   if (!withGradient) return value_;
 
   const double dg = root / std::pow(eta * eta + 1.0, 1.5);
@@ -86,7 +87,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
     gramLlt_.solveInPlace(tmpN_);
     dn_.noalias() += LM_ * tmpN_;
     const double deta = (dn_[jmin] - nhat_[jmin] * nhat_.dot(dn_)) / nnorm;
-    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio * dg * deta;
+    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio_ * dg * deta;
   }
   return value_;
 }
