@@ -11,6 +11,8 @@ endif()
 
 option(TRISPACE_BUILD_TESTS "Build the tests" ON)
 option(TRISPACE_BUILD_BENCH "Build the benchmarks" ON)
+# libFuzzer harnesses for the readers (clang; `make fuzz` configures its own build directory).
+option(TRISPACE_FUZZ "Build the libFuzzer harnesses (tests/fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -35,6 +37,9 @@ add_subdirectory(apps/trispace)
 if(TRISPACE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TRISPACE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TRISPACE_BUILD_BENCH)
   add_subdirectory(bench)

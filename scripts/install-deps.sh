@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libalglib-dev
   python3-matplotlib python3-numpy
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 
 missing=()

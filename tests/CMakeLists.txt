@@ -6,7 +6,8 @@ find_package(ALGLIB QUIET)
 
 file(GLOB TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${TEST_AREAS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "fixtures")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "fixtures"
+     AND NOT area STREQUAL "fuzz")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       set(target test_${area})
@@ -20,6 +21,11 @@ foreach(area ${TEST_AREAS})
     endif()
   endif()
 endforeach()
+
+# The reader fuzz harnesses, replayed over their corpora (fuzz/CMakeLists.txt).
+if(NOT TRISPACE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Areas whose tests need an independent engine or solver.
 if(TARGET test_mujoco)

@@ -37,11 +37,17 @@ void registerStudy(CLI::App& app) {
     const Study study = loadStudy(opts->study);
     const std::string dir = opts->output.empty() ? "results/" + study.name : opts->output;
     const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
+    // Every row is read and checked before the first is learned, so a bad row (or one that needs
+    // more memory than there is) stops the study before it writes anything.
     std::vector<StudyRowResult> results;
     for (const auto& row : study.rows) {
       std::vector<std::string> overrides = row.overrides;
       overrides.insert(overrides.end(), opts->overrides.begin(), opts->overrides.end());
-      StudyRowResult r{row, loadExperiment(row.experimentPath, overrides), {}};
+      results.push_back(StudyRowResult{row, loadExperiment(row.experimentPath, overrides), {}});
+      requireMemoryToLearn(results.back().experiment);
+    }
+    for (StudyRowResult& r : results) {
+      const StudyRow& row = r.row;
       ProgressBar bar(row.name, !opts->quiet);
       r.outputs = learnAndCompare(r.experiment, jobs, [&](const LearningProgress& p) {
         std::ostringstream extra;
@@ -53,7 +59,9 @@ void registerStudy(CLI::App& app) {
       std::cout << row.name << ": P " << r.outputs.learning.P0 << " -> " << r.outputs.learning.PStar << " ("
                 << r.outputs.learning.wallTimeS << " s); before " << (r.outputs.before.success ? "success" : "FAILURE")
                 << ", after " << (r.outputs.after.success ? "success" : "FAILURE") << "\n";
-      results.push_back(std::move(r));
+      // The tables need only the metrics: the logs are on disk, and memory holds one row's at a time.
+      r.outputs.before.log = RunLog{};
+      r.outputs.after.log = RunLog{};
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ofstream(dir + "/table.md") << studyTableMarkdown(study, results, wall);

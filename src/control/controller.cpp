@@ -17,6 +17,7 @@ const char* stepStatusName(StepStatus status) {
     case StepStatus::QpMaxIterations: return "qp_max_iterations";
     case StepStatus::QpFailed: return "qp_failed";
     case StepStatus::InvalidInput: return "invalid_input";
+    case StepStatus::NumericalFailure: return "numerical_failure";
   }
   return "unknown";
 }
@@ -280,6 +281,16 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   out.hardRows = problem_.nin;
   out.manipulability = manipulabilityIsTerm_ ? terms_.front()->state().h : manipulability_.evaluate(model, data_, false);
   out.minDistance = interference_ ? interference_->state().h : std::numeric_limits<double>::quiet_NaN();
+  // A term the QP would receive as NaN or inf is not a QP failure: say what failed, and keep the
+  // last feasible actuation.
+  if (jwjLlt_.info() != Eigen::Success || !qddT_.allFinite() || !qddA_.allFinite() || !data_.C.allFinite() ||
+      !data_.G.allFinite() || !data_.B.allFinite() ||
+      !problem_.Ain.topRows(problem_.nin).allFinite() || !problem_.bin.head(problem_.nin).allFinite()) {
+    warm_ = false;
+    fallback(StepStatus::NumericalFailure, true, out);
+    out.gt = out.gf = out.ga = std::numeric_limits<double>::quiet_NaN();
+    return finish(StepStatus::NumericalFailure);
+  }
 
   // The QP over z = [qdd; a]: 1/2 z^T H z + c^T z equals V of eq (21) up to a constant.
   const bool hChanged = alpha != lastAlpha_ || beta != lastBeta_;

@@ -52,6 +52,9 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
 
   // n = (I - L L^+) 1 = 1 - L w with w = (L^T L)^-1 L^T 1.
   gramLlt_.compute(gram_);
+  // Near rank deficiency the Cholesky factor can fail where the eigenvalues did not: K is then 0
+  // as above, rather than a NaN gradient from a failed solve.
+  if (gramLlt_.info() != Eigen::Success) return value_;
   w_.noalias() = LM_.transpose() * ones_;
   gramLlt_.solveInPlace(w_);
   nullVec_ = ones_;

@@ -388,8 +388,9 @@ Model loadCasprModel(const std::string& bodiesXml, const std::string& cablesXml,
   try {
     model.finalize();
   } catch (const ModelError& e) {
-    // Every field was checked above with its line; this is the last net.
-    throw ModelError(SourceLocation{bodiesXml, 0, 0, ""}, e.what());
+    // Every field was checked above with its line; this is the last net, and what it catches may
+    // lie in either file (a zero-length cable segment, say): name both.
+    throw ModelError(SourceLocation{bodiesXml + " with " + cablesXml, 0, 0, ""}, e.what());
   }
   return model;
 }

@@ -588,9 +588,14 @@ void applyOverride(YAML::Node root, const Override& o) {
 
 Experiment parseWithOverrides(YamlNode root, const std::string& baseDir, const std::vector<std::string>& overrides) {
   std::vector<Override> parsed;
+  // Every error names the file the override was applied to.
   for (const auto& text : overrides) {
-    parsed.push_back(parseOverride(text));
-    applyOverride(root.raw(), parsed.back());
+    try {
+      parsed.push_back(parseOverride(text));
+      applyOverride(root.raw(), parsed.back());
+    } catch (const ConfigError& e) {
+      throw ConfigError(root.file() + ": " + e.message());
+    }
   }
   try {
     return readExperiment(root, baseDir);
@@ -601,7 +606,7 @@ Experiment parseWithOverrides(YamlNode root, const std::string& baseDir, const s
       const std::string& path = o.path;
       const bool under = key.rfind(path, 0) == 0 &&
                          (key.size() == path.size() || key[path.size()] == '.' || key[path.size()] == '[');
-      if (under) throw ConfigError("--set " + o.text + ": " + e.message());
+      if (under) throw ConfigError(root.file() + ": --set " + o.text + ": " + e.message());
     }
     throw;
   }

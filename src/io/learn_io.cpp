@@ -5,13 +5,26 @@
 #include <iomanip>
 
 #include "trispace/io/run_io.hpp"
+#include "trispace/sim/memory.hpp"
 
 namespace trispace {
 
+namespace {
+
+void requireLogMemory(const Simulation& sim, const Experiment& experiment) {
+  requireMemory(2 * runLogBytes(sim), experiment.sourcePath + ": learning " + experiment.name +
+                                          ": the full logs before and after learning");
+}
+
+}  // namespace
+
+void requireMemoryToLearn(const Experiment& experiment) { requireLogMemory(experiment.makeSimulation(), experiment); }
+
 LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress) {
+  Simulation sim = experiment.makeSimulation();
+  requireLogMemory(sim, experiment);
   LearnOutputs out;
   out.learning = learnTheta(experiment, jobs, progress);
-  Simulation sim = experiment.makeSimulation();
   out.before = sim.run(out.learning.theta0, experiment.seed, true);
   out.after = sim.run(out.learning.thetaStar, experiment.seed, true);
   return out;

@@ -55,6 +55,11 @@ Joint readJoint(const YamlNode& node) {
     if (j.qMin[i] > j.qMax[i])
       node["q_min"].fail("q_min[" + std::to_string(i) + "] = " + std::to_string(j.qMin[i]) + " is above q_max[" +
                          std::to_string(i) + "] = " + std::to_string(j.qMax[i]));
+    // A model that starts outside its own limits is a typo (a sign, a degree for a radian).
+    if (j.qInitial[i] < j.qMin[i] || j.qInitial[i] > j.qMax[i])
+      (node.has("q_initial") ? node["q_initial"] : node)
+          .fail("q_initial[" + std::to_string(i) + "] = " + std::to_string(j.qInitial[i]) + " lies outside [q_min, q_max] = [" +
+                std::to_string(j.qMin[i]) + ", " + std::to_string(j.qMax[i]) + "]");
   }
   j.actuated = node.has("actuated") && node["actuated"].asBool();
   if (j.actuated) {

@@ -1,6 +1,9 @@
 #include "yaml_node.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,9 +22,22 @@ std::string joinKey(const std::string& parent, const std::string& child) {
   return parent + "." + child;
 }
 
+// An alias repeats its anchor's node wherever it is used, so ten nested lists of ten aliases are
+// 10^10 nodes to visit (an "alias bomb"): a document may expand to at most this many nodes, far
+// above any model, experiment or study we know of (the largest shipped file has about 500).
+constexpr std::size_t kMaxExpandedNodes = 1000000;
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{64} << 20;
+
 // yaml-cpp keeps both entries of a key given twice and every lookup finds the first, so the
 // second would be ignored without a word: a document must not repeat a key in any mapping.
-void rejectDuplicateKeys(const YAML::Node& node, const std::string& key, const std::string& file, ErrorKind kind) {
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& key, const std::string& file, ErrorKind kind,
+                         std::size_t& visited) {
+  if (++visited > kMaxExpandedNodes) {
+    const YAML::Mark here = node.Mark();
+    raise(kind, SourceLocation{file, here.line + 1, here.column + 1, key},
+          "the document expands to more than " + std::to_string(kMaxExpandedNodes) +
+              " values (aliases repeating aliases?)");
+  }
   if (node.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (const auto& kv : node) {
@@ -33,11 +49,11 @@ void rejectDuplicateKeys(const YAML::Node& node, const std::string& key, const s
         raise(kind, SourceLocation{file, here.line + 1, here.column + 1, path},
               "key '" + name + "' given twice (first on line " + std::to_string(first->second.line + 1) + ")");
       }
-      rejectDuplicateKeys(kv.second, path, file, kind);
+      rejectDuplicateKeys(kv.second, path, file, kind, visited);
     }
   } else if (node.IsSequence()) {
     for (size_t i = 0; i < node.size(); ++i)
-      rejectDuplicateKeys(node[i], key + "[" + std::to_string(i) + "]", file, kind);
+      rejectDuplicateKeys(node[i], key + "[" + std::to_string(i) + "]", file, kind, visited);
   }
 }
 
@@ -47,6 +63,16 @@ YamlNode::YamlNode(YAML::Node node, std::string file, std::string key, ErrorKind
     : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), kind_(kind), parentMark_(parentMark) {}
 
 YamlNode YamlNode::loadFile(const std::string& path, ErrorKind kind) {
+  // A directory opens as an empty stream, and a device or pipe may never end: only a regular
+  // file of a sensible size is read.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) raise(kind, SourceLocation{path, 0, 0, ""}, "is a directory, expected a YAML file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    raise(kind, SourceLocation{path, 0, 0, ""}, "is not a regular file");
+  if (std::filesystem::exists(status) && std::filesystem::file_size(path, ec) > kMaxFileBytes)
+    raise(kind, SourceLocation{path, 0, 0, ""},
+          "is larger than " + std::to_string(kMaxFileBytes >> 20) + " MiB; not a model, experiment or study");
   std::ifstream in(path);
   if (!in) raise(kind, SourceLocation{path, 0, 0, ""}, "cannot open file");
   std::stringstream text;
@@ -59,8 +85,13 @@ YamlNode YamlNode::loadString(const std::string& text, const std::string& source
     YAML::Node root = YAML::Load(text);
     if (!root.IsDefined() || root.IsNull())
       raise(kind, SourceLocation{sourceName, 0, 0, ""}, "the document is empty");
-    rejectDuplicateKeys(root, "", sourceName, kind);
+    std::size_t visited = 0;
+    rejectDuplicateKeys(root, "", sourceName, kind, visited);
     return YamlNode(root, sourceName, "", kind);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own message for it is "bad file".
+    raise(kind, SourceLocation{sourceName, e.mark.line + 1, e.mark.column + 1, ""},
+          "YAML nested too deeply (" + std::to_string(e.depth()) + " levels)");
   } catch (const YAML::Exception& e) {
     raise(kind, SourceLocation{sourceName, e.mark.line + 1, e.mark.column + 1, ""},
           "YAML syntax error: " + e.msg);

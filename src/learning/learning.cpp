@@ -4,10 +4,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <new>
 #include <optional>
 #include <random>
 #include <thread>
+
+#include "trispace/model/errors.hpp"
 
 namespace trispace {
 
@@ -264,8 +269,13 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
   std::vector<Evaluation> out(thetas.size());
   const int first = done_;
   std::atomic<size_t> next{0};
+  // A run does not throw, but running out of memory (or a bug) still can: an exception must not
+  // leave a worker thread (std::terminate), so the first one stops the batch and is raised here.
+  std::mutex failureMutex;
+  std::exception_ptr failure;
+  int failedEvaluation = -1;
   auto worker = [&](Simulation& sim) {
-    for (size_t k = next.fetch_add(1); k < thetas.size(); k = next.fetch_add(1)) {
+    for (size_t k = next.fetch_add(1); k < thetas.size(); k = next.fetch_add(1)) try {
       Evaluation& e = out[k];
       e.index = first + static_cast<int>(k);
       e.iteration = iteration;
@@ -279,6 +289,13 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
       e.PC = r.metrics.PC;
       e.PD = r.metrics.PD;
       e.wallTimeS = r.wallTimeS;
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failureMutex);
+      if (!failure) {
+        failure = std::current_exception();
+        failedEvaluation = first + static_cast<int>(k);
+      }
+      next = thetas.size();
     }
   };
   const size_t threads = std::min(sims_.size(), thetas.size());
@@ -288,6 +305,19 @@ std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int
     std::vector<std::thread> pool;
     for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, std::ref(*sims_[t]));
     for (auto& th : pool) th.join();
+  }
+  if (failure) {
+    const std::string where = "learning: evaluation " + std::to_string(failedEvaluation) + " (iteration " +
+                              std::to_string(iteration) + ") failed: ";
+    try {
+      std::rethrow_exception(failure);
+    } catch (const std::bad_alloc&) {
+      throw Error(where + "out of memory");
+    } catch (const std::exception& e) {
+      throw Error(where + e.what());
+    } catch (...) {
+      throw Error(where + "an exception that is not a std::exception");
+    }
   }
   done_ += static_cast<int>(thetas.size());
   return out;

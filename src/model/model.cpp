@@ -149,6 +149,15 @@ void Model::finalize() {
       if (a.link < 0 || a.link > numLinks()) throw ModelError(item + ": attachment on a link that does not exist");
       if (!a.location.allFinite()) throw ModelError(item + ": attachment location must be finite");
     }
+    // Two consecutive points fixed to one body make a segment of constant zero length: no
+    // direction, so no cable Jacobian (the unit vector would be 0/0).
+    for (size_t k = 0; k + 1 < cable.attachments.size(); ++k) {
+      const Attachment& a = cable.attachments[k];
+      const Attachment& b = cable.attachments[k + 1];
+      if (a.link == b.link && (a.location - b.location).norm() < 1e-12)
+        throw ModelError(item + ": attachments " + std::to_string(k + 1) + " and " + std::to_string(k + 2) +
+                         " are the same point of one body (a segment of zero length)");
+    }
     if (!std::isfinite(cable.fMin) || !std::isfinite(cable.fMax)) throw ModelError(item + ": force bounds must be finite");
     if (cable.fMin < 0.0) throw ModelError(item + ": f_min must be >= 0");
     if (cable.fMin > cable.fMax) throw ModelError(item + ": f_min > f_max");

@@ -25,9 +25,11 @@ double percentile(VecX& sorted, double p) {
 int stepsFor(const Trajectory& trajectory, const RunSettings& run) {
   const double duration = run.duration > 0.0 ? run.duration : trajectory.duration();
   const double steps = duration * run.frequency;
-  if (!(steps <= 1e8))
-    throw ConfigError("simulation: " + std::to_string(duration) + " s at " + std::to_string(run.frequency) +
-                      " Hz is more than 1e8 control steps");
+  if (!(steps <= 1e8)) {
+    std::ostringstream what;  // %g: 1e300 s is not three hundred digits
+    what << "simulation: " << duration << " s at " << run.frequency << " Hz is more than 1e8 control steps";
+    throw ConfigError(what.str());
+  }
   return std::max(1, static_cast<int>(std::llround(steps)));
 }
 

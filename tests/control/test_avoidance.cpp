@@ -128,19 +128,42 @@ TEST(Interference, GradientMatchesFiniteDifferences) {
   EXPECT_GT(checked, 30);
 }
 
-TEST(Interference, WeightIsTheSigmoidOfEq37) {
+// w of eq (37) at one state, by its defining properties rather than its formula: moving the buffer
+// epsilon by x moves delta_min - epsilon by -x, so w(x) over x is the weight as a function of the
+// distance. It is 1/2 on the buffer, symmetric (w(x) + w(-x) = 1), increasing as the buffer rises
+// above the distance, with slope lambda_w / 4 there, and, as the paper says for a high lambda_w
+// (its SpiderArm uses 100 with epsilon = 0.2 m), near unity just inside the buffer and near zero
+// just outside.
+TEST(Interference, WeightHasTheSigmoidsPropertiesOfEq37) {
   const Model model = loadModelYaml(test::shippedModelPath("spiderarm"));
+  Data data(model);
+  updateModel(model, data, model.qInitial, VecX::Zero(model.n));
   InterferenceSettings settings;
   settings.common.enabled = true;
   settings.pairs.push_back({{SegmentOwner::Kind::Cable, 0}, {SegmentOwner::Kind::Link, 7}});
-  settings.buffer = 0.2;
-  settings.lambdaW = 50.0;
-  InterferenceTerm term(model, settings);
-  Data data(model);
-  updateModel(model, data, model.qInitial, VecX::Zero(model.n));
-  term.evaluate(model, data);
-  const double d = term.state().h;
-  EXPECT_NEAR(term.state().weight, 1.0 / (1.0 + std::exp(50.0 * (d - 0.2))), 1e-15);
+  settings.lambdaW = 100.0;
+  InterferenceTerm probe(model, settings);
+  probe.evaluate(model, data);
+  const double distance = probe.state().h;
+  auto weight = [&](double x) {
+    InterferenceSettings shifted = settings;
+    shifted.buffer = distance + x;
+    InterferenceTerm term(model, shifted);
+    term.evaluate(model, data);
+    return term.state().weight;
+  };
+  EXPECT_DOUBLE_EQ(weight(0.0), 0.5);
+  double previous = 0.0;
+  for (double x = -0.2; x <= 0.2; x += 0.01) {
+    const double w = weight(x);
+    EXPECT_GT(w, previous) << "x = " << x;
+    EXPECT_NEAR(w + weight(-x), 1.0, 1e-12) << "x = " << x;
+    previous = w;
+  }
+  const double h = 1e-5;
+  EXPECT_NEAR((weight(h) - weight(-h)) / (2 * h), 100.0 / 4.0, 1e-3);
+  EXPECT_GT(weight(0.05), 0.99);  // 5 cm inside the buffer
+  EXPECT_LT(weight(-0.05), 0.01); // 5 cm outside it
 }
 
 TEST(JointLimits, GradientPushesAwayAndMatchesFiniteDifferences) {

@@ -52,12 +52,17 @@ TEST(Controller, SatisfiesEquationsOfMotionAndBounds) {
       controller.step(q, qd, ref, theta, 0.01, out);
       ASSERT_TRUE(out.a.allFinite());
       ASSERT_TRUE(out.qdd.allFinite());
-      for (int i = 0; i < out.a.size(); ++i) {
-        EXPECT_GE(out.a[i], model.aMin[i]) << name;
-        EXPECT_LE(out.a[i], model.aMax[i]) << name;
-      }
       if (out.status != StepStatus::Ok) continue;
       ++ok;
+      // The returned actuation is clipped to its bounds; the QP's own solution must already be
+      // inside them, to the solver's feasibility tolerance.
+      const VecX z = controller.qpResult().z.tail(out.a.size());
+      for (int i = 0; i < z.size(); ++i) {
+        const double tol = 1e-9 * std::max({1.0, std::fabs(model.aMin[i]), std::fabs(model.aMax[i])});
+        EXPECT_GE(z[i], model.aMin[i] - tol) << name;
+        EXPECT_LE(z[i], model.aMax[i] + tol) << name;
+        EXPECT_NEAR(out.a[i], z[i], tol) << name;  // clipping moved it by round-off only
+      }
       const Data& d = controller.data();
       const VecX residual = d.M * out.qdd + d.C + d.G - d.B * out.a;
       const double scale = std::max(1.0, (d.B * out.a).norm() + d.G.norm());

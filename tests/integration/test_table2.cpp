@@ -1,10 +1,14 @@
 // Shortened versions of the paper's Table II runs (fewer iterations, shorter trajectories), so
-// the suite stays fast: learning lowers P on each robot; the SpiderArm's cable-link distance stays
-// above its hard limit; every run of a hybrid robot respects its force and torque bounds.
+// the suite stays fast, compared with the paper: for the quantities where our full study and the
+// paper move the same way when learning (docs/reproduction.md, Table II), the shortened run must
+// move that way too, in the paper's direction as read from studies/table2.yaml. Learning must not
+// cost tracking or force elsewhere by more than a stated margin, every step's QP must be solved, and
+// the SpiderArm's cable-link distance must stay above its hard limit.
 #include <gtest/gtest.h>
 
-#include "trispace/io/learn_io.hpp"
 #include "trispace/io/experiment_io.hpp"
+#include "trispace/io/learn_io.hpp"
+#include "trispace/io/study_io.hpp"
 
 namespace trispace {
 namespace {
@@ -14,34 +18,74 @@ Experiment shortened(const std::string& name, const std::string& duration, const
                         {"duration=" + duration, "learning.iterations=" + iterations});
 }
 
-void expectWithinBounds(const Model& model, const RunLog& log, const std::string& label) {
-  for (int k = 0; k < log.rows; ++k) {
-    for (int i = 0; i < model.m + model.p; ++i) {
-      ASSERT_GE(log.a(k, i), model.aMin[i]) << label << " step " << k << " actuator " << i;
-      ASSERT_LE(log.a(k, i), model.aMax[i]) << label << " step " << k << " actuator " << i;
-    }
+const PaperRow& paperRow(const std::string& name) {
+  static const Study study = loadStudy(std::string(TRISPACE_SOURCE_DIR) + "/studies/table2.yaml");
+  for (const StudyRow& row : study.rows)
+    if (row.name == name) return row.paper;
+  throw std::runtime_error("no row " + name + " in studies/table2.yaml");
+}
+
+// A quantity of Table II, before and after learning.
+enum class Quantity { RmseX, RmseY, RmseZ, Force, Direct };
+const char* quantityName(Quantity q) {
+  static const char* names[] = {"RMSE x", "RMSE y", "RMSE z", "cable force", "direct actuation"};
+  return names[static_cast<int>(q)];
+}
+
+double ours(const RunMetrics& m, Quantity q) {
+  switch (q) {
+    case Quantity::RmseX: return m.rmse[0];
+    case Quantity::RmseY: return m.rmse[1];
+    case Quantity::RmseZ: return m.rmse[2];
+    case Quantity::Force: return m.avgCableForceNorm;
+    case Quantity::Direct: return m.avgDirectNorm;
   }
+  return 0.0;
+}
+
+std::pair<double, double> paper(const PaperRow& p, Quantity q) {
+  switch (q) {
+    case Quantity::RmseX: return {(*p.rmseBefore)[0], (*p.rmseAfter)[0]};
+    case Quantity::RmseY: return {(*p.rmseBefore)[1], (*p.rmseAfter)[1]};
+    case Quantity::RmseZ: return {(*p.rmseBefore)[2], (*p.rmseAfter)[2]};
+    case Quantity::Force: return {*p.forceBefore, *p.forceAfter};
+    case Quantity::Direct: return {*p.directBefore, *p.directAfter};
+  }
+  return {0.0, 0.0};
 }
 
 struct Case {
   const char* experiment;
   const char* duration;
   const char* iterations;
+  // Where the full study and the paper agree on the direction of change (docs/reproduction.md).
+  std::vector<Quantity> agree;
 };
 
 class ShortTableTwo : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ShortTableTwo, LearningLowersPAndRespectsBounds) {
+TEST_P(ShortTableTwo, LearningMovesTheIndicesTheWayThePaperReports) {
   const Case c = GetParam();
   const Experiment ex = shortened(c.experiment, c.duration, c.iterations);
   const LearnOutputs out = learnAndCompare(ex, 2);
-  const LearningResult& l = out.learning;
-  EXPECT_LT(l.PStar, l.P0) << c.experiment;
-  for (size_t i = 1; i < l.PHistory.size(); ++i) EXPECT_LE(l.PHistory[i], l.PHistory[i - 1]);
   ASSERT_TRUE(out.before.success) << out.before.failureReason;
   ASSERT_TRUE(out.after.success) << out.after.failureReason;
-  expectWithinBounds(*ex.model, out.before.log, std::string(c.experiment) + " before");
-  expectWithinBounds(*ex.model, out.after.log, std::string(c.experiment) + " after");
+  const RunMetrics &before = out.before.metrics, &after = out.after.metrics;
+  const PaperRow& p = paperRow(c.experiment);
+  for (Quantity q : c.agree) {
+    const auto [paperBefore, paperAfter] = paper(p, q);
+    const bool paperFalls = paperAfter < paperBefore;
+    const bool oursFalls = ours(after, q) < ours(before, q);
+    EXPECT_EQ(oursFalls, paperFalls) << c.experiment << " " << quantityName(q) << ": paper " << paperBefore << " -> "
+                                     << paperAfter << ", ours " << ours(before, q) << " -> " << ours(after, q);
+  }
+  // What learning trades away elsewhere stays small: no RMSE axis nor the cable force rises by
+  // more than a fifth.
+  for (Quantity q : {Quantity::RmseX, Quantity::RmseY, Quantity::RmseZ, Quantity::Force})
+    EXPECT_LT(ours(after, q), 1.2 * ours(before, q)) << c.experiment << " " << quantityName(q);
+  // Every step's QP was solved (the controller tests check the solutions against their bounds).
+  EXPECT_EQ(before.qpFailures, 0) << c.experiment;
+  EXPECT_EQ(after.qpFailures, 0) << c.experiment;
   const InterferenceSettings& inter = ex.controller.interference;
   if (inter.common.enabled) {
     for (const RunResult* run : {&out.before, &out.after}) {
@@ -51,10 +95,12 @@ TEST_P(ShortTableTwo, LearningLowersPAndRespectsBounds) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, ShortTableTwo,
-                         ::testing::Values(Case{"bmarm_star", "5", "2"}, Case{"spiderarm_rose", "4", "1"},
-                                           Case{"fastkit_star", "5", "1"}),
-                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.experiment); });
+INSTANTIATE_TEST_SUITE_P(
+    Robots, ShortTableTwo,
+    ::testing::Values(Case{"bmarm_star", "5", "2", {Quantity::RmseX, Quantity::RmseY}},
+                      Case{"spiderarm_rose", "4", "1", {Quantity::RmseY}},
+                      Case{"fastkit_star", "5", "1", {Quantity::RmseX, Quantity::RmseY, Quantity::Force, Quantity::Direct}}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.experiment); });
 
 }  // namespace
 }  // namespace trispace

@@ -1,6 +1,7 @@
-// Iterative learning: both searches find the minimum of a smooth function; the best P never
-// increases; theta stays inside Theta; failed runs do not stop the search; searches are
-// deterministic and a parallel search equals the serial one; on the BMArm star, learning lowers P.
+// Iterative learning: both searches find the minimum of a smooth function and only ever move to a
+// truly better theta; theta stays inside Theta; failed runs do not stop the search; searches are
+// deterministic and a parallel search equals the serial one; on the BMArm star, learning finds a
+// theta that is better on noise it never saw; an exception inside a worker thread becomes an error.
 #include <gtest/gtest.h>
 
 #include "trispace/io/experiment_io.hpp"
@@ -34,8 +35,20 @@ LearningSettings trackingOnly(LearningSettings::Method method) {
   return s;
 }
 
-void expectMonotone(const std::vector<double>& history) {
-  for (size_t i = 1; i < history.size(); ++i) EXPECT_LE(history[i], history[i - 1]) << "iteration " << i;
+// The bowl's own value, recomputed here: the searches' reports are not trusted.
+double bowlValue(const VecX& theta, const VecX& c) { return 1.0 + (theta - c).squaredNorm(); }
+
+// On a noiseless function the search may only move to a better theta: the true value at the
+// incumbent (recomputed from the bowl, not from what the search recorded) never rises, and it
+// falls overall.
+void expectIncumbentImproves(const LearningResult& r, const VecX& c) {
+  double previous = bowlValue(r.theta0, c);
+  for (size_t i = 0; i < r.thetaHistory.size(); ++i) {
+    const double v = bowlValue(r.thetaHistory[i], c);
+    EXPECT_LE(v, previous + 1e-12) << "iteration " << i + 1;
+    previous = v;
+  }
+  EXPECT_LT(bowlValue(r.thetaStar, c), 0.5 * bowlValue(r.theta0, c));
 }
 
 TEST(PatternSearch, FindsTheMinimumOfASmoothFunction) {
@@ -46,8 +59,7 @@ TEST(PatternSearch, FindsTheMinimumOfASmoothFunction) {
   const VecX lower = VecX::Constant(4, -5), upper = VecX::Constant(4, 5);
   const LearningResult r = optimiseTheta(s, VecX::Zero(4), lower, upper, false, 1, bowl(c));
   EXPECT_LT((r.thetaStar - c).norm(), 1e-4) << r.thetaStar.transpose();
-  EXPECT_LT(r.PStar, r.P0);
-  expectMonotone(r.PHistory);
+  expectIncumbentImproves(r, c);
   // Each iteration tries +-delta on every coordinate and the incumbent: 2 (n + 2) + 1 with n + 2 = 4.
   EXPECT_EQ(r.evaluations.size(), 1u + 9u * static_cast<size_t>(r.iterationsRun));  // theta0 once
 }
@@ -60,7 +72,7 @@ TEST(ParticleSwarm, FindsTheMinimumOfASmoothFunction) {
   const VecX lower = VecX::Constant(3, -2), upper = VecX::Constant(3, 2);
   const LearningResult r = optimiseTheta(s, VecX::Zero(3), lower, upper, false, 7, bowl(c));
   EXPECT_LT((r.thetaStar - c).norm(), 1e-2) << r.thetaStar.transpose();
-  expectMonotone(r.PHistory);
+  expectIncumbentImproves(r, c);
   EXPECT_EQ(r.evaluations.size(), 1u + 12u * 80u);  // the initial run sets the normalisers
 }
 
@@ -148,23 +160,36 @@ TEST(Learning, ParallelEqualsSerial) {
   }
 }
 
-TEST(Learning, LowersThePerformanceFunctionOnTheBMArmStar) {
+// On the BMArm star, judged from the raw runs: some evaluated theta scores below theta0's first
+// run (P recomputed from its raw indices), the search moves theta there, and theta* keeps its
+// advantage when run again on a noise stream the search never saw, scoring within a stated band
+// of what was recorded.
+TEST(Learning, FindsABetterThetaOnTheBMArmStarThatHoldsOnFreshNoise) {
   const Experiment ex = bmarmLearning();
   const LearningResult r = learnTheta(ex, 2);
-  EXPECT_LT(r.PStar, r.P0);
-  expectMonotone(r.PHistory);
-  EXPECT_EQ(r.PHistory.size(), 3u);
-  // The learned theta, run again on the same noise, reproduces its improvement.
+  ASSERT_FALSE(r.evaluations.empty());
+  auto score = [&](const RunMetrics& m, bool success) {
+    Evaluation e;
+    e.success = success;
+    e.PE = m.PE;
+    e.PC = m.PC;
+    e.PD = m.PD;
+    return performance(e, r.normalisers, ex.learning);
+  };
+  const double first = score(r.evaluations.front().metrics, r.evaluations.front().success);
+  double bestRaw = first;
+  for (const Evaluation& e : r.evaluations) bestRaw = std::min(bestRaw, score(e.metrics, e.success));
+  EXPECT_LT(bestRaw, first) << "no evaluated theta beat theta0";
+  EXPECT_GT((r.thetaStar - r.theta0).norm(), 0.1) << "the search did not move theta";
+
   Simulation sim = ex.makeSimulation();
-  const RunResult before = sim.run(r.theta0, ex.seed, false), after = sim.run(r.thetaStar, ex.seed, false);
-  ASSERT_TRUE(after.success);
-  Evaluation b, a;
-  b.success = a.success = true;
-  b.PE = before.metrics.PE;
-  b.PC = before.metrics.PC;
-  a.PE = after.metrics.PE;
-  a.PC = after.metrics.PC;
-  EXPECT_LT(performance(a, r.normalisers, ex.learning), performance(b, r.normalisers, ex.learning));
+  const std::uint64_t fresh = ex.seed + 7919;
+  const RunResult before = sim.run(r.theta0, fresh, false), after = sim.run(r.thetaStar, fresh, false);
+  ASSERT_TRUE(before.success && after.success);
+  const double pBefore = score(before.metrics, true), pAfter = score(after.metrics, true);
+  EXPECT_LT(pAfter, pBefore) << "theta* is no better than theta0 on fresh noise";
+  // 1e-5 m of length noise moves P of this run by a few per cent (measured: see docs/reliability.md).
+  EXPECT_NEAR(pAfter, r.PStar, 0.05 * r.PStar) << "recorded " << r.PStar << ", fresh noise " << pAfter;
 }
 
 }  // namespace

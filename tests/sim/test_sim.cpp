@@ -69,17 +69,13 @@ TEST(Plant, ForceAndLengthModeAgreeWithPerfectFeedback) {
   EXPECT_GT(a.log.e.cwiseAbs().maxCoeff(), 1e-4);
 }
 
-TEST(Plant, LengthModePredictionStartsAgreeWithPerfectFeedbackAndDifferWithNoise) {
+// Without noise the two prediction starts are the same state, so only the noisy case says
+// anything: starting from the estimate turns estimation noise into commanded motion, and the pose
+// jumps by the estimation error from one step to the next, which the motion's own velocity does
+// not explain.
+TEST(Plant, LengthModePredictionFromTheEstimateTurnsNoiseIntoMotion) {
   RunSetup s = bmarmStarSetup();
-  s.plant.predictFrom = PredictionStart::Command;
-  Simulation command(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
-  s.plant.predictFrom = PredictionStart::Estimate;
-  Simulation estimate(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
   const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
-  EXPECT_LT((command.run(theta, 1).log.q - estimate.run(theta, 1).log.q).cwiseAbs().maxCoeff(), 1e-9);
-  // With noise, starting from the estimate turns estimation noise into commanded motion: the
-  // pose jumps by the estimation error from one step to the next, which the motion's own
-  // velocity does not explain.
   s.sensing.perfect = false;
   s.sensing.lengthNoiseStd = 1e-5;
   s.plant.predictFrom = PredictionStart::Command;

@@ -3,11 +3,35 @@
 //
 // It interposes the C allocator (malloc and friends, forwarding to glibc's own __libc_*
 // functions), so it sees every heap allocation: operator new (which calls malloc) as well as
-// Eigen's aligned allocations, which bypass operator new.
+// Eigen's aligned allocations, which bypass operator new. Under AddressSanitizer, which owns the
+// allocator, it counts through the sanitizer's allocation hook instead.
 #include <cerrno>
 #include <cstddef>
 
 #include "support/alloc_counter.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define TRISPACE_ALLOC_COUNTER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TRISPACE_ALLOC_COUNTER_ASAN 1
+#endif
+#endif
+
+#ifdef TRISPACE_ALLOC_COUNTER_ASAN
+#include <sanitizer/allocator_interface.h>
+
+namespace trispace::test {
+namespace {
+std::atomic<std::size_t> g_allocations{0};
+void countAllocation(const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void ignoreFree(const volatile void*) {}
+[[maybe_unused]] const int g_hooksInstalled = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+}  // namespace
+std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+}  // namespace trispace::test
+
+#else
 
 extern "C" {
 void* __libc_malloc(std::size_t);
@@ -50,3 +74,4 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 void free(void* p) { __libc_free(p); }
 }
+#endif

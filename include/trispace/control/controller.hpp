@@ -48,6 +48,9 @@ enum class StepStatus {
   QpMaxIterations,  // the QP hit its iteration limit: last feasible actuation returned
   QpFailed,         // any other QP failure: last feasible actuation returned
   InvalidInput,     // NaN/inf in the state, reference or parameters: last feasible actuation
+  // Finite inputs, but the tracking target or an avoidance term came out non-finite (a
+  // factorisation failed, or the gains overflow): the QP was not attempted; last feasible actuation
+  NumericalFailure,
 };
 const char* stepStatusName(StepStatus status);
 
@@ -100,6 +103,9 @@ class ReactiveController {
   const VecX& pdLaw() const { return b_; }
   const VecX& trackingAcceleration() const { return qddT_; }
   const VecX& avoidingAcceleration() const { return qddA_; }
+  // The QP's own solution z = [qdd; a] of the last step that reached the solver, before the
+  // actuation is clipped to its bounds: tests check it against the bounds within tolerance.
+  const qp::Result& qpResult() const { return result_; }
   // The default parameter vector: d = 0, ln alpha, ln beta.
   static VecX defaultTheta(const Model& model, double alpha, double beta);
 

@@ -15,7 +15,11 @@ struct LearnOutputs {
   RunResult before, after;  // full runs with theta0 and theta*, on the experiment's own noise seed
 };
 
-// Learns theta, then runs theta0 and theta* again with full logs.
+// Throws ConfigError when the two full logs of learnAndCompare would not fit in the memory the
+// machine has (sim/memory.hpp): checked before learning starts, not after hours of it.
+void requireMemoryToLearn(const Experiment& experiment);
+
+// Learns theta, then runs theta0 and theta* again with full logs (requireMemoryToLearn first).
 LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const LearningCallback& progress = {});
 
 nlohmann::json learnSummary(const Experiment& experiment, const LearnOutputs& outputs);

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer harness built in BUILD (make fuzz) for FUZZ_SECONDS, one at a time, from its
+# committed seed corpus (tests/fuzz/corpus/<harness>, read only) plus a working corpus in
+# BUILD/corpus/<harness> that keeps what it learns between runs. Crashing inputs land in
+# BUILD/artifacts/; add each to the committed corpus once fixed. Prints one line per harness:
+# executions, seconds and the outcome. Exits non-zero when any harness found something.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build-fuzz}
+seconds=${FUZZ_SECONDS:-180}
+only=${FUZZ_ONLY:-}
+export TRISPACE_SOURCE_DIR=$PWD
+status=0
+mkdir -p "$build/artifacts" "$build/logs"
+for seeds in tests/fuzz/corpus/*/; do
+  name=$(basename "$seeds")
+  if [ -n "$only" ] && [ "$name" != "$only" ]; then continue; fi
+  work="$build/corpus/$name"
+  mkdir -p "$work"
+  log="$build/logs/$name.log"
+  # rss_limit: a reader must not need more than 2 GB for an input of a few kB.
+  "$build/tests/fuzz/$name" "$work" "$seeds" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+    -max_len=16384 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=1 >"$log" 2>&1
+  rc=$?
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  if [ $rc -eq 0 ]; then outcome=clean; else outcome="FOUND (exit $rc; see $log)"; status=1; fi
+  echo "fuzz: $name: ${runs:-?} executions in ${seconds} s: $outcome"
+done
+exit $status

@@ -1,0 +1,2 @@
+# a model
+# nothing else

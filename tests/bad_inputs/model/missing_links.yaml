@@ -1,0 +1,2 @@
+name: BMArm
+gravity: [0, 0, -9.81]
