@@ -310,7 +310,24 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   // H only changes with theta; the solver then refactorises it, otherwise it reuses the factor.
   const qp::Status qs = solver_.solve(problem_, result_, warm_);
   out.qpIterations = result_.iterations;
-  if (qs != qp::Status::Optimal || !result_.z.allFinite()) {
+  // "Optimal" is checked against what the step promises: on a badly conditioned problem (huge
+  // velocities or beta) the solver can return a z that visibly misses the equations of motion or
+  // the actuation bounds (found by tests/control/test_controller_stress.cpp). That is a failed QP.
+  auto solutionHolds = [&]() noexcept {
+    const VecX& z = result_.z;
+    const double zMax = z.lpNorm<Eigen::Infinity>();
+    tmpN_.noalias() = problem_.Aeq * z;
+    tmpN_ -= problem_.beq;
+    for (int i = 0; i < n; ++i)
+      if (std::abs(tmpN_[i]) > 1e-6 * std::max({1.0, std::abs(problem_.beq[i]), problem_.Aeq.row(i).lpNorm<1>() * zMax}))
+        return false;
+    for (int i = 0; i < na; ++i) {
+      const double lo = model.aMin[i], hi = model.aMax[i], zi = z[n + i];
+      if (zi < lo - 1e-8 * std::max(1.0, std::abs(lo)) || zi > hi + 1e-8 * std::max(1.0, std::abs(hi))) return false;
+    }
+    return true;
+  };
+  if (qs != qp::Status::Optimal || !result_.z.allFinite() || !solutionHolds()) {
     warm_ = false;
     const StepStatus status = qs == qp::Status::Infeasible      ? StepStatus::QpInfeasible
                               : qs == qp::Status::MaxIterations ? StepStatus::QpMaxIterations

@@ -46,7 +46,8 @@ enum class StepStatus {
   Ok,               // the QP was solved
   QpInfeasible,     // no actuation satisfies the constraints: last feasible actuation returned
   QpMaxIterations,  // the QP hit its iteration limit: last feasible actuation returned
-  QpFailed,         // any other QP failure: last feasible actuation returned
+  QpFailed,         // any other QP failure, or an "optimal" z that misses the equations of motion
+                    // or the bounds beyond tolerance: last feasible actuation returned
   InvalidInput,     // NaN/inf in the state, reference or parameters: last feasible actuation
   // Finite inputs, but the tracking target or an avoidance term came out non-finite (a
   // factorisation failed, or the gains overflow): the QP was not attempted; last feasible actuation
