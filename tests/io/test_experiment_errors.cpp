@@ -241,10 +241,10 @@ TEST(ExperimentErrors, MissingCasprTrajectoryFileNamesTheExperimentLine) {
 // --- --set overrides ----------------------------------------------------------------------------
 
 // The message of the error the override `set` causes on the good experiment, checked to start
-// with "--set <set>: " and to contain `fragment`.
+// with "<file>: --set <set>: " and to contain `fragment`.
 void expectOverrideError(const std::string& set, const std::string& fragment) {
   const std::string what = parseError(kGood, {set});
-  EXPECT_EQ(what.rfind("--set " + set + ": ", 0), 0u) << what;
+  EXPECT_EQ(what.rfind(std::string(kSource) + ": --set " + set + ": ", 0), 0u) << what;
   EXPECT_NE(what.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << what;
 }
 
@@ -348,7 +348,7 @@ TEST(ExperimentCli, SimulateOnABadFileExitsWithCode2AndPrintsTheMessage) {
                                "model: " + std::string(TRISPACE_SOURCE_DIR) + "/models/bmarm.yaml", modelLine));
   const test::CliResult s = test::runCli({"simulate", path, "-q", "-o", dir + "/out", "--set", "control.kpp=5"}, dir);
   EXPECT_EQ(s.exitCode, 2) << s.err;
-  EXPECT_EQ(s.err.rfind("trispace: --set control.kpp=5: unknown key 'kpp'", 0), 0u) << s.err;
+  EXPECT_EQ(s.err.rfind("trispace: " + path + ": --set control.kpp=5: unknown key 'kpp'", 0), 0u) << s.err;
   EXPECT_FALSE(fs::exists(dir + "/out"));
 }
 

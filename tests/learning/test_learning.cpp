@@ -4,6 +4,8 @@
 // theta that is better on noise it never saw; an exception inside a worker thread becomes an error.
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/learning/learning.hpp"
 
@@ -187,9 +189,12 @@ TEST(Learning, FindsABetterThetaOnTheBMArmStarThatHoldsOnFreshNoise) {
   const RunResult before = sim.run(r.theta0, fresh, false), after = sim.run(r.thetaStar, fresh, false);
   ASSERT_TRUE(before.success && after.success);
   const double pBefore = score(before.metrics, true), pAfter = score(after.metrics, true);
+  std::cout << "P0 " << r.P0 << ", P* " << r.PStar << " recorded; on fresh noise theta0 " << pBefore << ", theta* "
+            << pAfter << "\n";
   EXPECT_LT(pAfter, pBefore) << "theta* is no better than theta0 on fresh noise";
-  // 1e-5 m of length noise moves P of this run by a few per cent (measured: see docs/reliability.md).
-  EXPECT_NEAR(pAfter, r.PStar, 0.05 * r.PStar) << "recorded " << r.PStar << ", fresh noise " << pAfter;
+  // Another stream of 1e-5 m length noise moved P* by 0.3 % when this was written (2.110 recorded,
+  // 2.103 on fresh noise; theta0 2.198): the band is 2 %.
+  EXPECT_NEAR(pAfter, r.PStar, 0.02 * r.PStar) << "recorded " << r.PStar << ", fresh noise " << pAfter;
 }
 
 }  // namespace
