@@ -23,7 +23,10 @@ Mat3 readInertia(const YamlNode& node) {
     const double xy = node.has("xy") ? node["xy"].asDouble() : 0.0;
     const double xz = node.has("xz") ? node["xz"].asDouble() : 0.0;
     const double yz = node.has("yz") ? node["yz"].asDouble() : 0.0;
-    inertia << node["xx"].asDouble(), xy, xz, xy, node["yy"].asDouble(), yz, xz, yz, node["zz"].asDouble();
+    // Read before the comma initializer: an error thrown inside it would unwind through Eigen's
+    // "too few coefficients" assertion (found by fuzzing, tests/fuzz/corpus/fuzz_model_yaml).
+    const double xx = node["xx"].asDouble(), yy = node["yy"].asDouble(), zz = node["zz"].asDouble();
+    inertia << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   } else {
     inertia = node.asMatrix(3, 3);
     if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + inertia.cwiseAbs().maxCoeff()))
