@@ -22,8 +22,10 @@ for seeds in tests/fuzz/corpus/*/; do
   "$build/tests/fuzz/$name" "$work" "$seeds" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
     -max_len=16384 -artifact_prefix="$build/artifacts/$name-" -print_final_stats=1 >"$log" 2>&1
   rc=$?
+  # Executions and seconds as libFuzzer counted them (a run that found something stops early).
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  if [ $rc -eq 0 ]; then outcome=clean; else outcome="FOUND (exit $rc; see $log)"; status=1; fi
-  echo "fuzz: $name: ${runs:-?} executions in ${seconds} s: $outcome"
+  took=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o '[0-9]* second' | grep -o '[0-9]*' | tail -1)
+  if [ $rc -eq 0 ]; then outcome=clean; else outcome="FOUND (exit $rc; see $log and $build/artifacts/)"; status=1; fi
+  echo "fuzz: $name: ${runs:-?} executions in ${took:-at most $seconds} s: $outcome"
 done
 exit $status

@@ -19,7 +19,9 @@
 #endif
 
 #ifdef TRISPACE_ALLOC_COUNTER_ASAN
-#include <sanitizer/allocator_interface.h>
+// The sanitizer runtime's hook (declared here: GCC ships no sanitizer headers).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*mallocHook)(const volatile void*, std::size_t),
+                                                         void (*freeHook)(const volatile void*));
 
 namespace trispace::test {
 namespace {
