@@ -176,13 +176,14 @@ void stress(const std::string& robot, const Model& model, int steps, std::mt1993
     const bool inputFinite = kind != Kind::NonFinite;
     const double alpha = std::exp(theta[n]), beta = std::exp(theta[n + 1]);
     const bool alphaOk = theta[n + 1] < 700.0 && alpha >= 1e-12 * (1.0 + beta) && alpha <= 1e12;
-    const bool modelOk = d.M.allFinite() && d.x.allFinite() && d.Mllt.info() == Eigen::Success;
+    // M(q) is factorised only for inputs that pass the first check (before that Mllt holds nothing).
+    auto modelOk = [&] { return d.M.allFinite() && d.x.allFinite() && d.Mllt.info() == Eigen::Success; };
     const bool qpDataFinite = controller.trackingAcceleration().allFinite() &&
                               controller.avoidingAcceleration().allFinite() && d.C.allFinite() && d.G.allFinite() &&
                               d.B.allFinite();
     switch (status) {
       case StepStatus::InvalidInput:
-        STRESS_CHECK(!inputFinite || !alphaOk || !modelOk, "%s step %d (%s): invalid_input for a valid input",
+        STRESS_CHECK(!inputFinite || !alphaOk || !modelOk(), "%s step %d (%s): invalid_input for a valid input",
                      robot.c_str(), k, kindName(kind));
         break;
       case StepStatus::QpInfeasible:
