@@ -66,14 +66,21 @@ void registerStudy(CLI::App& app) {
     const Study study = loadStudy(opts->study);
     const std::string dir = opts->output.empty() ? "results/" + study.name : opts->output;
     const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
-    // Under mpirun, row i is learned by rank i mod size; rank 0 gathers the table lines.
-    std::vector<std::pair<size_t, StudyTableLines>> mine;
-    for (size_t i = 0; i < study.rows.size(); ++i) {
-      if (static_cast<int>(i % static_cast<size_t>(cluster::size())) != cluster::rank()) continue;
-      const StudyRow& row = study.rows[i];
+    // Every row is read and checked before the first is learned, so a bad row (or one that needs
+    // more memory than there is) stops the study before it writes anything.
+    std::vector<StudyRowResult> results;
+    for (const auto& row : study.rows) {
       std::vector<std::string> overrides = row.overrides;
       overrides.insert(overrides.end(), opts->overrides.begin(), opts->overrides.end());
-      StudyRowResult r{row, loadExperiment(row.experimentPath, overrides), {}};
+      results.push_back(StudyRowResult{row, loadExperiment(row.experimentPath, overrides), {}});
+      requireMemoryToLearn(results.back().experiment);
+    }
+    // Under mpirun, row i is learned by rank i mod size; rank 0 gathers the table lines.
+    std::vector<std::pair<size_t, StudyTableLines>> mine;
+    for (size_t i = 0; i < results.size(); ++i) {
+      if (static_cast<int>(i % static_cast<size_t>(cluster::size())) != cluster::rank()) continue;
+      StudyRowResult& r = results[i];
+      const StudyRow& row = r.row;
       ProgressBar bar(row.name, !opts->quiet && cluster::size() == 1);
       r.outputs = learnAndCompare(r.experiment, jobs, [&](const LearningProgress& p) {
         std::ostringstream extra;
@@ -86,6 +93,9 @@ void registerStudy(CLI::App& app) {
                 << r.outputs.learning.wallTimeS << " s); before " << (r.outputs.before.success ? "success" : "FAILURE")
                 << ", after " << (r.outputs.after.success ? "success" : "FAILURE") << "\n";
       mine.emplace_back(i, studyTableLines(r));
+      // The tables need only the metrics: the logs are on disk, and memory holds one row's at a time.
+      r.outputs.before.log = RunLog{};
+      r.outputs.after.log = RunLog{};
     }
     const std::vector<std::string> parts = cluster::gather(packLines(mine));
     if (!cluster::root()) return;

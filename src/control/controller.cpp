@@ -17,6 +17,7 @@ const char* stepStatusName(StepStatus status) {
     case StepStatus::QpMaxIterations: return "qp_max_iterations";
     case StepStatus::QpFailed: return "qp_failed";
     case StepStatus::InvalidInput: return "invalid_input";
+    case StepStatus::NumericalFailure: return "numerical_failure";
   }
   return "unknown";
 }
@@ -289,6 +290,16 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
                        : settings_.monitorManipulability ? manipulability_.evaluate(model, data_, false)
                                                          : std::numeric_limits<double>::quiet_NaN();
   out.minDistance = interference_ ? interference_->state().h : std::numeric_limits<double>::quiet_NaN();
+  // A term the QP would receive as NaN or inf is not a QP failure: say what failed, and keep the
+  // last feasible actuation.
+  if (jwjLlt_.info() != Eigen::Success || !qddT_.allFinite() || !qddA_.allFinite() || !data_.C.allFinite() ||
+      !data_.G.allFinite() || !data_.B.allFinite() ||
+      !problem_.Ain.topRows(problem_.nin).allFinite() || !problem_.bin.head(problem_.nin).allFinite()) {
+    warm_ = false;
+    fallback(StepStatus::NumericalFailure, true, out);
+    out.gt = out.gf = out.ga = std::numeric_limits<double>::quiet_NaN();
+    return finish(StepStatus::NumericalFailure);
+  }
 
   // The QP over z = [qdd; a]: 1/2 z^T H z + c^T z equals V of eq (21) up to a constant.
   const bool hChanged = alpha != lastAlpha_ || beta != lastBeta_;
@@ -308,7 +319,24 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   // H only changes with theta; the solver then refactorises it, otherwise it reuses the factor.
   const qp::Status qs = solver_.solve(problem_, result_, warm_);
   out.qpIterations = result_.iterations;
-  if (qs != qp::Status::Optimal || !result_.z.allFinite()) {
+  // "Optimal" is checked against what the step promises: on a badly conditioned problem (huge
+  // velocities or beta) the solver can return a z that visibly misses the equations of motion or
+  // the actuation bounds (found by tests/control/test_controller_stress.cpp). That is a failed QP.
+  auto solutionHolds = [&]() noexcept {
+    const VecX& z = result_.z;
+    const double zMax = z.lpNorm<Eigen::Infinity>();
+    tmpN_.noalias() = problem_.Aeq * z;
+    tmpN_ -= problem_.beq;
+    for (int i = 0; i < n; ++i)
+      if (std::abs(tmpN_[i]) > 1e-6 * std::max({1.0, std::abs(problem_.beq[i]), problem_.Aeq.row(i).lpNorm<1>() * zMax}))
+        return false;
+    for (int i = 0; i < na; ++i) {
+      const double lo = model.aMin[i], hi = model.aMax[i], zi = z[n + i];
+      if (zi < lo - 1e-8 * std::max(1.0, std::abs(lo)) || zi > hi + 1e-8 * std::max(1.0, std::abs(hi))) return false;
+    }
+    return true;
+  };
+  if (qs != qp::Status::Optimal || !result_.z.allFinite() || !solutionHolds()) {
     warm_ = false;
     const StepStatus status = qs == qp::Status::Infeasible      ? StepStatus::QpInfeasible
                               : qs == qp::Status::MaxIterations ? StepStatus::QpMaxIterations

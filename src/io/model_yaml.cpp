@@ -33,7 +33,10 @@ Mat3 readInertia(const YamlNode& node) {
     const double xy = node.has("xy") ? node["xy"].asDouble() : 0.0;
     const double xz = node.has("xz") ? node["xz"].asDouble() : 0.0;
     const double yz = node.has("yz") ? node["yz"].asDouble() : 0.0;
-    inertia << node["xx"].asDouble(), xy, xz, xy, node["yy"].asDouble(), yz, xz, yz, node["zz"].asDouble();
+    // Read before the comma initializer: an error thrown inside it would unwind through Eigen's
+    // "too few coefficients" assertion (found by fuzzing, tests/fuzz/corpus/fuzz_model_yaml).
+    const double xx = node["xx"].asDouble(), yy = node["yy"].asDouble(), zz = node["zz"].asDouble();
+    inertia << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   } else {
     inertia = node.asMatrix(3, 3);
     if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + inertia.cwiseAbs().maxCoeff()))
@@ -71,6 +74,11 @@ Joint readJoint(const YamlNode& node) {
     if (j.qMin[i] > j.qMax[i])
       node["q_min"].fail("q_min[" + std::to_string(i) + "] = " + std::to_string(j.qMin[i]) + " is above q_max[" +
                          std::to_string(i) + "] = " + std::to_string(j.qMax[i]));
+    // A model that starts outside its own limits is a typo (a sign, a degree for a radian).
+    if (j.qInitial[i] < j.qMin[i] || j.qInitial[i] > j.qMax[i])
+      (node.has("q_initial") ? node["q_initial"] : node)
+          .fail("q_initial[" + std::to_string(i) + "] = " + std::to_string(j.qInitial[i]) + " lies outside [q_min, q_max] = [" +
+                std::to_string(j.qMin[i]) + ", " + std::to_string(j.qMax[i]) + "]");
   }
   j.actuated = node.has("actuated") && node["actuated"].asBool();
   if (j.actuated) {
