@@ -70,7 +70,7 @@ and the step's wall time in microseconds.
 )doc")
       .def_property_readonly(
           "status", [](const StepOutput& o) { return std::string(stepStatusName(o.status)); },
-          "ok, qp_infeasible, qp_max_iterations, qp_failed or invalid_input (as in log.csv)")
+          "ok, qp_infeasible, qp_max_iterations, qp_failed, invalid_input or numerical_failure (as in log.csv)")
       .def_property_readonly("ok", [](const StepOutput& o) { return o.status == StepStatus::Ok; })
       .def_readonly("qdd", &StepOutput::qdd)
       .def_readonly("a", &StepOutput::a)

@@ -287,6 +287,7 @@ void SimulatedRobot::advanceTo(Seconds now) noexcept {
 void SimulatedRobot::setClockOrigin(Seconds monotonicOrigin) noexcept {
   (void)monotonicOrigin;  // its clock is the plant's
   origin_ = plant_.time();
+  sampledAt_ = kNoTime;  // a new run starts with a fresh sample of where the robot is
 }
 
 bool SimulatedRobot::groundTruth(VecX& q, VecX& qdot) const noexcept {
