@@ -41,6 +41,19 @@ std::vector<std::string> rosActiveJointNames(const Model& model) {
   return names;
 }
 
+void rosByName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
+               const std::vector<double>& values, VecX& out) {
+  if (msgNames.empty()) {  // no names: the model's order, if the size fits
+    if (values.size() == names.size())
+      for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
+    return;
+  }
+  if (values.size() != msgNames.size()) return;
+  for (size_t i = 0; i < msgNames.size(); ++i)
+    for (size_t k = 0; k < names.size(); ++k)
+      if (msgNames[i] == names[k]) out[static_cast<Eigen::Index>(k)] = values[i];
+}
+
 void rosInitOnce(const std::string& nodeName, double timeoutS) {
   if (!ros::isInitialized()) {
     int argc = 0;
@@ -56,22 +69,6 @@ void rosInitOnce(const std::string& nodeName, double timeoutS) {
 }
 
 namespace {
-
-// Fills `out` (sized to `names`) from a JointState field by name; entries not in the message are
-// NaN, so an incomplete or malformed message is rejected by the watchdog, not half used.
-void byName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
-            const std::vector<double>& values, VecX& out) {
-  out.setConstant(std::numeric_limits<double>::quiet_NaN());
-  if (msgNames.empty()) {  // no names: the model's order, if the size fits
-    if (values.size() == names.size())
-      for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
-    return;
-  }
-  if (values.size() != msgNames.size()) return;
-  for (size_t i = 0; i < msgNames.size(); ++i)
-    for (size_t k = 0; k < names.size(); ++k)
-      if (msgNames[i] == names[k]) out[static_cast<Eigen::Index>(k)] = values[i];
-}
 
 std_msgs::ColorRGBA tensionColour(double f, double fMin, double fMax) {
   // Blue near slack, green in the middle, red near saturation.
@@ -131,9 +128,13 @@ struct RosRobot::Impl {
 
   void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
     const Seconds arrival = monotonicNow() - origin.load();
-    byName(cableNames, msg->name, msg->position, scratch.lengths);
+    // Entries the message does not give stay NaN, so an incomplete or malformed message is
+    // rejected by the watchdog, not half used.
+    scratch.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());
+    rosByName(cableNames, msg->name, msg->position, scratch.lengths);
     scratch.hasTensions = !msg->effort.empty();
-    if (scratch.hasTensions) byName(cableNames, msg->name, msg->effort, scratch.tensions);
+    scratch.tensions.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (scratch.hasTensions) rosByName(cableNames, msg->name, msg->effort, scratch.tensions);
     const double stamp = msg->header.stamp.toSec();
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
@@ -151,7 +152,8 @@ struct RosRobot::Impl {
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
-    byName(jointNames, msg->name, msg->position, activeLatest);
+    activeLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
+    rosByName(jointNames, msg->name, msg->position, activeLatest);
     activeStamp = monotonicNow() - origin.load();
   }
 

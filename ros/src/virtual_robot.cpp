@@ -15,23 +15,6 @@
 
 namespace trispace {
 
-namespace {
-
-void byName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
-            const std::vector<double>& values, VecX& out) {
-  if (msgNames.empty()) {
-    if (values.size() == names.size())
-      for (size_t i = 0; i < values.size(); ++i) out[static_cast<Eigen::Index>(i)] = values[i];
-    return;
-  }
-  if (values.size() != msgNames.size()) return;
-  for (size_t i = 0; i < msgNames.size(); ++i)
-    for (size_t k = 0; k < names.size(); ++k)
-      if (msgNames[i] == names[k]) out[static_cast<Eigen::Index>(k)] = values[i];
-}
-
-}  // namespace
-
 VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOptions& options,
                                   const std::atomic<int>& stop) {
   const Model& model = *ex.model;
@@ -58,18 +41,18 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   LatencyHistogram latency, jitter;  // latency: the spinner thread's, read after it stops
 
   auto onJoints = [&](const sensor_msgs::JointState::ConstPtr& msg) {
-    byName(jointNames, msg->name, msg->position, activePositions);
-    byName(jointNames, msg->name, msg->effort, activeEfforts);
+    rosByName(jointNames, msg->name, msg->position, activePositions);
+    rosByName(jointNames, msg->name, msg->effort, activeEfforts);
   };
   auto onCables = [&](const sensor_msgs::JointState::ConstPtr& msg) {
     const ros::Time arrival = ros::Time::now();
     Command& incoming = commandBuffer.writeSlot();
     // A command that does not give every cable a length is refused (the last one stays in force).
     incoming.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());
-    byName(cableNames, msg->name, msg->position, incoming.lengths);
+    rosByName(cableNames, msg->name, msg->position, incoming.lengths);
     if (!incoming.lengths.allFinite()) return;
-    byName(cableNames, msg->name, msg->velocity, incoming.rates);
-    byName(cableNames, msg->name, msg->effort, incoming.forces);
+    rosByName(cableNames, msg->name, msg->velocity, incoming.rates);
+    rosByName(cableNames, msg->name, msg->effort, incoming.forces);
     incoming.activePositions = activePositions;
     incoming.activeEfforts = activeEfforts;
     incoming.period = 1.0 / ex.run.frequency;

@@ -25,6 +25,11 @@ namespace trispace {
 std::vector<std::string> rosCableNames(const Model& model);
 std::vector<std::string> rosActiveJointNames(const Model& model);
 
+// Copies a JointState field into `out` (sized to `names`) by name; a message without names must
+// list every entry in the model's order. Entries the message does not give are left as they were.
+void rosByName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
+               const std::vector<double>& values, VecX& out);
+
 // ros::init once per process (no SIGINT handler of ROS's own: trispace stops cleanly itself);
 // throws ConfigError when the master named by ROS_MASTER_URI cannot be reached in timeoutS.
 void rosInitOnce(const std::string& nodeName, double timeoutS = 5.0);
