@@ -70,12 +70,16 @@ LengthCommander::LengthCommander(const Model& model, const PlantSettings& settin
 void LengthCommander::reset(const VecX& q0, const VecX& qdot0) {
   qPred_ = q0;
   qdotPred_ = qdot0;
-  updateCableKinematics(model_, data_, q0);
+  commandsAtPrediction();
+}
+
+void LengthCommander::commandsAtPrediction() noexcept {
+  updateCableKinematics(model_, data_, qPred_);
   lengths_ = data_.l;
-  rates_.noalias() = data_.L * qdot0;
+  rates_.noalias() = data_.L * qdotPred_;
   for (int j = 0; j < model_.p; ++j) {
-    active_[j] = q0[model_.activeDofs[j]];
-    activeRates_[j] = qdot0[model_.activeDofs[j]];
+    active_[j] = qPred_[model_.activeDofs[j]];
+    activeRates_[j] = qdotPred_[model_.activeDofs[j]];
   }
 }
 
@@ -87,13 +91,7 @@ bool LengthCommander::command(const VecX& a, double Ts, const VecX& qEst, const 
   if (!integrator_.integrate(model_, data_, qTrial_, qdotTrial_, a, Ts, settings_.substeps)) return false;
   qPred_ = qTrial_;
   qdotPred_ = qdotTrial_;
-  updateCableKinematics(model_, data_, qPred_);
-  lengths_ = data_.l;
-  rates_.noalias() = data_.L * qdotPred_;
-  for (int j = 0; j < model_.p; ++j) {
-    active_[j] = qPred_[model_.activeDofs[j]];
-    activeRates_[j] = qdotPred_[model_.activeDofs[j]];
-  }
+  commandsAtPrediction();
   return true;
 }
 

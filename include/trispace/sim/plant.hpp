@@ -125,6 +125,7 @@ class LengthCommander {
   const VecX& qdotPredicted() const { return qdotPred_; }
 
  private:
+  void commandsAtPrediction() noexcept;  // lengths, rates and joints at (qPred_, qdotPred_)
   const Model& model_;
   PlantSettings settings_;
   Data data_;
