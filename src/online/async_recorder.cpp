@@ -14,6 +14,7 @@ AsyncRecorder::AsyncRecorder(RunRecorder& inner, const Model& model, int pairs, 
     s.q.setZero(n);
     s.qdot.setZero(n);
     s.qEst.setZero(n);
+    s.qdotEst.setZero(n);
     s.qdd.setZero(n);
     s.a.setZero(na);
     s.pairs.setZero(pairs);
@@ -44,6 +45,8 @@ void AsyncRecorder::record(const StepRecord& step) {
   s.q = *step.q;
   s.qdot = *step.qdot;
   s.qEst = *step.qEst;
+  s.hasQdotEst = step.qdotEst != nullptr;
+  if (s.hasQdotEst) s.qdotEst = *step.qdotEst;
   s.qdd = *step.qdd;
   s.a = *step.a;
   s.hasPairs = step.pairDistances != nullptr && step.pairDistances->size() == s.pairs.size();
@@ -65,6 +68,7 @@ void AsyncRecorder::drain() {
     rec.q = &s.q;
     rec.qdot = &s.qdot;
     rec.qEst = &s.qEst;
+    rec.qdotEst = s.hasQdotEst ? &s.qdotEst : nullptr;
     rec.qdd = &s.qdd;
     rec.a = &s.a;
     rec.pairDistances = s.hasPairs ? &s.pairs : nullptr;

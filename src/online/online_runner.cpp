@@ -163,6 +163,7 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
   rec.q = &s.qTrue;
   rec.qdot = &s.qdotTrue;
   rec.qEst = &s.estimator.q();
+  rec.qdotEst = &s.estimator.qdot();
   rec.qdd = &s.out.qdd;
   rec.a = &s.out.a;
   rec.pairDistances = pairDistances;

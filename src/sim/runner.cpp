@@ -92,6 +92,7 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* re
   rec.q = &plant_.q();
   rec.qdot = &plant_.qdot();
   rec.qEst = &estimator_.q();
+  rec.qdotEst = &estimator_.qdot();
   rec.qdd = &out_.qdd;
   rec.a = &out_.a;
   rec.pairDistances = pairDistances;

@@ -118,6 +118,9 @@ class ReactiveController {
   // The QP's own solution z = [qdd; a] of the last step that reached the solver, before the
   // actuation is clipped to its bounds: tests check it against the bounds within tolerance.
   const qp::Result& qpResult() const { return result_; }
+  // The QP of the last step that reached the solver (valid when the step's status is Ok or one
+  // of the Qp* failures): what a recording of the run's problems stores (bench/, docs/performance.md).
+  const qp::Problem& qpProblem() const { return problem_; }
   // The default parameter vector: d = 0, ln alpha, ln beta.
   static VecX defaultTheta(const Model& model, double alpha, double beta);
 

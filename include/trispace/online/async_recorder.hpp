@@ -28,7 +28,8 @@ class AsyncRecorder : public RunRecorder {
  private:
   struct Slot {
     StepRecord rec;
-    VecX xd, x, e, q, qdot, qEst, qdd, a, pairs;
+    VecX xd, x, e, q, qdot, qEst, qdotEst, qdd, a, pairs;
+    bool hasQdotEst = false;
     OnlineStepInfo online;
     bool hasPairs = false, hasOnline = false;
   };

@@ -30,6 +30,7 @@ struct StepRecord {
   const VecX* q = nullptr;     // n
   const VecX* qdot = nullptr;  // n
   const VecX* qEst = nullptr;  // n: the estimate the controller used
+  const VecX* qdotEst = nullptr;  // n: the velocity estimate the controller used
   const VecX* qdd = nullptr;   // n
   const VecX* a = nullptr;     // m + p
   double K = 0.0, dmin = 0.0;
