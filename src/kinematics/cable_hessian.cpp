@@ -31,10 +31,30 @@ CableHessianWorkspace::CableHessianWorkspace(const Model& model)
       unit(maxAttachments(model), Vec3::Zero()),
       length(maxAttachments(model), 0.0),
       pull(maxAttachments(model), Vec3::Zero()),
-      segmentJac(MatX::Zero(3, model.n)) {}
+      segmentJac(MatX::Zero(3, model.n)),
+      pullJac(MatX::Zero(3, model.n)),
+      pullCrossAxis(MatX::Zero(3, model.n)),
+      precedes(model.n, model.n),
+      cableDofs(model.m),
+      wanted(model.n, 0) {
+  for (int k = 0; k < model.n; ++k)
+    for (int i = 0; i < model.n; ++i) precedes(k, i) = trispace::precedes(model, k, i);
+  for (int c = 0; c < model.m; ++c) {
+    std::vector<int>& dofs = cableDofs[c];
+    for (const auto& point : model.cables[c].attachments)
+      if (point.link > 0)
+        for (int i : model.linkSupport[point.link - 1]) dofs.push_back(i);
+    std::sort(dofs.begin(), dofs.end());
+    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
+  }
+}
 
-void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws) {
+void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
+                              const std::vector<int>* columns) {
   for (auto& d : ws.dL) d.setZero();
+  std::fill(ws.wanted.begin(), ws.wanted.end(), columns ? 0 : 1);
+  if (columns)
+    for (int i : *columns) ws.wanted[i] = 1;
   for (int c = 0; c < model.m; ++c) {
     const auto& points = model.cables[c].attachments;
     const int count = static_cast<int>(points.size());
@@ -54,7 +74,7 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
                                     .tangentJacobian()
                               : Mat3((Mat3::Identity() - ws.unit[s] * ws.unit[s].transpose()) / ws.length[s]);
         ws.segmentJac = ws.pointJac[s + 1] - ws.pointJac[s];
-        ws.unitJac[s].noalias() = proj * ws.segmentJac;
+        ws.unitJac[s].noalias() = proj.lazyProduct(ws.segmentJac);
       } else {
         ws.unit[s].setZero();
         ws.unitJac[s].setZero();
@@ -65,26 +85,32 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
       if (s > 0) ws.pull[s] += ws.unit[s - 1];
       if (s + 1 < count) ws.pull[s] -= ws.unit[s];
     }
-    // L(c, i) = sum_s pull_s . J_i(P_s); differentiate both factors.
+    // L(c, i) = sum_s pull_s . J_i(P_s), J_i(P) = v_i + w_i x P. Its derivative in q_k:
+    //   dpull_s/dq_k . J_i(P_s) + pull_s . d J_i(P_s)/dq_k,
+    // and by the Jacobi identity d J_i(P)/dq_k = w_k x J_i(P) when k precedes i (i's axis moves
+    // with q_k), w_i x J_k(P) otherwise (only P moves). Each is one 3-vector dot product; only
+    // the dofs that move the cable (ws.cableDofs) can give non-zero entries.
+    const std::vector<int>& dofs = ws.cableDofs[c];
     for (int s = 0; s < count; ++s) {
       if (points[s].link == 0) continue;
-      const Vec3& p = data.attachmentWorld[first + s];
       const Vec3& pull = ws.pull[s];
+      const MatX& jp = ws.pointJac[s];
+      ws.pullJac.setZero();
+      if (s > 0) ws.pullJac += ws.unitJac[s - 1];
+      if (s + 1 < count) ws.pullJac -= ws.unitJac[s];
+      for (int k : dofs) ws.pullCrossAxis.col(k) = pull.cross(data.S.col(k).head<3>());
       const auto& support = model.linkSupport[points[s].link - 1];
-      for (int k = 0; k < model.n; ++k) {
-        Vec3 dpull = Vec3::Zero();
-        if (s > 0) dpull += ws.unitJac[s - 1].col(k);
-        if (s + 1 < count) dpull -= ws.unitJac[s].col(k);
-        const Vec3 jk = ws.pointJac[s].col(k);  // dP/dq_k (zero when k does not move P)
+      for (int k : dofs) {
+        const Vec3 dpull = ws.pullJac.col(k);
+        const Vec3 yk = ws.pullCrossAxis.col(k);
+        const Vec3 jk = jp.col(k);  // dP/dq_k (zero when k does not move P)
+        MatX& dLk = ws.dL[k];
         for (int i : support) {
-          double value = dpull.dot(ws.pointJac[s].col(i));
-          // d/dq_k of (v_i + w_i x P): the axis moves when k precedes i, and P moves with k.
-          value += pull.dot(data.S.col(i).head<3>().cross(jk));
-          if (precedes(model, k, i)) {
-            const Vec6 dS = crossMotion(data.S.col(k), data.S.col(i));
-            value += pull.dot(dS.tail<3>() + dS.head<3>().cross(p));
-          }
-          ws.dL[k](c, i) += value;
+          if (!ws.wanted[i]) continue;
+          const Vec3 ji = jp.col(i);
+          // pull . (w_k x J_i) = (pull x w_k) . J_i, and pull . (w_i x J_k) = (pull x w_i) . J_k
+          const double turn = ws.precedes(k, i) ? yk.dot(ji) : ws.pullCrossAxis.col(i).dot(jk);
+          dLk(c, i) += dpull.dot(ji) + turn;
         }
       }
     }

@@ -45,5 +45,28 @@ TEST(CableHessian, ShippedRobots) {
   for (const auto& name : test::shippedModels()) checkHessians(loadModelYaml(test::shippedModelPath(name)), rng, name);
 }
 
+// Asking for some columns gives exactly those columns of the full result, and zeros elsewhere.
+TEST(CableHessian, ColumnSubset) {
+  std::mt19937 rng(34);
+  const Model model = loadModelYaml(test::shippedModelPath("spiderarm"));
+  Data data(model);
+  CableHessianWorkspace all(model), some(model);
+  const std::vector<int> columns = model.passiveDofs;
+  ASSERT_GT(columns.size(), 0u);
+  ASSERT_LT(static_cast<int>(columns.size()), model.n);
+  for (int s = 0; s < 5; ++s) {
+    updateCableKinematics(model, data, test::randomState(rng, model));
+    cableJacobianDerivatives(model, data, all);
+    cableJacobianDerivatives(model, data, some, &columns);
+    for (int k = 0; k < model.n; ++k)
+      for (int i = 0; i < model.n; ++i) {
+        const bool asked = std::find(columns.begin(), columns.end(), i) != columns.end();
+        if (asked) EXPECT_EQ((some.dL[k].col(i) - all.dL[k].col(i)).norm(), 0.0) << k << " " << i;
+        else EXPECT_EQ(some.dL[k].col(i).norm(), 0.0) << k << " " << i;
+      }
+    ASSERT_GT(all.dL[0].norm(), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace trispace

@@ -8,7 +8,7 @@
 
 namespace trispace {
 
-// Buffers for cableJacobianDerivatives, sized once from a Model.
+// Buffers for cableJacobianDerivatives, sized once from a Model, with the tables it needs.
 struct CableHessianWorkspace {
   explicit CableHessianWorkspace(const Model& model);
   std::vector<MatX> dL;          // dL[k] = dL/dq_k (m x n)
@@ -18,9 +18,18 @@ struct CableHessianWorkspace {
   std::vector<double> length;    // per segment
   std::vector<Vec3> pull;        // per attachment: u_in - u_out
   MatX segmentJac;               // 3 x n scratch
+  MatX pullJac;                  // 3 x n: d(pull)/dq at one attachment
+  MatX pullCrossAxis;            // 3 x n: pull x w_k (w_k the rotation axis of dof k) at one attachment
+  // precedes(k, i): dof k lies before dof i on the path from the base, so that i's axis moves with q_k.
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> precedes;
+  std::vector<std::vector<int>> cableDofs;  // per cable: the dofs that move any of its attachments
+  std::vector<char> wanted;                 // per dof: a column asked for (scratch)
 };
 
 // Fills ws.dL. Requires cableLengths (and so linkPoses) at the current q. Allocation-free.
-void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws);
+// `columns` (optional) restricts the work to those columns i of every dL[k]; the others
+// are left zero.
+void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
+                              const std::vector<int>* columns = nullptr);
 
 }  // namespace trispace
