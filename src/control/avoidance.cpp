@@ -13,7 +13,7 @@ AvoidanceTerm::AvoidanceTerm(const Model& model, AvoidanceCommon common) : commo
 
 // ---------------------------------------------------------------------------------------------
 ManipulabilityTerm::ManipulabilityTerm(const Model& model, const ManipulabilitySettings& settings)
-    : AvoidanceTerm(model, settings.common), settings_(settings), measure_(model) {}
+    : AvoidanceTerm(model, settings.common), settings_(settings), measure_(model, true) {}
 
 void ManipulabilityTerm::evaluate(const Model& model, const Data& data) noexcept {
   state_.h = measure_.evaluate(model, data, true);

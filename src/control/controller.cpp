@@ -86,10 +86,16 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
     : model_(model),
       settings_(settings),
       data_(model),
-      manipulability_(model),
+      manipulability_(model, true),
       problem_(model.n + model.m + model.p, model.n, 3),
       solver_(model.n + model.m + model.p, model.n, 3, settings.qp),
       result_(model.n + model.m + model.p, model.n, 3),
+      reduced_(model.m + model.p, 0, 3),
+      reducedSolver_(model.m + model.p, 0, 3, settings.qp),
+      reducedResult_(model.m + model.p, 0, 3),
+      P_(MatX::Zero(model.n, model.m + model.p)),
+      g_(VecX::Zero(model.n)),
+      target_(VecX::Zero(model.n)),
       lastFeasible_(restingActuation(model)),
       wqInv_(VecX::Zero(model.n)),
       b_(VecX::Zero(model.r)),
@@ -139,6 +145,14 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
   problem_.ub.tail(model.m + model.p) = model.aMax;
   problem_.H.setZero();
   problem_.c.setZero();
+  reduced_.lb = model.aMin;
+  reduced_.ub = model.aMax;
+  // The full QP costs about n (n + m + p)^2 per step to take in its n equalities; the reduced one
+  // n (m + p)^2 to form P^T P and (m + p)^3 / 3 to factorise it. The reduced one wins for robots
+  // with few cables per dof (BMArm, SpiderArm), the full one for many (the 8S neck): measured in
+  // docs/performance.md.
+  const double nv = model.n + model.m + model.p, na = model.m + model.p;
+  reducedQp_ = n * na * na + na * na * na / 3.0 < n * nv * nv;
 }
 
 VecX ReactiveController::defaultTheta(const Model& model, double alpha, double beta) {
@@ -149,8 +163,11 @@ VecX ReactiveController::defaultTheta(const Model& model, double alpha, double b
 }
 
 void ReactiveController::reset() {
-  warm_ = false;
+  warm_ = reducedWarm_ = false;
   solver_.resetWarmStart();
+  reducedSolver_.resetWarmStart();
+  manipulability_.resetWarmStart();
+  for (auto& term : terms_) term->reset();
   lastAlpha_ = lastBeta_ = -1.0;
   lastFeasible_ = restingActuation(model_);
 }
@@ -184,13 +201,21 @@ void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta,
 
   // Weighted, damped pseudo-inverse: y = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 b (eqs 20, 22).
   Jw_ = d.Jtask * wqInv_.asDiagonal();
-  JWJ_.noalias() = Jw_ * d.Jtask.transpose();
+  JWJ_.noalias() = Jw_.lazyProduct(d.Jtask.transpose());
+  // sigma_min < epsilon exactly when J W^-1 J^T - epsilon^2 I is not positive definite: one small
+  // Cholesky decides, and the eigen-decomposition is needed only near a singularity.
+  const double eps2 = settings_.pinvEpsilon * settings_.pinvEpsilon;
   jwjWork_ = JWJ_;
-  symmetricEigen(jwjWork_, jwjValues_, jwjVectors_);
-  const double sigmaMin = std::sqrt(std::max(0.0, jwjValues_[0]));
-  if (sigmaMin < settings_.pinvEpsilon) {
-    const double ratio = sigmaMin / settings_.pinvEpsilon;
-    JWJ_.diagonal().array() += settings_.pinvDamping * settings_.pinvDamping * (1.0 - ratio * ratio);
+  jwjWork_.diagonal().array() -= eps2;
+  jwjLlt_.compute(jwjWork_);
+  if (jwjLlt_.info() != Eigen::Success) {
+    jwjWork_ = JWJ_;
+    symmetricEigen(jwjWork_, jwjValues_, jwjVectors_);
+    const double sigmaMin = std::sqrt(std::max(0.0, jwjValues_[0]));
+    if (sigmaMin < settings_.pinvEpsilon) {
+      const double ratio = sigmaMin / settings_.pinvEpsilon;
+      JWJ_.diagonal().array() += settings_.pinvDamping * settings_.pinvDamping * (1.0 - ratio * ratio);
+    }
   }
   jwjLlt_.compute(JWJ_);
   tmpR_ = b_;
@@ -223,6 +248,56 @@ void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput
     out.x.setConstant(nan);
     out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
   }
+}
+
+qp::Status ReactiveController::solveReduced(double alpha, double beta, int n) noexcept {
+  // qdd = P a - g from M qdd + C + G = B a, with the factor of M the model update computed.
+  P_ = data_.B;
+  data_.Mllt.solveInPlace(P_);
+  g_ = data_.C + data_.G;
+  data_.Mllt.solveInPlace(g_);
+  // ||qdd - qdd_T||^2 + beta ||qdd - qdd_A||^2 = (1 + beta) ||qdd - target||^2 + const, with
+  // target = (qdd_T + beta qdd_A) / (1 + beta); substituted: 1/2 a^T H a + c^T a with
+  // H = 2 (1 + beta) P^T P + 2 alpha W_a and c = -2 (1 + beta) P^T (g + target).
+  target_ = qddT_;
+  if (beta > 0.0) target_ += beta * qddA_;
+  target_ /= 1.0 + beta;
+  // Coefficient-based products: for these small sizes Eigen's blocked kernel costs more in packing.
+  reduced_.H.noalias() = P_.transpose().lazyProduct(P_);
+  reduced_.H *= 2.0 * (1.0 + beta);
+  reduced_.H.diagonal() += (2.0 * alpha) * settings_.wa;
+  tmpN_ = g_ + target_;
+  reduced_.c.noalias() = P_.transpose() * tmpN_;
+  reduced_.c *= -2.0 * (1.0 + beta);
+  // Hard rows on qdd, A_q qdd <= b, become (A_q P) a <= b + A_q g.
+  reduced_.nin = problem_.nin;
+  for (int i = 0; i < problem_.nin; ++i) {
+    reduced_.Ain.row(i).noalias() = problem_.Ain.row(i).head(n) * P_;
+    reduced_.bin[i] = problem_.bin[i] + problem_.Ain.row(i).head(n).dot(g_);
+  }
+  lastProblem_ = &reduced_;
+  lastResult_ = &reducedResult_;
+  return reducedSolver_.solve(reduced_, reducedResult_, reducedWarm_);
+}
+
+qp::Status ReactiveController::solveFull(double alpha, double beta, int n) noexcept {
+  // 1/2 z^T H z + c^T z equals V of eq (21) up to a constant. H only changes with theta; the
+  // solver then refactorises it, otherwise it reuses the factor.
+  if (alpha != lastAlpha_ || beta != lastBeta_) {
+    problem_.H.setZero();
+    problem_.H.diagonal().head(n).setConstant(2.0 * (1.0 + beta));
+    problem_.H.diagonal().tail(model_.m + model_.p) = 2.0 * alpha * settings_.wa;
+    lastAlpha_ = alpha;
+    lastBeta_ = beta;
+  }
+  problem_.c.head(n) = -2.0 * qddT_;
+  if (beta > 0.0) problem_.c.head(n) -= 2.0 * beta * qddA_;
+  problem_.Aeq.leftCols(n) = data_.M;
+  problem_.Aeq.rightCols(model_.m + model_.p) = -data_.B;
+  problem_.beq = -data_.C - data_.G;
+  lastProblem_ = &problem_;
+  lastResult_ = &result_;
+  return solver_.solve(problem_, result_, warm_);
 }
 
 StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta, double Ts,
@@ -295,58 +370,60 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   if (jwjLlt_.info() != Eigen::Success || !qddT_.allFinite() || !qddA_.allFinite() || !data_.C.allFinite() ||
       !data_.G.allFinite() || !data_.B.allFinite() ||
       !problem_.Ain.topRows(problem_.nin).allFinite() || !problem_.bin.head(problem_.nin).allFinite()) {
-    warm_ = false;
+    warm_ = reducedWarm_ = false;
     fallback(StepStatus::NumericalFailure, true, out);
     out.gt = out.gf = out.ga = std::numeric_limits<double>::quiet_NaN();
     return finish(StepStatus::NumericalFailure);
   }
 
-  // The QP over z = [qdd; a]: 1/2 z^T H z + c^T z equals V of eq (21) up to a constant.
-  const bool hChanged = alpha != lastAlpha_ || beta != lastBeta_;
-  if (hChanged) {
-    problem_.H.setZero();
-    problem_.H.diagonal().head(n).setConstant(2.0 * (1.0 + beta));
-    problem_.H.diagonal().tail(na) = 2.0 * alpha * settings_.wa;
-    lastAlpha_ = alpha;
-    lastBeta_ = beta;
-  }
-  problem_.c.head(n) = -2.0 * qddT_;
-  if (beta > 0.0) problem_.c.head(n) -= 2.0 * beta * qddA_;
-  problem_.Aeq.leftCols(n) = data_.M;
-  problem_.Aeq.rightCols(na) = -data_.B;
-  problem_.beq = -data_.C - data_.G;
-
-  // H only changes with theta; the solver then refactorises it, otherwise it reuses the factor.
-  const qp::Status qs = solver_.solve(problem_, result_, warm_);
-  out.qpIterations = result_.iterations;
+  // The QP: the reduced one over a when it is the cheaper (reducedQp_), and then the full one
+  // over [qdd; a] only when the reduced one is too badly conditioned for the solver (a tiny alpha
+  // against a large M^-1 B: refused as InvalidInput, or cycling to MaxIterations).
+  qp::Status qs = reducedQp_ ? solveReduced(alpha, beta, n) : solveFull(alpha, beta, n);
+  if (reducedQp_ && (qs == qp::Status::InvalidInput || qs == qp::Status::MaxIterations)) qs = solveFull(alpha, beta, n);
+  const VecX& z = lastResult_->z;
+  out.qpIterations = lastResult_->iterations;
+  const bool full = usedFullQp();
   // "Optimal" is checked against what the step promises: on a badly conditioned problem (huge
   // velocities or beta) the solver can return a z that visibly misses the equations of motion or
   // the actuation bounds (found by tests/control/test_controller_stress.cpp). That is a failed QP.
   auto solutionHolds = [&]() noexcept {
-    const VecX& z = result_.z;
-    const double zMax = z.lpNorm<Eigen::Infinity>();
-    tmpN_.noalias() = problem_.Aeq * z;
-    tmpN_ -= problem_.beq;
-    for (int i = 0; i < n; ++i)
-      if (std::abs(tmpN_[i]) > 1e-6 * std::max({1.0, std::abs(problem_.beq[i]), problem_.Aeq.row(i).lpNorm<1>() * zMax}))
-        return false;
+    const auto a = z.tail(na);
+    const double zMax = std::max(out.qdd.lpNorm<Eigen::Infinity>(), a.lpNorm<Eigen::Infinity>());
+    tmpN_.noalias() = data_.M * out.qdd;
+    tmpN_.noalias() -= data_.B * a;
+    tmpN_ += data_.C;
+    tmpN_ += data_.G;
+    for (int i = 0; i < n; ++i) {
+      const double rowNorm = data_.M.row(i).lpNorm<1>() + data_.B.row(i).lpNorm<1>();
+      if (std::abs(tmpN_[i]) > 1e-6 * std::max({1.0, std::abs(data_.C[i] + data_.G[i]), rowNorm * zMax})) return false;
+    }
     for (int i = 0; i < na; ++i) {
-      const double lo = model.aMin[i], hi = model.aMax[i], zi = z[n + i];
+      const double lo = model.aMin[i], hi = model.aMax[i], zi = a[i];
       if (zi < lo - 1e-8 * std::max(1.0, std::abs(lo)) || zi > hi + 1e-8 * std::max(1.0, std::abs(hi))) return false;
     }
     return true;
   };
-  if (qs != qp::Status::Optimal || !result_.z.allFinite() || !solutionHolds()) {
-    warm_ = false;
+  const bool finiteZ = z.allFinite();
+  if (finiteZ) {
+    if (full) {
+      out.qdd = z.head(n);
+    } else {
+      out.qdd.noalias() = P_ * z;
+      out.qdd -= g_;
+    }
+  }
+  bool& warm = full ? warm_ : reducedWarm_;
+  if (qs != qp::Status::Optimal || !finiteZ || !solutionHolds()) {
+    warm = false;
     const StepStatus status = qs == qp::Status::Infeasible      ? StepStatus::QpInfeasible
                               : qs == qp::Status::MaxIterations ? StepStatus::QpMaxIterations
                                                                 : StepStatus::QpFailed;
     fallback(status, true, out);
   } else {
-    warm_ = true;
-    out.qdd = result_.z.head(n);
+    warm = true;
     // Exactly inside the bounds (the solver meets them to round-off).
-    out.a = result_.z.tail(na).cwiseMax(model.aMin).cwiseMin(model.aMax);
+    out.a = z.tail(na).cwiseMax(model.aMin).cwiseMin(model.aMax);
     lastFeasible_ = out.a;
     out.status = StepStatus::Ok;
     for (int i = 0; i < na; ++i)

@@ -7,7 +7,7 @@
 
 namespace trispace {
 
-Manipulability::Manipulability(const Model& model)
+Manipulability::Manipulability(const Model& model, bool warmStart)
     : dofs_(model.passiveDofs),
       m_(model.m),
       nm_(static_cast<int>(dofs_.size())),
@@ -16,8 +16,10 @@ Manipulability::Manipulability(const Model& model)
       LM_(model.m, nm_),
       dLM_(model.m, nm_),
       gram_(nm_, nm_),
+      warmStart_(warmStart),
       eigWork_(nm_, nm_),
       eigVectors_(nm_, nm_),
+      eigTmp_(nm_, nm_),
       eigValues_(nm_),
       gramLlt_(nm_),
       ones_(VecX::Ones(model.m)),
@@ -38,9 +40,13 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   ratio_ = 0.0;
   if (nm_ == 0 || m_ <= nm_) return value_;  // no actuation redundancy: K is not defined
   for (int j = 0; j < nm_; ++j) LM_.col(j) = data.L.col(dofs_[j]);
-  gram_.noalias() = LM_.transpose() * LM_;
+  gram_.noalias() = LM_.transpose().lazyProduct(LM_);
   eigWork_ = gram_;
-  symmetricEigen(eigWork_, eigValues_, eigVectors_);
+  if (haveVectors_)
+    symmetricEigenWarm(eigWork_, eigValues_, eigVectors_, eigTmp_);
+  else
+    symmetricEigen(eigWork_, eigValues_, eigVectors_);
+  haveVectors_ = warmStart_;
   const double lmin = eigValues_[0], lmax = eigValues_[nm_ - 1];
   if (!(lmax > 0.0) || !(lmin > 1e-24 * lmax)) return value_;  // rank deficient: K = 0
   const double smin = std::sqrt(lmin), smax = std::sqrt(lmax);
@@ -72,7 +78,7 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   if (!withGradient) return value_;
 
   const double dg = root / std::pow(eta * eta + 1.0, 1.5);
-  cableJacobianDerivatives(model, data, hessian_);
+  cableJacobianDerivatives(model, data, hessian_, &dofs_);
   for (int k = 0; k < model.n; ++k) {
     const MatX& dL = hessian_.dL[k];
     for (int j = 0; j < nm_; ++j) dLM_.col(j) = dL.col(dofs_[j]);

@@ -38,7 +38,7 @@ FkResult ForwardKinematicsSolver::solve(const VecX& lengths, const VecX& activeV
     ++result.iterations;
     if (rebuild) {
       for (int j = 0; j < np; ++j) Jp_.col(j) = data_.L.col(passive_[j]);
-      JtJ_.noalias() = Jp_.transpose() * Jp_;
+      JtJ_.noalias() = Jp_.transpose().lazyProduct(Jp_);
       grad_.noalias() = Jp_.transpose() * residual_;
     }
     // Levenberg-Marquardt step (J^T J + mu max(diag) I) dq = -J^T r.

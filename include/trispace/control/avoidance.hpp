@@ -39,6 +39,8 @@ class AvoidanceTerm {
   virtual const char* name() const noexcept = 0;
   // Evaluates at the Data of the last updateModel. noexcept, allocation-free.
   virtual void evaluate(const Model& model, const Data& data) noexcept = 0;
+  // Forget what the term carries from step to step (a new run).
+  virtual void reset() noexcept {}
   const AvoidanceState& state() const { return state_; }
   const AvoidanceCommon& common() const { return common_; }
 
@@ -61,6 +63,7 @@ class ManipulabilityTerm final : public AvoidanceTerm {
   ManipulabilityTerm(const Model& model, const ManipulabilitySettings& settings);
   const char* name() const noexcept override { return "manipulability"; }
   void evaluate(const Model& model, const Data& data) noexcept override;
+  void reset() noexcept override { measure_.resetWarmStart(); }
 
  private:
   ManipulabilitySettings settings_;

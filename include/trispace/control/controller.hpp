@@ -115,18 +115,23 @@ class ReactiveController {
   const VecX& pdLaw() const { return b_; }
   const VecX& trackingAcceleration() const { return qddT_; }
   const VecX& avoidingAcceleration() const { return qddA_; }
-  // The QP's own solution z = [qdd; a] of the last step that reached the solver, before the
-  // actuation is clipped to its bounds: tests check it against the bounds within tolerance.
-  const qp::Result& qpResult() const { return result_; }
-  // The QP of the last step that reached the solver (valid when the step's status is Ok or one
-  // of the Qp* failures): what a recording of the run's problems stores (bench/, docs/performance.md).
-  const qp::Problem& qpProblem() const { return problem_; }
+  // The QP the last step that reached the solver solved, and its solution z before the actuation
+  // is clipped to its bounds (tests check z's last m + p entries, the actuation, against the
+  // bounds within tolerance). Valid when the step's status is Ok or one of the Qp* failures.
+  // The reduced QP over a alone (z = a) or the full one over z = [qdd; a], whichever the step
+  // solved (docs/controller.md, "The QP over the actuation").
+  const qp::Result& qpResult() const { return *lastResult_; }
+  const qp::Problem& qpProblem() const { return *lastProblem_; }
+  // Whether the last QP was the full one over [qdd; a] (the reduced one was refused).
+  bool usedFullQp() const { return lastProblem_ == &problem_; }
   // The default parameter vector: d = 0, ln alpha, ln beta.
   static VecX defaultTheta(const Model& model, double alpha, double beta);
 
  private:
   void trackingTarget(const Reference& ref, const VecX& theta, StepOutput& out) noexcept;
   void fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept;
+  qp::Status solveReduced(double alpha, double beta, int n) noexcept;
+  qp::Status solveFull(double alpha, double beta, int n) noexcept;
 
   const Model& model_;
   ControllerSettings settings_;
@@ -136,10 +141,21 @@ class ReactiveController {
   InterferenceTerm* interference_ = nullptr;
   bool manipulabilityIsTerm_ = false;
 
+  // The full QP over [qdd; a] (eq 25 as written) and the reduced one over a, with qdd = P a - g,
+  // P = M^-1 B, g = M^-1 (C + G) eliminated through the equations of motion.
   qp::Problem problem_;
   qp::Solver solver_;
   qp::Result result_;
   bool warm_ = false;
+  qp::Problem reduced_;
+  qp::Solver reducedSolver_;
+  qp::Result reducedResult_;
+  bool reducedWarm_ = false;
+  bool reducedQp_ = true;  // the reduced QP first (chosen from the sizes, see the constructor)
+  const qp::Problem* lastProblem_ = &problem_;
+  const qp::Result* lastResult_ = &result_;
+  MatX P_;
+  VecX g_, target_;
   double lastAlpha_ = -1.0, lastBeta_ = -1.0;
   VecX lastFeasible_;
 

@@ -16,7 +16,11 @@ namespace trispace {
 
 class Manipulability {
  public:
-  explicit Manipulability(const Model& model);
+  // warmStart: each evaluation starts its eigen-decomposition of L_M^T L_M from the previous
+  // one's eigenvectors (a control loop, where q moves little between calls); the value is the
+  // same to round-off, but then depends on the order of the calls. Off: every call is independent
+  // (a workspace grid, evaluated in any order by any number of ranks).
+  explicit Manipulability(const Model& model, bool warmStart = false);
 
   // K(q) and, when withGradient, dK/dq (n). Requires cableJacobian at q. Allocation-free.
   double evaluate(const Model& model, const Data& data, bool withGradient) noexcept;
@@ -27,6 +31,8 @@ class Manipulability {
   const VecX& gradient() const { return gradient_; }
   // The dofs whose columns form L_M.
   const std::vector<int>& cableDofs() const { return dofs_; }
+  // The next evaluation starts cold (a new run: its results do not depend on the previous one).
+  void resetWarmStart() noexcept { haveVectors_ = false; }
 
  private:
   std::vector<int> dofs_;
@@ -35,7 +41,8 @@ class Manipulability {
   VecX gradient_;
   CableHessianWorkspace hessian_;
   MatX LM_, dLM_, gram_;
-  MatX eigWork_, eigVectors_;
+  bool warmStart_ = false, haveVectors_ = false;
+  MatX eigWork_, eigVectors_, eigTmp_;
   VecX eigValues_;
   Eigen::LLT<MatX> gramLlt_;
   VecX ones_, w_, nullVec_, nhat_, uMin_, uMax_, vMin_, vMax_, tmpM_, tmpN_, dn_;

@@ -7,14 +7,14 @@
 
 namespace trispace {
 
-// Eigen-decomposition of a small symmetric matrix by the cyclic Jacobi method:
-// a = V diag(values) V^T with the values ascending and the columns of V orthonormal.
-// `a` is overwritten. values and vectors must be sized n and n x n. Accurate to round-off for
-// every symmetric input (Jacobi is the most accurate symmetric eigen-solver for small sizes).
-inline void symmetricEigen(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
-                           Eigen::Ref<Eigen::MatrixXd> vectors) noexcept {
+namespace detail {
+
+// Cyclic Jacobi sweeps on `a` until its off-diagonal part is negligible, accumulating the
+// rotations into `vectors` (vectors <- vectors G1 G2 ...); then the values ascending, with their
+// columns. `a` is overwritten.
+inline void jacobiSweeps(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
+                         Eigen::Ref<Eigen::MatrixXd> vectors) noexcept {
   const Eigen::Index n = a.rows();
-  vectors.setIdentity();
   for (int sweep = 0; sweep < 60; ++sweep) {
     double off = 0.0, diag = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -59,6 +59,43 @@ inline void symmetricEigen(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::Vect
       vectors.col(i).swap(vectors.col(best));
     }
   }
+}
+
+}  // namespace detail
+
+// Eigen-decomposition of a small symmetric matrix by the cyclic Jacobi method:
+// a = V diag(values) V^T with the values ascending and the columns of V orthonormal.
+// `a` is overwritten. values and vectors must be sized n and n x n. Accurate to round-off for
+// every symmetric input (Jacobi is the most accurate symmetric eigen-solver for small sizes).
+inline void symmetricEigen(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
+                           Eigen::Ref<Eigen::MatrixXd> vectors) noexcept {
+  vectors.setIdentity();
+  detail::jacobiSweeps(a, values, vectors);
+}
+
+// The same decomposition started from the eigenvectors of a nearby matrix (the previous control
+// step's), held in `vectors` on entry: Jacobi runs on V^T a V, which is already nearly diagonal,
+// so one or two sweeps replace the six to eight of a cold start; the accuracy is the same, since
+// the sweeps run to the same convergence test. V is re-orthonormalised first (modified
+// Gram-Schmidt), so that rounding does not accumulate over a long run and V^T a V stays a
+// similarity. `work` must be n x n; an input V that is not of full rank falls back to identity.
+inline void symmetricEigenWarm(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
+                               Eigen::Ref<Eigen::MatrixXd> vectors, Eigen::Ref<Eigen::MatrixXd> work) noexcept {
+  const Eigen::Index n = a.rows();
+  bool ok = vectors.allFinite();
+  for (Eigen::Index j = 0; ok && j < n; ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) vectors.col(j) -= vectors.col(i).dot(vectors.col(j)) * vectors.col(i);
+    const double norm = vectors.col(j).norm();
+    ok = norm > 0.5;  // columns of a rotation have norm 1: this one had collapsed onto the others
+    if (ok) vectors.col(j) /= norm;
+  }
+  if (!ok) {
+    symmetricEigen(a, values, vectors);
+    return;
+  }
+  work.noalias() = a * vectors;
+  a.noalias() = vectors.transpose() * work;
+  detail::jacobiSweeps(a, values, vectors);
 }
 
 }  // namespace trispace
