@@ -129,6 +129,7 @@ void cableJacobian(const Model& model, Data& data) {
     const auto& points = model.cables[c].attachments;
     const int first = data.cableFirstAttachment[c];
     const int count = static_cast<int>(points.size());
+    for (int k : data.cableLinks[c]) data.linkWrench[k].setZero();
     for (int s = 0; s < count; ++s) {
       if (points[s].link == 0) continue;
       // dl/dq through this point: (u_in - u_out) . dP/dq, u the unit direction of each segment.
@@ -145,10 +146,15 @@ void cableJacobian(const Model& model, Data& data) {
         if (len > 0.0) pull -= d / len;
       }
       // u . (v_i + w_i x p) = S_i . [p x u; u]
-      Vec6 w;
-      w << p.cross(pull), pull;
-      for (int i : model.linkSupport[points[s].link - 1]) data.L(c, i) += data.S.col(i).dot(w);
+      data.linkWrench[points[s].link - 1] += (Vec6() << p.cross(pull), pull).finished();
     }
+    // Dof i moves every attachment in the subtree of its link: L(c, i) = S_i . (the subtree's sum),
+    // one dot product per dof however many attachments the cable has (a neck's long cables).
+    for (int k : data.cableLinks[c]) {
+      const int parent = model.links[k].parent;
+      if (parent != 0) data.linkWrench[parent - 1] += data.linkWrench[k];
+    }
+    for (int i : data.cableDofs[c]) data.L(c, i) = data.S.col(i).dot(data.linkWrench[model.dofLink[i]]);
   }
 }
 

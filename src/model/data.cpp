@@ -37,6 +37,18 @@ Data::Data(const Model& model)
   }
   cableFirstAttachment.push_back(count);
   attachmentWorld.assign(count, Vec3::Zero());
+  linkWrench.assign(model.numLinks(), Vec6::Zero());
+  cableLinks.resize(model.m);
+  cableDofs.resize(model.m);
+  for (int c = 0; c < model.m; ++c) {
+    std::vector<char> moves(model.numLinks(), 0);
+    for (const auto& point : model.cables[c].attachments)
+      for (int link = point.link; link != 0; link = model.links[link - 1].parent) moves[link - 1] = 1;
+    for (int k = model.numLinks() - 1; k >= 0; --k)
+      if (moves[k]) cableLinks[c].push_back(k);
+    for (int i = 0; i < model.n; ++i)
+      if (moves[model.dofLink[i]]) cableDofs[c].push_back(i);
+  }
   for (int j = 0; j < model.p; ++j) A(model.activeDofs[j], j) = 1.0;
 }
 

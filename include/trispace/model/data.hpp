@@ -31,6 +31,10 @@ struct Data {
   // Cables.
   std::vector<Vec3> attachmentWorld;  // all attachment points of all cables, world
   std::vector<int> cableFirstAttachment;  // per cable, index into attachmentWorld; size m + 1
+  // Per cable, for the cable Jacobian: the links whose motion moves one of its attachments (each
+  // attachment's link and all its ancestors), children before parents, and those links' dofs.
+  std::vector<std::vector<int>> cableLinks, cableDofs;
+  std::vector<Vec6> linkWrench;  // per link scratch: the cable's pull on the subtree, at the origin
   VecX l;  // cable lengths, eq (1)
   MatX L;  // cable Jacobian dl/dq (m x n), eq (2)
 
