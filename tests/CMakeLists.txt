@@ -49,3 +49,8 @@ if(TRISPACE_ROS_FOUND AND TRISPACE_ROSCORE)
 else()
   message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
 endif()
+
+# tools/generate_chain.py against the committed generated models (pytest, with PyYAML).
+add_test(NAME tools.generate_chain
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_generate_chain.py)
+set_tests_properties(tools.generate_chain PROPERTIES ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
