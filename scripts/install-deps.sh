@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-dev libqhull-dev libalglib-dev
   libopenmpi-dev openmpi-bin
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-yaml
   chromium
   pybind11-dev python3-dev python3-pytest
   ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
