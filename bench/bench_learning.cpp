@@ -1,8 +1,13 @@
-// Learning speed (issue 6): one evaluation (a whole run without logs) per robot, and one theta
-// update of the pattern search (its own bookkeeping, on a trivial objective). The full SpiderArm
-// learning run (rose, 15 iterations, 436 evaluations) is timed by `trispace learn
-// experiments/spiderarm_rose.yaml`, which reports its wall time in learn.json (wall_time_s).
+// Learning speed (issue 6): one evaluation (a whole run without logs) per robot, one theta update
+// of the pattern search (its own bookkeeping, on a trivial objective), and the whole SpiderArm
+// rose learning run (15 iterations, 436 evaluations) on 2 jobs as `trispace learn --jobs 2` runs
+// it (learnTheta), once, beside its projection: evaluations x one evaluation's time / jobs.
+// Goal (issue 15): <= 15 s. The load average at the start is a counter: the machine is shared.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
 
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/learning/learning.hpp"
@@ -43,10 +48,41 @@ void thetaUpdate(benchmark::State& state) {
   state.counters["update_us"] = us;
 }
 
+// The learning run with `jobs` workers; one iteration is the whole run (seconds).
+void learningRun(benchmark::State& state, const char* path, int jobs) {
+  const Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + path + ".yaml");
+  double load[1] = {0.0};
+  getloadavg(load, 1);
+  // One evaluation alone (the median of three), for the projection.
+  Simulation sim = ex.makeSimulation();
+  std::vector<double> single;
+  for (int i = 0; i < 3; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(sim.run(ex.theta0, ex.seed, false).metrics.PE);
+    single.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(single.begin(), single.end());
+  size_t evaluations = 0;
+  for (auto _ : state) {
+    const LearningResult result = learnTheta(ex, jobs);
+    evaluations = result.evaluations.size();
+    benchmark::DoNotOptimize(result.PStar);
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+  state.counters["one_evaluation_s"] = single[1];
+  state.counters["projected_s"] = static_cast<double>(evaluations) * single[1] / jobs;
+  state.counters["jobs"] = jobs;
+  state.counters["load_average_1min"] = load[0];
+}
+
 BENCHMARK_CAPTURE(evaluation, BMArm_star_row3, "bmarm_star_row3")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluation, SpiderArm_rose, "spiderarm_rose")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(evaluation, FASTKIT_star, "fastkit_star")->Unit(benchmark::kMillisecond);
 BENCHMARK(thetaUpdate)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(learningRun, SpiderArm_rose_jobs2, "spiderarm_rose", 2)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -1,23 +1,79 @@
-// One full model update (poses, l, L, x, J, Jdot qdot, M, C, G, B and the Cholesky factor of M)
-// per shipped robot, at random states. Goal (issue 2): SpiderArm <= 5 us, BMArm <= 2 us.
+// One full model update per robot at random states (poses, l, L, x, J, Jdot qdot, M, C, G, B and
+// the Cholesky factor of M: updateModel), beside MuJoCo computing the same quantities from our
+// exported MJCF in the same process, at the same states. Goals: SpiderArm <= 5 us, BMArm <= 2 us
+// (issue 2); no slower than MuJoCo on the same robot (issue 15).
+//
+// What each of our steps is in MuJoCo (2.2.2; mj_forward does more: constraints, actuation,
+// acceleration), in the order mj_fwdPosition / mj_fwdVelocity call them:
+//   linkPoses (R, o, motion axes S)        mj_kinematics (xpos, xmat, site_xpos), mj_comPos (cdof, cinert)
+//   cableLengths, cableJacobian (l, L)      mj_tendon (ten_length, dense ten_J: the moment arms)
+//   actuationMatrix (B = [-L^T A])          mj_transmission (actuator_moment)
+//   compositeInertias, massMatrix (M)       mj_crb (qM)
+//   Cholesky factor of M                    mj_factorM (sparse L^T D L of qM)
+//   linkVelocities                          mj_comVel (cvel, cdof_dot)
+//   gravityTerms + coriolisTerms (G + C)    mj_rne with flg_acc = 0 (qfrc_bias)
+//   operationalPose (x)                     site_xpos from mj_kinematics (position spaces; the
+//                                           orientation rows' Euler angles have no MuJoCo twin)
+//   operationalJacobian (J)                 mj_jacSite per operational site
+//   operationalBias (Jdot qdot)             mj_rnePostConstraint at qacc = 0 and mj_objectAcceleration
+//                                           per site (MuJoCo 2.2.2 has no mj_jacDot; this also
+//                                           computes the bodies' interaction forces: more work)
+// The MJCF is exported without view geoms (nothing for mj_kinematics to place but bodies and
+// sites). Models with pulleys cannot be exported: their MuJoCo row is skipped with a message.
+// At the end the ratio mujoco / ours is printed per robot, from this run's CPU times (on a shared
+// machine wall time also counts the time the process waited for a core).
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <map>
+#include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/model_io.hpp"
+#ifdef TRISPACE_BENCH_MUJOCO
+#include <mujoco/mujoco.h>
+
+#include "trispace/io/mjcf.hpp"
+#endif
 
 namespace {
 
 using namespace trispace;
 
-void modelUpdate(benchmark::State& state, const char* name) {
-  const Model model = loadModelYaml(std::string(TRISPACE_SOURCE_DIR) + "/models/" + name + ".yaml");
-  Data data(model);
+struct Robot {
+  const char* label;  // benchmark row
+  const char* file;   // under models/
+};
+
+const std::vector<Robot>& robots() {
+  static const std::vector<Robot> list = {
+      {"BMArm", "bmarm"},
+      {"SpiderArm", "spiderarm"},
+      {"FASTKIT", "fastkit_planar"},
+      {"Neck8S", "neck_8s"},
+      {"chain_n4", "generated/chain_n4"},
+      {"chain_n8", "generated/chain_n8"},
+      {"chain_n12", "generated/chain_n12"},
+      {"chain_n24", "generated/chain_n24"},
+      {"chain_n48", "generated/chain_n48"},
+  };
+  return list;
+}
+
+Model loadRobot(const Robot& robot) {
+  return loadModelYaml(std::string(TRISPACE_SOURCE_DIR) + "/models/" + robot.file + ".yaml");
+}
+
+constexpr int kStates = 64;
+
+// The same random states for ours and MuJoCo: q_initial + U(-0.09, 0.09), qdot U(-0.3, 0.3).
+void randomStates(const Model& model, std::vector<VecX>& qs, std::vector<VecX>& qds) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(-0.3, 0.3);
-  std::vector<VecX> qs, qds;
-  for (int i = 0; i < 64; ++i) {
+  for (int i = 0; i < kStates; ++i) {
     VecX q = model.qInitial, qd(model.n);
     for (int j = 0; j < model.n; ++j) {
       q[j] += 0.3 * u(rng);
@@ -26,18 +82,133 @@ void modelUpdate(benchmark::State& state, const char* name) {
     qs.push_back(q);
     qds.push_back(qd);
   }
+}
+
+void modelUpdate(benchmark::State& state, const Robot& robot) {
+  const Model model = loadRobot(robot);
+  Data data(model);
+  std::vector<VecX> qs, qds;
+  randomStates(model, qs, qds);
   size_t i = 0;
   for (auto _ : state) {
-    updateModel(model, data, qs[i & 63], qds[i & 63]);
+    updateModel(model, data, qs[i % kStates], qds[i % kStates]);
     benchmark::DoNotOptimize(data.B.data());
     ++i;
   }
+  state.counters["n"] = model.n;
+  state.counters["m"] = model.m;
 }
 
-BENCHMARK_CAPTURE(modelUpdate, BMArm, "bmarm");
-BENCHMARK_CAPTURE(modelUpdate, SpiderArm, "spiderarm");
-BENCHMARK_CAPTURE(modelUpdate, FASTKIT, "fastkit_planar");
+#ifdef TRISPACE_BENCH_MUJOCO
+void mujoco(benchmark::State& state, const Robot& robot) {
+  const Model model = loadRobot(robot);
+  MjcfOptions options;
+  options.viewGeoms = false;
+  std::string xml;
+  try {
+    xml = modelToMjcf(model, options);
+  } catch (const std::exception& e) {
+    state.SkipWithError((std::string("not exportable to MJCF (") + e.what() + ")").c_str());
+    return;
+  }
+  mjVFS vfs;
+  mj_defaultVFS(&vfs);
+  mj_makeEmptyFileVFS(&vfs, "model.xml", static_cast<int>(xml.size()));
+  std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs.filedata[mj_findFileVFS(&vfs, "model.xml")]));
+  char error[1000] = "";
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML("model.xml", &vfs, error, sizeof(error)), mj_deleteModel);
+  mj_deleteVFS(&vfs);
+  if (!m) {
+    state.SkipWithError((std::string("MuJoCo rejected the export: ") + error).c_str());
+    return;
+  }
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  const MjcfLayout layout = mjcfLayout(model);
+  std::vector<VecX> qs, qds;
+  randomStates(model, qs, qds);
+  // Our states in MuJoCo's dof order, so the loop only copies.
+  std::vector<std::vector<mjtNum>> qpos(kStates, std::vector<mjtNum>(m->nq)), qvel(kStates, std::vector<mjtNum>(m->nv));
+  for (int s = 0; s < kStates; ++s)
+    for (int j = 0; j < model.n; ++j) {
+      qpos[s][layout.mujocoDof[j]] = qs[s][j];
+      qvel[s][layout.mujocoDof[j]] = qds[s][j];
+    }
+  std::vector<int> sites;
+  for (const auto& name : layout.opSites) sites.push_back(mj_name2id(m.get(), mjOBJ_SITE, name.c_str()));
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  mjtNum acc[6];
+  size_t i = 0;
+  for (auto _ : state) {
+    mju_copy(d->qpos, qpos[i % kStates].data(), m->nq);
+    mju_copy(d->qvel, qvel[i % kStates].data(), m->nv);
+    mj_kinematics(m.get(), d.get());
+    mj_comPos(m.get(), d.get());
+    mj_tendon(m.get(), d.get());
+    mj_transmission(m.get(), d.get());
+    mj_crb(m.get(), d.get());
+    mj_factorM(m.get(), d.get());
+    mj_comVel(m.get(), d.get());
+    mj_rne(m.get(), d.get(), 0, d->qfrc_bias);
+    for (int site : sites) mj_jacSite(m.get(), d.get(), jacp.data(), jacr.data(), site);
+    mju_zero(d->qacc, m->nv);
+    mj_rnePostConstraint(m.get(), d.get());
+    for (int site : sites) mj_objectAcceleration(m.get(), d.get(), mjOBJ_SITE, site, acc, 0);
+    benchmark::DoNotOptimize(d->qfrc_bias);
+    benchmark::DoNotOptimize(acc);
+    ++i;
+  }
+  state.counters["n"] = model.n;
+  state.counters["m"] = model.m;
+}
+#endif
+
+// Keeps each row's CPU time (the median when repeated) for the closing mujoco / ours table.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Iteration || median) {
+        std::string name = run.run_name.function_name;
+        if (!run.run_name.args.empty()) name += "/" + run.run_name.args;
+        if (median || !times_.count(name)) times_[name] = run.GetAdjustedCPUTime();
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void printRatios() const {
+    std::printf("\nmujoco / ours (CPU time of MuJoCo's same quantities over our model update, this run):\n");
+    for (const Robot& robot : robots()) {
+      const auto ours = times_.find(std::string("modelUpdate/") + robot.label);
+      const auto theirs = times_.find(std::string("mujoco/") + robot.label);
+      if (ours == times_.end() || theirs == times_.end()) continue;
+      std::printf("  %-10s ours %9.3f us  mujoco %9.3f us  ratio %.2f\n", robot.label, ours->second / 1e3,
+                  theirs->second / 1e3, theirs->second / ours->second);
+    }
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const Robot& robot : robots()) {
+    benchmark::RegisterBenchmark((std::string("modelUpdate/") + robot.label).c_str(), modelUpdate, robot);
+#ifdef TRISPACE_BENCH_MUJOCO
+    benchmark::RegisterBenchmark((std::string("mujoco/") + robot.label).c_str(), mujoco, robot);
+#endif
+  }
+#ifndef TRISPACE_BENCH_MUJOCO
+  std::printf("bench_model: built without MuJoCo (libmujoco-dev): no mujoco/<robot> rows\n");
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.printRatios();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -45,5 +45,14 @@ TEST(CableHessian, ShippedRobots) {
   for (const auto& name : test::shippedModels()) checkHessians(loadModelYaml(test::shippedModelPath(name)), rng, name);
 }
 
+// The n <= 12 chains: cables spanning two joints through a guide, and long ones from the base.
+TEST(CableHessian, GeneratedChains) {
+  std::mt19937 rng(34);
+  for (const auto& name : test::generatedModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    if (model.n <= 12) checkHessians(model, rng, name);
+  }
+}
+
 }  // namespace
 }  // namespace trispace

@@ -167,6 +167,11 @@ TEST(KinematicDerivatives, ShippedRobots) {
   }
 }
 
+TEST(KinematicDerivatives, GeneratedChains) {
+  std::mt19937 rng(4);
+  for (const auto& name : test::generatedModels()) checkModel(loadModelYaml(test::shippedModelPath(name)), rng, name);
+}
+
 TEST(OperationalPose, EulerAnglesRoundTrip) {
   std::mt19937 rng(5);
   for (int i = 0; i < 200; ++i) {

@@ -313,6 +313,15 @@ TEST(MujocoCheck, ShippedRobots) {
   }
 }
 
+TEST(MujocoCheck, GeneratedChains) {
+  std::mt19937 rng(8);
+  for (const auto& name : test::generatedModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    for (const Link& link : model.links) EXPECT_TRUE(physicalInertia(link.inertia)) << name;
+    compareWithMujoco(model, name, rng);
+  }
+}
+
 TEST(MujocoCheck, RandomModelsWithEveryJointType) {
   std::mt19937 rng(11);
   int permuted = 0;
