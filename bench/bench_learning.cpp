@@ -2,12 +2,16 @@
 // of the pattern search (its own bookkeeping, on a trivial objective), and the whole SpiderArm
 // rose learning run (15 iterations, 436 evaluations) on 2 jobs as `trispace learn --jobs 2` runs
 // it (learnTheta), once, beside its projection: evaluations x one evaluation's time / jobs.
-// Goal (issue 15): <= 15 s. The load average at the start is a counter: the machine is shared.
+// Goal (issue 15): <= 15 s. The machine is shared, so the counters also give the load average
+// at the start, the process CPU time of the run (all threads) and the projection from one
+// evaluation's CPU time: what 2 free cores would take.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
+#include <sys/resource.h>
 
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/learning/learning.hpp"
@@ -48,6 +52,18 @@ void thetaUpdate(benchmark::State& state) {
   state.counters["update_us"] = us;
 }
 
+double processCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // The learning run with `jobs` workers; one iteration is the whole run (seconds).
 void learningRun(benchmark::State& state, const char* path, int jobs) {
   const Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + path + ".yaml");
@@ -55,22 +71,32 @@ void learningRun(benchmark::State& state, const char* path, int jobs) {
   getloadavg(load, 1);
   // One evaluation alone (the median of three), for the projection.
   Simulation sim = ex.makeSimulation();
-  std::vector<double> single;
+  std::vector<double> single, singleCpu;
   for (int i = 0; i < 3; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = threadCpuSeconds();
     benchmark::DoNotOptimize(sim.run(ex.theta0, ex.seed, false).metrics.PE);
+    singleCpu.push_back(threadCpuSeconds() - c0);
     single.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(single.begin(), single.end());
+  std::sort(singleCpu.begin(), singleCpu.end());
   size_t evaluations = 0;
+  double cpu = 0.0;
   for (auto _ : state) {
+    const double c0 = processCpuSeconds();
     const LearningResult result = learnTheta(ex, jobs);
+    cpu = processCpuSeconds() - c0;
     evaluations = result.evaluations.size();
     benchmark::DoNotOptimize(result.PStar);
   }
-  state.counters["evaluations"] = static_cast<double>(evaluations);
+  const double e = static_cast<double>(evaluations);
+  state.counters["evaluations"] = e;
   state.counters["one_evaluation_s"] = single[1];
-  state.counters["projected_s"] = static_cast<double>(evaluations) * single[1] / jobs;
+  state.counters["one_evaluation_cpu_s"] = singleCpu[1];
+  state.counters["projected_s"] = e * single[1] / jobs;
+  state.counters["projected_cpu_s"] = e * singleCpu[1] / jobs;
+  state.counters["run_cpu_s"] = cpu;
   state.counters["jobs"] = jobs;
   state.counters["load_average_1min"] = load[0];
 }
