@@ -38,15 +38,18 @@ def read_rows(paths):
         with open(path) as f:
             data = json.load(f)
         for b in data.get("benchmarks", []):
-            if b.get("error_occurred") or b.get("run_type", "iteration") != "iteration":
+            # A plain run, or the median of repetitions (--benchmark_repetitions), which wins.
+            median = b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median"
+            if b.get("error_occurred") or not (median or b.get("run_type", "iteration") == "iteration"):
                 continue
-            m = ROW.match(b["name"])
+            m = ROW.match(b.get("run_name", b["name"]))
             if not m:
                 continue
             robot = "neck" if m.group("robot") in ("neck_head", "Neck8S") else m.group("robot")
             n = int(m.group("n")) if m.group("n") else 24
             us = b[TIME_KEY] * UNIT[b.get("time_unit", "ns")]
-            rows[(m.group("what"), robot)] = (n, us)
+            if median or (m.group("what"), robot) not in rows:
+                rows[(m.group("what"), robot)] = (n, us)
     return rows
 
 
