@@ -130,11 +130,11 @@ inline const std::vector<std::string>& shippedModels() {
   return names;
 }
 
-// The generated chains of models/generated/ (tools/generate_chain.py) small enough for the model
-// checks; n = 48 (m = 166) is left to the benchmarks. Paths for shippedModelPath.
+// The generated chains of models/generated/ (tools/generate_chain.py), all cheap enough for the model
+// checks (n = 48 too: a fraction of a second). Paths for shippedModelPath.
 inline const std::vector<std::string>& generatedModels() {
   static const std::vector<std::string> names = {"generated/chain_n4", "generated/chain_n8", "generated/chain_n12",
-                                                 "generated/chain_n24"};
+                                                 "generated/chain_n24", "generated/chain_n48"};
   return names;
 }
 
