@@ -50,7 +50,8 @@ else()
   message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
 endif()
 
-# tools/generate_chain.py against the committed generated models (pytest, with PyYAML).
-add_test(NAME tools.generate_chain
-  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_generate_chain.py)
-set_tests_properties(tools.generate_chain PROPERTIES ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+# tools/generate_chain.py against the committed generated models, and scripts/plot_scaling.py
+# (pytest, with PyYAML and matplotlib).
+add_test(NAME tools.scaling_scripts
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+set_tests_properties(tools.scaling_scripts PROPERTIES ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
