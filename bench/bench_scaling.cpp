@@ -7,6 +7,8 @@
 //   scaling/qpCold/<run>        order by a fresh solver, warm-started or cold
 //   scaling/controlStep/<run>   the whole control step at the run's estimated q and estimated
 //                               (filtered finite-difference) qdot, with its reference
+//   scaling/controlStepWithK/<run>  the same with the manipulability diagnostic K(q) on (an
+//                               eigen-decomposition of L^T L; the experiments switch it off)
 // p50 / p99 of the per-call times are counters. scripts/plot_scaling.py draws the times against
 // n from --benchmark_out JSON; docs/performance-scaling.md has the numbers and the exponents.
 #include <benchmark/benchmark.h>
@@ -141,10 +143,12 @@ void qpSolve(benchmark::State& state, const std::string& name, bool warm) {
   state.counters["failures"] = static_cast<double>(failures);
 }
 
-void controlStep(benchmark::State& state, const std::string& name) {
+void controlStep(benchmark::State& state, const std::string& name, bool withK) {
   const Run& r = recorded(name);
   const Model& model = *r.experiment.model;
-  ReactiveController controller(model, r.experiment.controller);
+  ControllerSettings settings = r.experiment.controller;
+  if (withK) settings.monitorManipulability = true;
+  ReactiveController controller(model, settings);
   StepOutput out(model);
   const double Ts = 1.0 / r.experiment.run.frequency;
   const size_t steps = r.states.q.size();
@@ -176,7 +180,10 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("scaling/modelUpdate/" + label).c_str(), modelUpdate, name)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("scaling/qpWarm/" + label).c_str(), qpSolve, name, true)->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("scaling/qpCold/" + label).c_str(), qpSolve, name, false)->Unit(benchmark::kMicrosecond);
-    benchmark::RegisterBenchmark(("scaling/controlStep/" + label).c_str(), controlStep, name)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("scaling/controlStep/" + label).c_str(), controlStep, name, false)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("scaling/controlStepWithK/" + label).c_str(), controlStep, name, true)
+        ->Unit(benchmark::kMicrosecond);
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -28,6 +28,7 @@ SERIES = [
     ("scaling/qpWarm", "QP, warm start"),
     ("scaling/qpCold", "QP, cold start"),
     ("scaling/controlStep", "control step"),
+    ("scaling/controlStepWithK", "control step with K(q) monitored"),
 ]
 ROW = re.compile(r"^(?P<what>.+)/(?P<robot>chain_n(?P<n>\d+)|neck_head|Neck8S)$")
 
