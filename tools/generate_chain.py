@@ -38,7 +38,7 @@ JOINT_LIMIT = 0.5  # rad, each universal-joint coordinate
 # cables to hold it well; at 2 / n it is too close to straight).
 def bend(n):
     return 0.25
-F_MIN, F_MAX = 0.1, 100.0  # N: a light pretension (1 N buckles the n = 48 column's zig-zag mode)
+F_MIN, F_MAX = 0.1, 100.0  # N: a light pretension (docs/performance-scaling.md says why)
 TWIST = math.radians(40)  # per segment
 LOCAL_ANGLES = (0, 120, 240)  # deg
 SPAN_ANGLES = (60, 180)
@@ -166,7 +166,7 @@ control:
   frequency: 1000                      # Hz
   kp: 200
   kd: 28
-  alpha: 1.0e-8                        # the column's weight needs forces of 10-70 N: 1e-6 lets it sag
+  alpha: 1.0e-8                        # the column's weight needs tens of N: 1e-6 lets the tip sag
   beta: 0
   monitor_manipulability: false        # as for the 8S neck: no K(q) diagnostic
   null_space:

@@ -19,7 +19,7 @@ control:
   frequency: 1000                      # Hz
   kp: 200
   kd: 28
-  alpha: 1.0e-8                        # the column's weight needs forces of 10-70 N: 1e-6 lets it sag
+  alpha: 1.0e-8                        # the column's weight needs tens of N: 1e-6 lets the tip sag
   beta: 0
   monitor_manipulability: false        # as for the 8S neck: no K(q) diagnostic
   null_space:
