@@ -24,6 +24,7 @@
 // machine wall time also counts the time the process waited for a core).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -100,6 +101,36 @@ void modelUpdate(benchmark::State& state, const Robot& robot) {
 }
 
 #ifdef TRISPACE_BENCH_MUJOCO
+// That the calls timed compute what ours does: the largest relative difference of l, L, M and
+// C + G between MuJoCo (after `update`) and updateModel at one state (tests/mujoco checks all
+// the quantities to 1e-9; this keeps the benchmark's own call list honest). A counter.
+template <class Update>
+double differenceFromOurs(const Model& model, const mjModel* m, mjData* d, const MjcfLayout& layout, const VecX& q,
+                          const VecX& qdot, Update update) {
+  update();
+  Data data(model);
+  updateModel(model, data, q, qdot);
+  const int n = model.n;
+  const auto& P = layout.mujocoDof;
+  std::vector<mjtNum> full(n * n);
+  mj_fullM(m, full.data(), d->qM);
+  MatX M(n, n), L(model.m, n);
+  VecX bias(n), l(model.m);
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) M(a, b) = full[P[a] * n + P[b]];
+    bias[a] = d->qfrc_bias[P[a]];
+  }
+  for (int c = 0; c < model.m; ++c) {
+    const int t = mj_name2id(m, mjOBJ_TENDON, layout.tendons[c].c_str());
+    l[c] = d->ten_length[t];
+    for (int a = 0; a < n; ++a) L(c, a) = d->ten_J[t * n + P[a]];
+  }
+  const auto rel = [](const MatX& ours, const MatX& theirs) { return (ours - theirs).norm() / std::max(theirs.norm(), 1e-12); };
+  double worst = std::max(rel(data.M, M), rel(data.C + data.G, bias));
+  if (model.m > 0) worst = std::max({worst, rel(data.l, l), rel(data.L, L)});
+  return worst;
+}
+
 void mujoco(benchmark::State& state, const Robot& robot) {
   const Model model = loadRobot(robot);
   MjcfOptions options;
@@ -137,10 +168,9 @@ void mujoco(benchmark::State& state, const Robot& robot) {
   for (const auto& name : layout.opSites) sites.push_back(mj_name2id(m.get(), mjOBJ_SITE, name.c_str()));
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
   mjtNum acc[6];
-  size_t i = 0;
-  for (auto _ : state) {
-    mju_copy(d->qpos, qpos[i % kStates].data(), m->nq);
-    mju_copy(d->qvel, qvel[i % kStates].data(), m->nv);
+  const auto update = [&](size_t s) {
+    mju_copy(d->qpos, qpos[s].data(), m->nq);
+    mju_copy(d->qvel, qvel[s].data(), m->nv);
     mj_kinematics(m.get(), d.get());
     mj_comPos(m.get(), d.get());
     mj_tendon(m.get(), d.get());
@@ -153,12 +183,17 @@ void mujoco(benchmark::State& state, const Robot& robot) {
     mju_zero(d->qacc, m->nv);
     mj_rnePostConstraint(m.get(), d.get());
     for (int site : sites) mj_objectAcceleration(m.get(), d.get(), mjOBJ_SITE, site, acc, 0);
+  };
+  size_t i = 0;
+  for (auto _ : state) {
+    update(i % kStates);
     benchmark::DoNotOptimize(d->qfrc_bias);
     benchmark::DoNotOptimize(acc);
     ++i;
   }
   state.counters["n"] = model.n;
   state.counters["m"] = model.m;
+  state.counters["check_rel_diff"] = differenceFromOurs(model, m.get(), d.get(), layout, qs[0], qds[0], [&] { update(0); });
 }
 #endif
 
