@@ -1,5 +1,7 @@
-// trispace simulate EXPERIMENT [-o DIR] [--set key.path=value ...]: one run of an experiment.
+// trispace simulate EXPERIMENT [-o DIR] [--set key.path=value ...] [--record-problems FILE
+// [--record-steps FIRST COUNT]]: one run of an experiment.
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -8,6 +10,7 @@
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/io/log_writer.hpp"
 #include "trispace/io/run_io.hpp"
+#include "trispace/sim/problem_recording.hpp"
 
 namespace trispace::cli {
 
@@ -17,6 +20,8 @@ struct SimulateOptions {
   std::string experiment;
   std::string output;
   std::vector<std::string> overrides;
+  std::string recordProblems;
+  std::vector<int> recordSteps{0, -1};
   bool quiet = false;
 };
 
@@ -45,6 +50,10 @@ void registerSimulate(CLI::App& app) {
   cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>)");
   cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
   cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  cmd->add_option("--record-problems", opts->recordProblems,
+                  "Also write every state the controller saw and every QP it solved to FILE (docs/performance.md)");
+  cmd->add_option("--record-steps", opts->recordSteps, "Record only COUNT steps from step FIRST (default: all)")
+      ->expected(2);
   cmd->callback([opts] {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
     const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
@@ -54,14 +63,25 @@ void registerSimulate(CLI::App& app) {
     if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
     // The log streams to disk as the run goes: memory stays flat however long the run.
     CsvLogWriter log(dir + "/log.csv", ex);
+    std::ofstream problemFile;
+    if (!opts->recordProblems.empty()) {
+      problemFile.open(opts->recordProblems, std::ios::binary);
+      if (!problemFile) throw ConfigError(SourceLocation{opts->recordProblems, 0, 0, ""}, "cannot be written");
+    }
+    ProblemRecorder problems(sim, ex.theta0, problemFile, ex.name, opts->recordSteps[0], opts->recordSteps[1]);
+    RecorderTee both(log, problems);
     ProgressBar bar("simulate " + ex.name, !opts->quiet && sim.steps() >= 1000);
-    const RunResult result =
-        sim.run(ex.theta0, ex.seed, &log, [&](int done, int total) { bar.update(done, total); });
+    const RunResult result = sim.run(ex.theta0, ex.seed, problemFile.is_open() ? static_cast<RunRecorder*>(&both) : &log,
+                                     [&](int done, int total) { bar.update(done, total); });
     bar.finish();
     writeJson(dir + "/summary.json", runSummary(ex, ex.theta0, result));
     writeRunModel(dir, *ex.model);
     printRunSummary(ex, result, std::cout);
-    std::cout << "  wrote " << dir << "/log.csv, summary.json and model.yaml\n";
+    std::cout << "  wrote " << dir << "/log.csv, summary.json and model.yaml";
+    if (problemFile.is_open())
+      std::cout << ", and " << problems.stepsWritten() << " steps with " << problems.problemsWritten() << " QPs to "
+                << opts->recordProblems;
+    std::cout << "\n";
   });
 }
 

@@ -52,6 +52,31 @@ class RunRecorder {
   virtual void flush() {}
 };
 
+// Hands every call to two recorders (a log and a problem recording, say).
+class RecorderTee : public RunRecorder {
+ public:
+  RecorderTee(RunRecorder& first, RunRecorder& second) : first_(first), second_(second) {}
+  void begin(int plannedSteps) override {
+    first_.begin(plannedSteps);
+    second_.begin(plannedSteps);
+  }
+  void record(const StepRecord& step) override {
+    first_.record(step);
+    second_.record(step);
+  }
+  void end(int steps) override {
+    first_.end(steps);
+    second_.end(steps);
+  }
+  void flush() override {
+    first_.flush();
+    second_.flush();
+  }
+
+ private:
+  RunRecorder &first_, &second_;
+};
+
 // Per-step record kept in memory; row k is control step k at t = k / frequency.
 struct RunLog : RunRecorder {
   int rows = 0;
