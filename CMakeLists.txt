@@ -63,6 +63,21 @@ if(TRISPACE_WITH_MPI)
 endif()
 add_subdirectory(mpi)
 
+# quadprog (Debian r-cran-quadprog): Turlach's qpgen2, the Goldfarb-Idnani peer of the QP tests
+# and benchmarks. Its R module exports the Fortran routine and needs libR to link.
+find_file(TRISPACE_QUADPROG_SO quadprog.so PATHS /usr/lib/R/site-library/quadprog/libs NO_DEFAULT_PATH)
+find_library(TRISPACE_LIBR R PATHS /usr/lib/R/lib NO_DEFAULT_PATH)
+if(TRISPACE_QUADPROG_SO AND TRISPACE_LIBR)
+  add_library(trispace_quadprog SHARED IMPORTED)
+  set_target_properties(trispace_quadprog PROPERTIES
+    IMPORTED_LOCATION ${TRISPACE_QUADPROG_SO}
+    INTERFACE_LINK_LIBRARIES ${TRISPACE_LIBR}
+    INTERFACE_COMPILE_DEFINITIONS TRISPACE_HAVE_QUADPROG)
+  message(STATUS "trispace: quadprog found (${TRISPACE_QUADPROG_SO}): the QP tests and bench_qp compare with qpgen2")
+else()
+  message(STATUS "trispace: quadprog not found (Debian: r-cran-quadprog): the QP tests and bench_qp skip that peer")
+endif()
+
 add_subdirectory(apps/trispace)
 
 if(TRISPACE_BUILD_TESTS)

@@ -1,61 +1,54 @@
-// One full control step (model update, avoidance, QP) per shipped robot, over the states of a
-// whole trajectory run (so warm starts see realistic step-to-step changes). Goal (issue 4):
-// median <= 20 us for BMArm and <= 60 us for SpiderArm, 99th percentile within 3x the median;
-// median <= 150 us for the 8S neck (issue 14).
-// Reported: the mean from Google Benchmark, and p50/p99 of the per-step times as counters.
+// One full control step (model update, avoidance, QP) on the recorded runs of
+// bench/recorded_runs.hpp: controlStep/<run> replays, in order, what the controller saw in a real
+// noisy run: the estimated q and the estimated (noisy, filtered finite-difference) qdot, the
+// reference and theta, so its warm starts follow the run's (a run starts cold: reset at each pass).
+// One benchmark iteration is one step, timed alone (steady_clock around step(), UseManualTime);
+// the per-step times go to a buffer reserved beforehand. Counters: p50/p99/max per step, steps,
+// and `mismatch`: steps whose actuation or status differ from the recorded run's (0 when the
+// replay is faithful). Targets (issue 15): SpiderArm rose <= 15 us with p99 <= 2x the median,
+// BMArm <= 6 us, 8S neck <= 150 us.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <memory>
 
-#include "trispace/io/experiment_io.hpp"
+#include "recorded_runs.hpp"
 
 namespace {
 
 using namespace trispace;
+using Clock = std::chrono::steady_clock;
 
-struct Recorded {
+struct Replay {
   Experiment experiment;
-  std::vector<VecX> q, qdot;
-  std::vector<Reference> ref;
+  ProblemRecording recording;
 };
 
-Recorded record(const std::string& name) {
-  Recorded r{loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml"), {}, {}, {}};
-  Simulation sim = r.experiment.makeSimulation();
-  const RunResult run = sim.run(r.experiment.theta0, r.experiment.seed, true);
-  const Model& model = *r.experiment.model;
-  for (int k = 0; k < run.log.rows; ++k) {
-    r.q.push_back(run.log.qEst.row(k).transpose());
-    r.qdot.push_back(run.log.qdot.row(k).transpose());
-    Reference ref(model.r);
-    r.experiment.trajectory->evaluate(run.log.t[k], ref.x, ref.xd, ref.xdd);
-    r.ref.push_back(ref);
-  }
-  return r;
-}
-
-void controlStep(benchmark::State& state, const char* name) {
-  const Recorded r = record(name);
-  const Model& model = *r.experiment.model;
-  ReactiveController controller(model, r.experiment.controller);
+void controlStep(benchmark::State& state, const Replay* replay) {
+  const Experiment& ex = replay->experiment;
+  const ProblemRecording& rec = replay->recording;
+  const Model& model = *ex.model;
+  ReactiveController controller(model, ex.controller);
   StepOutput out(model);
-  const double Ts = 1.0 / r.experiment.run.frequency;
-  const size_t steps = r.q.size();
+  const size_t steps = rec.steps.size();
   std::vector<double> times;
-  times.reserve(1 << 20);
+  times.reserve(static_cast<size_t>(state.max_iterations));
+  long mismatch = 0;
   size_t k = 0;
   for (auto _ : state) {
-    if (k == steps) {
-      k = 0;
-      controller.reset();
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    controller.step(r.q[k], r.qdot[k], r.ref[k], r.experiment.theta0, Ts, out);
-    const auto t1 = std::chrono::steady_clock::now();
+    if (k == 0) controller.reset();
+    const RecordedStep& s = rec.steps[k];
+    const auto t0 = Clock::now();
+    controller.step(s.q, s.qdot, s.ref, rec.theta, rec.Ts, out);
+    const auto t1 = Clock::now();
+    const double dt = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(dt);
+    times.push_back(1e6 * dt);
+    mismatch += out.status != s.status || out.a != s.a;
     benchmark::DoNotOptimize(out.a.data());
-    if (times.size() < times.capacity()) times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    ++k;
+    k = k + 1 == steps ? 0 : k + 1;
   }
   std::sort(times.begin(), times.end());
   if (!times.empty()) {
@@ -64,14 +57,27 @@ void controlStep(benchmark::State& state, const char* name) {
     state.counters["max_us"] = times.back();
   }
   state.counters["steps"] = static_cast<double>(steps);
+  state.counters["mismatch"] = static_cast<double>(mismatch);
 }
-
-BENCHMARK_CAPTURE(controlStep, BMArm_star_row3, "bmarm_star_row3")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(controlStep, SpiderArm_rose, "spiderarm_rose")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(controlStep, FASTKIT_star, "fastkit_star")->Unit(benchmark::kMicrosecond);
-// The 8S neck (n = 24, m = 76) at 1 kHz; goal (issue 14): median <= 150 us.
-BENCHMARK_CAPTURE(controlStep, Neck_head, "neck_head")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<std::unique_ptr<Replay>> replays;
+  for (const bench::RecordedRun& run : bench::kRecordedRuns) {
+    const std::string name = std::string("controlStep/") + run.name;
+    if (!bench::selected(argc, argv, {name})) continue;
+    Experiment ex = bench::loadRecordedExperiment(run);
+    ProblemRecording rec = bench::loadRecording(run, ex);
+    replays.push_back(std::make_unique<Replay>(Replay{std::move(ex), std::move(rec)}));
+    // Three passes over the run: the first one's cold caches weigh a third.
+    benchmark::RegisterBenchmark(name.c_str(), controlStep, replays.back().get())
+        ->UseManualTime()
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(static_cast<benchmark::IterationCount>(3 * replays.back()->recording.steps.size()));
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

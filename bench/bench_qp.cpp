@@ -1,10 +1,26 @@
-// The QP solver on problems shaped like the reactive controller's (BMArm: 10 variables, 4
-// equalities, 12 bounds; SpiderArm: 26 variables, 12 equalities, 28 bounds, 0 to 3 hard rows),
-// along a slowly varying 1 kHz sequence: warm and cold solves, and ALGLIB's minqp on the very
-// same problems in the same run. Prints the medians and the ALGLIB / ours ratios at the end.
+// The QP solver on the problems real runs solved (recorded/<run>/...: bench/recorded_runs.hpp),
+// each benchmark one pass over the run's QPs in order, beside the peers on the very same problems:
+//   ours_warm      warm start from the previous problem's active set, exactly as the controller
+//                  did in the run (cold after a failed QP step, and at the start)
+//   ours_cold      no warm start (the factorisation of H is still reused while H is unchanged,
+//                  as the solver always does)
+//   quadprog       Turlach's qpgen2 (the same Goldfarb-Idnani method; Debian r-cran-quadprog),
+//                  which has no warm start: compare it with ours_cold. It factorises H each solve
+//                  (R's solve.QP default); quadprog_prefactored is given R^-1 (H = R^T R)
+//                  computed once per distinct H outside the timed region, like our factor reuse
+//   alglib_<mode>  ALGLIB's minqp, BLEIC and dense IPM (eps 1e-9)
+// Honest timing: the controller solves a problem it has just written, so each recorded problem is
+// copied into the working problem (or the peer's arrays) outside the timed region, and only the
+// solve is timed (steady_clock around it, UseManualTime). Reported: the median per solve as
+// p50_us (the time column is the mean), active-set changes per solve, problems covered.
+// The synthetic/<shape>/... cases are the old generated sequences (a 64-step window walked back and
+// forth), kept for quick A/B runs that need no simulation. At the end: the medians and the ratios,
+// all from this run.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -12,15 +28,148 @@
 
 #include "../tests/qp/qp_alglib.hpp"
 #include "../tests/qp/qp_test_support.hpp"
+#ifdef TRISPACE_HAVE_QUADPROG
+#include "../tests/qp/qp_quadprog.hpp"
+#endif
+#include "recorded_runs.hpp"
 
 namespace {
 
+using namespace trispace;
 using namespace trispace::qp;
 using namespace trispace::qp::test;
+using Clock = std::chrono::steady_clock;
 
-// 64 consecutive control steps (64 ms at 1 kHz): about 10 KB each for SpiderArm, so the window
-// stays in L2 as the controller's freshly written problem would be in cache. A longer sequence
-// would mostly measure cache misses on the problem data.
+// Per-solve times of every pass of every benchmark, for the medians of the summary.
+std::map<std::string, std::vector<double>>& solveTimes() {
+  static std::map<std::string, std::vector<double>> times;
+  return times;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// One pass over a recording: copy(problem) outside the clock, then solve() timed.
+struct Pass {
+  benchmark::State& state;
+  std::vector<double>& times;
+  long solves = 0, failures = 0, changes = 0;
+  Pass(benchmark::State& s, const std::string& name) : state(s), times(solveTimes()[name]) {
+    times.reserve(times.size() + static_cast<size_t>(s.max_iterations));
+  }
+  template <class Solve>
+  void time(Solve&& solve) {
+    const auto t0 = Clock::now();
+    const bool ok = solve();
+    const auto t1 = Clock::now();
+    const double s = std::chrono::duration<double>(t1 - t0).count();
+    state.SetIterationTime(s);
+    times.push_back(1e6 * s);
+    ++solves;
+    failures += !ok;
+  }
+  void finish(int problems) {
+    state.counters["changes/solve"] = solves ? double(changes) / double(solves) : 0.0;
+    state.counters["problems"] = problems;
+    state.counters["covered"] = problems ? double(solves) / problems : 0.0;
+    state.counters["failed"] = double(failures);
+    std::vector<double> mine(times.end() - solves, times.end());
+    state.counters["p50_us"] = median(std::move(mine));
+  }
+};
+
+void ours(benchmark::State& state, const ProblemRecording* rec, bool warm, std::string name) {
+  Solver solver = rec->makeSolver();
+  Problem p = rec->makeProblem();
+  Result r = solver.makeResult();
+  Pass pass(state, name);
+  const size_t count = rec->problems.size();
+  size_t i = 0;
+  for (auto _ : state) {
+    const RecordedProblem& rp = rec->problems[i];
+    if (i == 0) solver.resetWarmStart();  // a run starts cold
+    rp.copyTo(p);
+    pass.time([&] { return solver.solve(p, r, warm && rp.warmStart) == Status::Optimal; });
+    pass.changes += r.iterations;
+    benchmark::DoNotOptimize(r.z.data());
+    i = i + 1 == count ? 0 : i + 1;
+  }
+  pass.finish(static_cast<int>(count));
+}
+
+#ifdef TRISPACE_HAVE_QUADPROG
+void quadprog(benchmark::State& state, const ProblemRecording* rec, bool prefactored, std::string name) {
+  QuadprogQp qp(rec->nv, rec->neq, rec->ninCapacity);
+  Pass pass(state, name);
+  const size_t count = rec->problems.size();
+  Problem p = rec->makeProblem();
+  const MatX* factoredH = nullptr;
+  MatX rInverse;
+  size_t i = 0;
+  for (auto _ : state) {
+    const RecordedProblem& rp = rec->problems[i];
+    rp.copyTo(p);
+    if (prefactored && factoredH != rp.H.get()) {
+      rInverse = QuadprogQp::inverseFactor(*rp.H);
+      factoredH = rp.H.get();
+    }
+    qp.load(p, prefactored ? &rInverse : nullptr);
+    pass.time([&] { return qp.solve() == 0; });
+    pass.changes += qp.iterations();
+    benchmark::DoNotOptimize(qp.z().data());
+    i = i + 1 == count ? 0 : i + 1;
+  }
+  pass.finish(static_cast<int>(count));
+}
+#endif
+
+void alglib(benchmark::State& state, const ProblemRecording* rec, AlglibAlgo algo, std::string name) {
+  AlglibQp qp(rec->nv, rec->neq, rec->ninCapacity, algo, 1e-9);
+  Pass pass(state, name);
+  const size_t count = rec->problems.size();
+  Problem p = rec->makeProblem();
+  Eigen::VectorXd z;
+  size_t i = 0;
+  for (auto _ : state) {
+    rec->problems[i].copyTo(p);
+    qp.load(p);
+    pass.time([&] { return qp.optimize(z) > 0; });
+    benchmark::DoNotOptimize(z.data());
+    i = i + 1 == count ? 0 : i + 1;
+  }
+  pass.finish(static_cast<int>(count));
+}
+
+const char* const kCases[] = {"ours_warm", "ours_cold", "quadprog", "quadprog_prefactored", "alglib_bleic",
+                              "alglib_denseipm"};
+
+void registerRecorded(const std::string& run, const ProblemRecording& rec) {
+  const auto count = static_cast<benchmark::IterationCount>(rec.problems.size());
+  auto reg = [&](const char* what, auto fn, auto arg, int passes) {
+    const std::string name = "recorded/" + run + "/" + what;
+    benchmark::RegisterBenchmark(name.c_str(), fn, &rec, arg, name)
+        ->UseManualTime()
+        ->Unit(benchmark::kMicrosecond)
+        ->Iterations(count)
+        ->Repetitions(passes)
+        ->DisplayAggregatesOnly(passes > 1);
+  };
+  reg("ours_warm", ours, true, 5);
+  reg("ours_cold", ours, false, 5);
+#ifdef TRISPACE_HAVE_QUADPROG
+  reg("quadprog", quadprog, false, 3);
+  reg("quadprog_prefactored", quadprog, true, 3);
+#endif
+  reg("alglib_bleic", alglib, AlglibAlgo::Bleic, 1);
+  reg("alglib_denseipm", alglib, AlglibAlgo::DenseIpm, 1);
+}
+
+// --- synthetic sequences ------------------------------------------------------------------------
+
+// 64 consecutive steps of a generated 1 kHz sequence (tests/qp/qp_test_support.hpp).
 constexpr int kFirstStep = 1000;
 constexpr int kSteps = 64;
 
@@ -38,7 +187,7 @@ const std::vector<Problem>& sequence(const ControllerShape& shape) {
   return seq;
 }
 
-// Walks the sequence forth and back, so that every solve follows its neighbour step.
+// Walks the window forth and back, so that every solve follows its neighbour step.
 struct Walker {
   int i = 0, dir = 1;
   int next() {
@@ -49,95 +198,74 @@ struct Walker {
   }
 };
 
-void ours(benchmark::State& state, const ControllerShape& shape, bool warm, int refinementSteps) {
+void syntheticOurs(benchmark::State& state, const ControllerShape& shape, bool warm) {
   const auto& seq = sequence(shape);
-  Settings settings;
-  settings.refinementSteps = refinementSteps;
-  Solver solver(shape.nv(), shape.n, shape.ninMax, settings);
+  Solver solver(shape.nv(), shape.n, shape.ninMax);
   Result r = solver.makeResult();
   Walker walk;
-  long changes = 0, solves = 0, bounds = 0;
   for (auto _ : state) {
-    const Status s = solver.solve(seq[walk.next()], r, warm);
-    if (s != Status::Optimal) {
-      state.SkipWithError(statusName(s));
-      break;
-    }
-    changes += r.iterations;
-    bounds += r.activeBounds;
-    ++solves;
+    solver.solve(seq[walk.next()], r, warm);
     benchmark::DoNotOptimize(r.z.data());
   }
-  state.counters["changes/solve"] = solves ? double(changes) / solves : 0;
-  state.counters["active bounds"] = solves ? double(bounds) / solves : 0;
 }
 
-void alglib(benchmark::State& state, const ControllerShape& shape, AlglibAlgo algo) {
+void syntheticAlglib(benchmark::State& state, const ControllerShape& shape, AlglibAlgo algo) {
   const auto& seq = sequence(shape);
   AlglibQp qp(shape.nv(), shape.n, shape.ninMax, algo, 1e-9);
   Eigen::VectorXd z;
   Walker walk;
   for (auto _ : state) {
-    if (qp.solve(seq[walk.next()], z) <= 0) {
-      state.SkipWithError("ALGLIB failed");
-      break;
-    }
+    qp.solve(seq[walk.next()], z);
     benchmark::DoNotOptimize(z.data());
   }
 }
 
-void registerAll() {
+void registerSynthetic() {
   for (const ControllerShape* shape : {&kBMArm, &kSpiderArm}) {
-    const std::string n = shape->name;
-    auto tune = [](benchmark::internal::Benchmark* b) {
-      b->Unit(benchmark::kMicrosecond)->MinTime(0.2)->Repetitions(10)->ReportAggregatesOnly(true);
-    };
-    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), ours, *shape, true, 1));
-    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), ours, *shape, false, 1));
-    // Without the default refinement step: stationarity to ~1e-11 instead of ~1e-15.
-    tune(benchmark::RegisterBenchmark((n + "/ours_warm_norefine").c_str(), ours, *shape, true, 0));
-    tune(benchmark::RegisterBenchmark((n + "/alglib_bleic").c_str(), alglib, *shape, AlglibAlgo::Bleic));
-    tune(benchmark::RegisterBenchmark((n + "/alglib_denseipm").c_str(), alglib, *shape, AlglibAlgo::DenseIpm));
+    const std::string n = std::string("synthetic/") + shape->name;
+    auto tune = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMicrosecond)->MinTime(0.2); };
+    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), syntheticOurs, *shape, true));
+    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), syntheticOurs, *shape, false));
+    tune(benchmark::RegisterBenchmark((n + "/alglib_bleic").c_str(), syntheticAlglib, *shape, AlglibAlgo::Bleic));
+    tune(benchmark::RegisterBenchmark((n + "/alglib_denseipm").c_str(), syntheticAlglib, *shape, AlglibAlgo::DenseIpm));
   }
 }
-
-// Console output as usual, plus the medians (real and CPU time) kept for the summary.
-class MedianReporter : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, std::pair<double, double>> medians;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs)
-      if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median")
-        medians[run.run_name.function_name] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Recordings first (only of the runs the filter selects), then the benchmarks over them.
+  std::vector<std::pair<std::string, ProblemRecording>> recordings;
+  for (const bench::RecordedRun& run : bench::kRecordedRuns) {
+    std::vector<std::string> names;
+    for (const char* c : kCases) names.push_back(std::string("recorded/") + run.name + "/" + c);
+    if (!bench::selected(argc, argv, names)) continue;
+    const Experiment ex = bench::loadRecordedExperiment(run);
+    recordings.emplace_back(run.name, bench::loadRecording(run, ex));
+  }
   benchmark::Initialize(&argc, argv);
-  registerAll();
-  MedianReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  // On a shared machine real time includes waiting for a core; CPU time is the solver's cost.
-  for (int cpu = 0; cpu < 2; ++cpu) {
-    std::printf("\nmedians (us, %s time) and ALGLIB / ours ratios, same run:\n", cpu ? "CPU" : "real");
-    for (const ControllerShape* shape : {&kBMArm, &kSpiderArm}) {
-      const std::string n = shape->name;
-      auto get = [&](const std::string& what) {
-        auto it = reporter.medians.find(n + "/" + what);
-        if (it == reporter.medians.end()) return 0.0;
-        return cpu ? it->second.second : it->second.first;
-      };
-      const double warm = get("ours_warm"), cold = get("ours_cold"), bare = get("ours_warm_norefine");
-      const double bleic = get("alglib_bleic"), ipm = get("alglib_denseipm");
-      std::printf("%-10s warm %7.3f  cold %7.3f  warm, no refinement %7.3f  ALGLIB BLEIC %8.2f  DENSE-IPM %8.2f\n",
-                  n.c_str(), warm, cold, bare, bleic, ipm);
-      if (warm > 0 && cold > 0)
-        std::printf("%-10s fastest ALGLIB / warm %6.1fx   / cold %6.1fx   (BLEIC/warm %6.1fx, IPM/warm %6.1fx)\n",
-                    "", std::min(bleic, ipm) / warm, std::min(bleic, ipm) / cold, bleic / warm, ipm / warm);
-    }
+  for (const auto& [run, rec] : recordings) registerRecorded(run, rec);
+  registerSynthetic();
+#ifndef TRISPACE_HAVE_QUADPROG
+  std::printf("quadprog peer skipped: not found at configure time (Debian: r-cran-quadprog)\n");
+#endif
+  benchmark::RunSpecifiedBenchmarks();
+
+  std::printf("\nmedian per solve (us, wall time of the solve only), recorded sequences, same run:\n");
+  std::printf("%-16s %7s %9s %9s %9s %9s %9s %10s   %s\n", "run", "QPs", "warm", "cold", "quadprog", "qp_prefac",
+              "BLEIC", "DENSE-IPM", "quadprog/cold  quadprog/warm  prefac/cold  fastest ALGLIB/warm");
+  for (const auto& [run, rec] : recordings) {
+    auto get = [&, &run = run](const char* what) {
+      const auto it = solveTimes().find("recorded/" + run + "/" + what);
+      return it == solveTimes().end() ? 0.0 : median(it->second);
+    };
+    const double warm = get("ours_warm"), cold = get("ours_cold"), qpg = get("quadprog"),
+                 pre = get("quadprog_prefactored"), bleic = get("alglib_bleic"), ipm = get("alglib_denseipm");
+    const double alg = bleic > 0 && ipm > 0 ? std::min(bleic, ipm) : std::max(bleic, ipm);
+    auto ratio = [](double a, double b) { return a > 0 && b > 0 ? a / b : 0.0; };
+    std::printf("%-16s %7zu %9.3f %9.3f %9.3f %9.3f %9.1f %10.1f   %9.2fx %13.2fx %12.2fx %15.1fx\n", run.c_str(),
+                rec.problems.size(), warm, cold, qpg, pre, bleic, ipm, ratio(qpg, cold), ratio(qpg, warm),
+                ratio(pre, cold), ratio(alg, warm));
   }
   benchmark::Shutdown();
   return 0;

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libmujoco-dev libqhull-dev libalglib-dev
+  libmujoco-dev libqhull-dev libalglib-dev r-cran-quadprog
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-numpy
   chromium

@@ -13,7 +13,7 @@ namespace trispace::qp::test {
 enum class AlglibAlgo { DenseIpm, Bleic, DenseAul };
 
 // One ALGLIB state sized for a problem shape; solve() loads the data and optimises, as a control
-// loop would each step.
+// loop would each step (load() and optimize() apart: benchmarks time the optimisation only).
 class AlglibQp {
  public:
   AlglibQp(int nv, int neq, int ninCapacity, AlglibAlgo algo, double eps)
@@ -37,6 +37,11 @@ class AlglibQp {
 
   // Returns ALGLIB's termination type (> 0: success); z gets its solution.
   int solve(const Problem& p, Eigen::VectorXd& z) {
+    load(p);
+    return optimize(z);
+  }
+
+  void load(const Problem& p) {
     const double inf = std::numeric_limits<double>::infinity();
     for (int j = 0; j < nv_; ++j) {
       for (int i = 0; i < nv_; ++i) H_[i][j] = p.H(i, j);
@@ -66,6 +71,9 @@ class AlglibQp {
       alglib::real_1d_array noneL, noneU;
       alglib::minqpsetlc2dense(state_, none, noneL, noneU, 0);
     }
+  }
+
+  int optimize(Eigen::VectorXd& z) {
     alglib::minqpoptimize(state_);
     alglib::minqpresultsbuf(state_, x_, rep_);
     z.resize(nv_);
