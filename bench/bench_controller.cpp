@@ -62,7 +62,7 @@ void controlStep(benchmark::State& state, const Replay* replay) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   std::vector<std::unique_ptr<Replay>> replays;
   for (const bench::RecordedRun& run : bench::kRecordedRuns) {
     const std::string name = std::string("controlStep/") + run.name;
@@ -80,4 +80,7 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

@@ -233,7 +233,7 @@ void registerSynthetic() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   // Recordings first (only of the runs the filter selects), then the benchmarks over them.
   std::vector<std::pair<std::string, ProblemRecording>> recordings;
   for (const bench::RecordedRun& run : bench::kRecordedRuns) {
@@ -269,4 +269,7 @@ int main(int argc, char** argv) {
   }
   benchmark::Shutdown();
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "%s\n", e.what());
+  return 1;
 }

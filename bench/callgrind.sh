@@ -41,6 +41,11 @@ valgrind --tool=callgrind --callgrind-out-file="$work/callgrind.out" --collect-a
   exit 1
 }
 
+if [ ! -s "$work/result.json" ]; then
+  echo "callgrind.sh: the benchmark wrote no result:" >&2
+  cat "$work/stdout.txt" >&2
+  exit 1
+fi
 callgrind_annotate --inclusive=yes --threshold=100 "$work/callgrind.out" >"$work/annotate.txt"
 python3 - "$work/result.json" "$work/callgrind.out" "$work/annotate.txt" "$func" <<'EOF'
 import json, re, sys

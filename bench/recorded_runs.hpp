@@ -62,8 +62,9 @@ inline bool selected(int argc, char** argv, const std::vector<std::string>& name
   if (filter.empty() || filter == "all" || filter == ".") return true;
   const bool negate = filter[0] == '-';
   const std::regex re(negate ? filter.substr(1) : filter);
+  // Google Benchmark's names go on with "/iterations:..." after ours.
   for (const std::string& n : names)
-    if (std::regex_search(n, re) != negate) return true;
+    if (std::regex_search(n, re) != negate || std::regex_search(n + "/", re) != negate) return true;
   return false;
 }
 
