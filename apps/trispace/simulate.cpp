@@ -74,6 +74,8 @@ void registerSimulate(CLI::App& app) {
     const RunResult result = sim.run(ex.theta0, ex.seed, problemFile.is_open() ? static_cast<RunRecorder*>(&both) : &log,
                                      [&](int done, int total) { bar.update(done, total); });
     bar.finish();
+    if (problemFile.is_open() && !problemFile)
+      throw ConfigError(SourceLocation{opts->recordProblems, 0, 0, ""}, "writing the problem recording failed");
     writeJson(dir + "/summary.json", runSummary(ex, ex.theta0, result));
     writeRunModel(dir, *ex.model);
     printRunSummary(ex, result, std::cout);
