@@ -198,9 +198,11 @@ struct Walker {
   }
 };
 
-void syntheticOurs(benchmark::State& state, const ControllerShape& shape, bool warm) {
+void syntheticOurs(benchmark::State& state, const ControllerShape& shape, bool warm, int refinementSteps) {
   const auto& seq = sequence(shape);
-  Solver solver(shape.nv(), shape.n, shape.ninMax);
+  Settings settings;
+  settings.refinementSteps = refinementSteps;
+  Solver solver(shape.nv(), shape.n, shape.ninMax, settings);
   Result r = solver.makeResult();
   Walker walk;
   for (auto _ : state) {
@@ -224,8 +226,10 @@ void registerSynthetic() {
   for (const ControllerShape* shape : {&kBMArm, &kSpiderArm}) {
     const std::string n = std::string("synthetic/") + shape->name;
     auto tune = [](benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMicrosecond)->MinTime(0.2); };
-    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), syntheticOurs, *shape, true));
-    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), syntheticOurs, *shape, false));
+    tune(benchmark::RegisterBenchmark((n + "/ours_warm").c_str(), syntheticOurs, *shape, true, 1));
+    tune(benchmark::RegisterBenchmark((n + "/ours_cold").c_str(), syntheticOurs, *shape, false, 1));
+    // Without the default refinement step: stationarity to ~1e-11 instead of ~1e-15.
+    tune(benchmark::RegisterBenchmark((n + "/ours_warm_norefine").c_str(), syntheticOurs, *shape, true, 0));
     tune(benchmark::RegisterBenchmark((n + "/alglib_bleic").c_str(), syntheticAlglib, *shape, AlglibAlgo::Bleic));
     tune(benchmark::RegisterBenchmark((n + "/alglib_denseipm").c_str(), syntheticAlglib, *shape, AlglibAlgo::DenseIpm));
   }
