@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <istream>
 #include <ostream>
 #include <sstream>
@@ -52,7 +53,16 @@ void putBlock(std::ostream& out, const Block& now, const Block& before, bool hav
 
 class Reader {
  public:
-  Reader(std::istream& in, const std::string& source) : in_(in), source_(source) {}
+  Reader(std::istream& in, const std::string& source) : in_(in), source_(source) {
+    // The length, when the stream can tell it: a size read from a damaged file is then refused
+    // before its block is allocated.
+    const auto start = in_.tellg();
+    if (start != std::streampos(-1) && in_.seekg(0, std::ios::end)) {
+      length_ = static_cast<std::uint64_t>(in_.tellg() - start);
+      in_.seekg(start);
+    }
+    in_.clear();
+  }
 
   [[noreturn]] void fail(const std::string& message) const {
     throw ConfigError(SourceLocation{source_, 0, 0, "byte " + std::to_string(fieldStart_) + " (" + field_ + ")"},
@@ -60,6 +70,12 @@ class Reader {
   }
   void field(std::string name) { field_ = std::move(name); }
 
+  // Fails as truncated unless `count` more bytes are there.
+  void need(size_t count) {
+    fieldStart_ = pos_;
+    if (pos_ + count > length_)
+      fail("truncated: " + std::to_string(count) + " bytes expected, " + std::to_string(length_ - pos_) + " left");
+  }
   void bytes(void* to, size_t count) {
     fieldStart_ = pos_;
     in_.read(static_cast<char*>(to), static_cast<std::streamsize>(count));
@@ -82,6 +98,7 @@ class Reader {
   }
   void values(double* to, Eigen::Index count) { bytes(to, static_cast<size_t>(count) * sizeof(double)); }
   VecX vector(Eigen::Index n) {
+    need(static_cast<size_t>(n) * sizeof(double));
     VecX v(n);
     values(v.data(), n);
     return v;
@@ -93,6 +110,7 @@ class Reader {
   const std::string& source_;
   std::string field_ = "header";
   std::uint64_t pos_ = 0, fieldStart_ = 0;
+  std::uint64_t length_ = std::numeric_limits<std::uint64_t>::max();
 };
 
 // A block as read: new values, or the previous problem's storage.
@@ -106,6 +124,7 @@ std::shared_ptr<const T> getBlock(Reader& in, Eigen::Index rows, Eigen::Index co
     return before;
   }
   if (flag != 1) in.fail("block flag " + std::to_string(flag) + " (0 or 1 expected)");
+  in.need(static_cast<size_t>(rows * cols) * sizeof(double));
   auto block = std::make_shared<T>(rows, cols);
   in.values(block->data(), block->size());
   return block;
@@ -237,7 +256,9 @@ ProblemRecording readProblemRecording(std::istream& is, const std::string& sourc
   rec.qp.pdTol = in.get<double>();
   rec.qp.refinementSteps = in.get<std::int32_t>();
   in.field("name");
-  rec.name.resize(in.size());
+  const auto nameLength = in.size();
+  in.need(nameLength);
+  rec.name.resize(nameLength);
   in.bytes(rec.name.data(), rec.name.size());
   in.field("theta");
   rec.theta = in.vector(thetaSize);
