@@ -51,8 +51,10 @@ struct Recorded {
   std::vector<qp::Problem> problems;
 };
 
-Recorded record(const std::string& experiment, double duration, int first = 0, int count = -1) {
-  Recorded r{loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + experiment + ".yaml"), {}, {}, {}};
+Recorded record(const std::string& experiment, double duration, int first = 0, int count = -1,
+                const std::vector<std::string>& overrides = {}) {
+  Recorded r{loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + experiment + ".yaml", overrides),
+             {}, {}, {}};
   r.ex.run.duration = duration;
   Simulation sim = r.ex.makeSimulation();
   std::ostringstream out(std::ios::binary);
@@ -116,13 +118,23 @@ void expectRoundTrip(const Recorded& r, int first) {
   EXPECT_EQ(problems, static_cast<int>(rec.problems.size()));
 }
 
+// The SpiderArm rose with its interference hard limit raised from 0.1 m to 0.23 m, so that hard
+// rows come and go (its closest cable-link distance is 0.23 m): nin changes along the run.
+const std::vector<std::string> kHardRows{"control.interference.hard_limit=0.23"};
+
 TEST(ProblemRecording, RoundTripsWhatTheRunSawAndSolved) {
-  // The SpiderArm rose: interference hard rows come and go, so nin changes along the run.
-  const Recorded r = record("spiderarm_rose", 6.0);
+  const Recorded r = record("spiderarm_rose", 6.0, 0, -1, kHardRows);
   ASSERT_EQ(r.steps.size(), 600u);
   expectRoundTrip(r, 0);
   const ProblemRecording rec = parse(r.bytes);
   ASSERT_GT(rec.problems.size(), 500u);
+  int withRows = 0, changes = 0;
+  for (size_t i = 0; i < rec.problems.size(); ++i) {
+    withRows += rec.problems[i].nin > 0;
+    changes += i > 0 && rec.problems[i].nin != rec.problems[i - 1].nin;
+  }
+  EXPECT_GT(withRows, 20);
+  EXPECT_GT(changes, 10);
   // Unchanged blocks share storage: one H for the whole run (theta is fixed).
   EXPECT_EQ(rec.problems.front().H.get(), rec.problems.back().H.get());
 }
@@ -141,8 +153,9 @@ VecX actuationOf(const ProblemRecording& rec, const qp::Problem& p, const VecX& 
   return z.tail(rec.na).cwiseMax(p.lb.tail(rec.na)).cwiseMin(p.ub.tail(rec.na));
 }
 
-void expectResolvesToLoggedActuation(const std::string& experiment, double duration) {
-  const Recorded r = record(experiment, duration);
+void expectResolvesToLoggedActuation(const std::string& experiment, double duration,
+                                     const std::vector<std::string>& overrides = {}) {
+  const Recorded r = record(experiment, duration, 0, -1, overrides);
   const ProblemRecording rec = parse(r.bytes);
   qp::Solver solver = rec.makeSolver();
   qp::Problem problem = rec.makeProblem();
@@ -166,7 +179,9 @@ void expectResolvesToLoggedActuation(const std::string& experiment, double durat
 }
 
 TEST(ProblemRecording, ResolvingGivesTheLoggedActuationBMArm) { expectResolvesToLoggedActuation("bmarm_star_row3", 4.0); }
-TEST(ProblemRecording, ResolvingGivesTheLoggedActuationSpiderArm) { expectResolvesToLoggedActuation("spiderarm_rose", 4.0); }
+TEST(ProblemRecording, ResolvingGivesTheLoggedActuationSpiderArm) {
+  expectResolvesToLoggedActuation("spiderarm_rose", 6.0, kHardRows);
+}
 
 void expectRefused(const std::string& bytes, const std::vector<std::string>& words) {
   try {
