@@ -31,6 +31,12 @@ inline constexpr RecordedRun kRecordedRuns[] = {
     {"SpiderArm_rose", "spiderarm_rose", 0.0},
     {"Neck_head", "neck_head", 2.0},
     {"FASTKIT_star", "fastkit_star", 0.0},
+    // The generated chains (docs/performance.md, "Scaling"); the long ones cut to keep ~40 MB.
+    {"chain_n4", "scaling/chain_n4", 0.0},
+    {"chain_n8", "scaling/chain_n8", 0.0},
+    {"chain_n12", "scaling/chain_n12", 0.0},
+    {"chain_n24", "scaling/chain_n24", 2.0},
+    {"chain_n48", "scaling/chain_n48", 0.5},
 };
 
 inline Experiment loadRecordedExperiment(const RecordedRun& run) {
