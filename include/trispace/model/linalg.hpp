@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 
 namespace trispace {
 
@@ -15,13 +16,17 @@ namespace detail {
 inline void jacobiSweeps(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> values,
                          Eigen::Ref<Eigen::MatrixXd> vectors) noexcept {
   const Eigen::Index n = a.rows();
+  double previousOff = std::numeric_limits<double>::infinity();
   for (int sweep = 0; sweep < 60; ++sweep) {
     double off = 0.0, diag = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       diag += a(i, i) * a(i, i);
       for (Eigen::Index j = i + 1; j < n; ++j) off += a(i, j) * a(i, j);
     }
-    if (off <= 1e-32 * diag || off == 0.0) break;
+    // Converged, or at the rounding floor: a sweep that no longer shrinks the off-diagonal part
+    // (convergence is quadratic until then) would only repeat itself.
+    if (off <= 1e-32 * diag || off == 0.0 || !(off < previousOff)) break;
+    previousOff = off;
     for (Eigen::Index p = 0; p < n; ++p) {
       for (Eigen::Index q = p + 1; q < n; ++q) {
         const double apq = a(p, q);
