@@ -10,6 +10,10 @@ build=${1:-build-fuzz}
 seconds=${FUZZ_SECONDS:-180}
 only=${FUZZ_ONLY:-}
 export TRISPACE_SOURCE_DIR=$PWD
+# ASan's default 256 MB quarantine makes nearly every allocation touch a fresh page, and page
+# faults are dear on this VM: a third of the wall time on the CASPR readers. 16 MB still catches a
+# use after free within the same input.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=16}
 status=0
 mkdir -p "$build/artifacts" "$build/logs"
 for seeds in tests/fuzz/corpus/*/; do

@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -117,16 +118,17 @@ XmlElement XmlElement::child(const char* name) const {
 }
 
 void XmlElement::allowChildren(std::initializer_list<const char*> allowed) const {
-  for (const XmlElement& c : children()) {
-    const std::string n = c.name();
+  // The children's indexed paths are built only for an error: building them for every check was
+  // most of the time spent reading a bodies file.
+  for (auto* c = element_->FirstChildElement(); c; c = c->NextSiblingElement()) {
     bool ok = false;
-    for (const char* a : allowed) ok = ok || n == a;
-    if (!ok) {
-      std::string list;
-      for (const char* a : allowed) list.append(list.empty() ? "<" : ", <").append(a).append(">");
-      const std::string expected = list.empty() ? "it has no child elements" : "trispace reads " + list;
-      c.fail("unknown element <" + n + "> in <" + name() + "> (" + expected + ")");
-    }
+    for (const char* a : allowed) ok = ok || std::strcmp(c->Name(), a) == 0;
+    if (ok) continue;
+    std::string list;
+    for (const char* a : allowed) list.append(list.empty() ? "<" : ", <").append(a).append(">");
+    const std::string expected = list.empty() ? "it has no child elements" : "trispace reads " + list;
+    for (const XmlElement& child : children())
+      if (child.element_ == c) child.fail("unknown element <" + child.name() + "> in <" + name() + "> (" + expected + ")");
   }
 }
 
