@@ -266,66 +266,76 @@ std::uint64_t Evaluator::noiseSeed(int evaluation, int iteration) const {
   return splitmix(experiment_.seed * 0x100000001B3ull + (1ull << 40) + static_cast<std::uint64_t>(evaluation));
 }
 
+void runInParallel(size_t count, size_t workers, const std::function<void(size_t, size_t)>& work,
+                   const std::function<std::string(size_t)>& describe) {
+  std::atomic<size_t> next{0};
+  std::mutex failureMutex;
+  std::exception_ptr failure;
+  size_t failed = 0;
+  auto worker = [&](size_t w) {
+    for (size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
+      try {
+        work(k, w);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failureMutex);
+        if (!failure) {
+          failure = std::current_exception();
+          failed = k;
+        }
+        next = count;
+      }
+    }
+  };
+  workers = std::min(workers, count);
+  if (workers <= 1) {
+    worker(0);
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w < workers; ++w) pool.emplace_back(worker, w);
+    for (auto& th : pool) th.join();
+  }
+  if (!failure) return;
+  const std::string where = describe(failed) + " failed: ";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::bad_alloc&) {
+    throw Error(where + "out of memory");
+  } catch (const std::exception& e) {
+    throw Error(where + e.what());
+  } catch (...) {
+    throw Error(where + "an exception that is not a std::exception");
+  }
+}
+
 std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int iteration) {
   std::vector<Evaluation> out(thetas.size());
   const int first = done_;
   std::vector<size_t> here;
   for (size_t k = 0; k < thetas.size(); ++k)
     if (!sharing_ || sharing_->evaluatesHere(static_cast<int>(k), static_cast<int>(thetas.size()))) here.push_back(k);
-  std::atomic<size_t> next{0};
-  // A run does not throw, but running out of memory (or a bug) still can: an exception must not
-  // leave a worker thread (std::terminate), so the first one stops the batch and is raised here.
-  std::mutex failureMutex;
-  std::exception_ptr failure;
-  int failedEvaluation = -1;
-  auto worker = [&](Simulation& sim) {
-    for (size_t h = next.fetch_add(1); h < here.size(); h = next.fetch_add(1)) {
-      const size_t k = here[h];
-      try {
-      Evaluation& e = out[k];
-      e.index = first + static_cast<int>(k);
-      e.iteration = iteration;
-      e.theta = thetas[k];
-      const RunResult r = sim.run(thetas[k], noiseSeed(e.index, iteration), false);
-      e.success = r.success;
-      e.failureReason = r.failureReason;
-      e.metrics = r.metrics;
-      e.plannedSteps = sim.steps();
-      e.PE = r.metrics.PE;
-      e.PC = r.metrics.PC;
-      e.PD = r.metrics.PD;
-      e.wallTimeS = r.wallTimeS;
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) {
-          failure = std::current_exception();
-          failedEvaluation = first + static_cast<int>(k);
-        }
-        next = here.size();
-      }
-    }
-  };
-  const size_t threads = std::min(sims_.size(), here.size());
-  if (threads <= 1) {
-    worker(*sims_[0]);
-  } else {
-    std::vector<std::thread> pool;
-    for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, std::ref(*sims_[t]));
-    for (auto& th : pool) th.join();
-  }
-  if (failure) {
-    const std::string where = "learning: evaluation " + std::to_string(failedEvaluation) + " (iteration " +
-                              std::to_string(iteration) + ") failed: ";
-    try {
-      std::rethrow_exception(failure);
-    } catch (const std::bad_alloc&) {
-      throw Error(where + "out of memory");
-    } catch (const std::exception& e) {
-      throw Error(where + e.what());
-    } catch (...) {
-      throw Error(where + "an exception that is not a std::exception");
-    }
-  }
+  // A run does not throw, but running out of memory (or a bug) still can.
+  runInParallel(
+      here.size(), sims_.size(),
+      [&](size_t h, size_t w) {
+        const size_t k = here[h];
+        Evaluation& e = out[k];
+        e.index = first + static_cast<int>(k);
+        e.iteration = iteration;
+        e.theta = thetas[k];
+        const RunResult r = sims_[w]->run(thetas[k], noiseSeed(e.index, iteration), false);
+        e.success = r.success;
+        e.failureReason = r.failureReason;
+        e.metrics = r.metrics;
+        e.plannedSteps = sims_[w]->steps();
+        e.PE = r.metrics.PE;
+        e.PC = r.metrics.PC;
+        e.PD = r.metrics.PD;
+        e.wallTimeS = r.wallTimeS;
+      },
+      [&](size_t h) {
+        return "learning: evaluation " + std::to_string(first + static_cast<int>(here[h])) + " (iteration " +
+               std::to_string(iteration) + ")";
+      });
   if (sharing_) sharing_->share(out);
   done_ += static_cast<int>(thetas.size());
   return out;

@@ -54,6 +54,14 @@ class EvaluationSharing {
   virtual void share(std::vector<Evaluation>& batch) = 0;
 };
 
+// The learning pool: work(k, worker) for k = 0 .. count-1 on min(workers, count) threads (worker
+// 0 .. workers-1; one worker runs in the calling thread). An exception must not leave a thread
+// (std::terminate): the first one stops the batch (no further k is started) and, once every
+// thread has joined, is raised as a trispace::Error "<describe(k)> failed: <what>", where what is
+// "out of memory" for std::bad_alloc.
+void runInParallel(size_t count, size_t workers, const std::function<void(size_t k, size_t worker)>& work,
+                   const std::function<std::string(size_t k)>& describe);
+
 // Runs batches of thetas on `jobs` threads, each with its own Simulation (and, given a sharing,
 // only this process's part of each batch).
 class Evaluator {
