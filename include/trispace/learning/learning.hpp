@@ -55,7 +55,7 @@ class EvaluationSharing {
 };
 
 // The learning pool: work(k, worker) for k = 0 .. count-1 on min(workers, count) threads (worker
-// 0 .. workers-1; one worker runs in the calling thread). An exception must not leave a thread
+// 0 .. workers-1; a single worker runs in the calling thread). An exception must not leave a thread
 // (std::terminate): the first one stops the batch (no further k is started) and, once every
 // thread has joined, is raised as a trispace::Error "<describe(k)> failed: <what>", where what is
 // "out of memory" for std::bad_alloc.
