@@ -31,7 +31,8 @@ test: build
 
 # The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build directory.
 # Without the Python module: its tests load it into Debian's uninstrumented python3, where the
-# ASan runtime cannot come first (docs/reliability.md).
+# ASan runtime cannot come first (docs/reliability.md). SANITIZE_CTEST_ARGS selects tests, e.g.
+# SANITIZE_CTEST_ARGS="-E '^(integration|ros|viewer)\.'".
 SANITIZE_DIR   ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
@@ -39,7 +40,7 @@ test-sanitize: deps
 	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
 # libFuzzer on the readers (tests/fuzz), built with clang in its own directory: FUZZ_SECONDS per
 # harness, one harness at a time (FUZZ_ONLY=fuzz_model_yaml runs one).
