@@ -1,71 +1,25 @@
-// solve allocates no heap memory. Eigen allocates with malloc, not operator new, so the C
-// allocation functions themselves are replaced in this test binary (glibc: the executable's
-// definitions interpose on libc's, and forward to glibc's __libc_* entry points); operator new
-// goes through malloc too. Every allocation of the process is counted.
+// solve allocates no heap memory. Eigen allocates with malloc, not operator new, so the count is
+// of the C allocator: the shared counter (tests/support/alloc_counter_impl.hpp, in this binary's
+// alloc_counter.cpp) interposes malloc and friends, or uses the sanitizer's allocation hook under
+// AddressSanitizer (an interposer forwarding straight to glibc crashes the ASan runtime at start-up).
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cerrno>
-#include <cstddef>
-
 #include "qp_test_support.hpp"
-
-extern "C" {
-void* __libc_malloc(size_t);
-void* __libc_calloc(size_t, size_t);
-void* __libc_realloc(void*, size_t);
-void* __libc_memalign(size_t, size_t);
-void __libc_free(void*);
-}
-
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-extern "C" {
-void* malloc(size_t size) {
-  ++gAllocations;
-  return __libc_malloc(size);
-}
-void* calloc(size_t n, size_t size) {
-  ++gAllocations;
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, size_t size) {
-  ++gAllocations;
-  return __libc_realloc(p, size);
-}
-void free(void* p) { __libc_free(p); }
-void* memalign(size_t alignment, size_t size) {
-  ++gAllocations;
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) {
-  ++gAllocations;
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, size_t alignment, size_t size) {
-  ++gAllocations;
-  void* p = __libc_memalign(alignment, size);
-  if (!p) return ENOMEM;
-  *out = p;
-  return 0;
-}
-}
+#include "support/alloc_counter.hpp"
 
 namespace trispace::qp::test {
 namespace {
 
 TEST(qpAlloc, CounterSeesAllocations) {
   // The check below would pass vacuously if the replacement were not in effect.
-  long before = gAllocations;
+  std::size_t before = trispace::test::allocationCount();
   Eigen::VectorXd v(100);
   v.setZero();
-  EXPECT_GT(gAllocations - before, 0);
-  before = gAllocations;
+  EXPECT_GT(trispace::test::allocationCount() - before, 0u);
+  before = trispace::test::allocationCount();
   auto* i = new int(3);
-  EXPECT_GT(gAllocations - before, 0);
+  EXPECT_GT(trispace::test::allocationCount() - before, 0u);
   delete i;
 }
 
@@ -109,7 +63,7 @@ TEST(qpAlloc, SolveAllocatesNothing) {
   Solver limited(shape.nv(), shape.n, shape.ninMax, few);
   Result wrong(1, 1, 1);
 
-  const long before = gAllocations;
+  const std::size_t before = trispace::test::allocationCount();
   int statuses[4] = {0, 0, 0, 0};
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
@@ -121,7 +75,7 @@ TEST(qpAlloc, SolveAllocatesNothing) {
       ++statuses[int(solver.solve(*q, r, true))];
     solver.solve(problems[0], wrong, true);
   }
-  EXPECT_EQ(gAllocations - before, 0);
+  EXPECT_EQ(trispace::test::allocationCount() - before, 0u);
   for (int s = 0; s < 4; ++s) EXPECT_GT(statuses[s], 0) << statusName(Status(s)) << " never reached";
 }
 
