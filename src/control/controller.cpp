@@ -153,6 +153,8 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
   // docs/performance.md.
   const double nv = model.n + model.m + model.p, na = model.m + model.p;
   reducedQp_ = n * na * na + na * na * na / 3.0 < n * nv * nv;
+  lastProblem_ = reducedQp_ ? &reduced_ : &problem_;
+  lastResult_ = reducedQp_ ? &reducedResult_ : &result_;
 }
 
 VecX ReactiveController::defaultTheta(const Model& model, double alpha, double beta) {

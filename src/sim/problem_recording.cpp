@@ -154,6 +154,8 @@ void ProblemRecorder::begin(int plannedSteps) {
   const Model& model = sim_.model();
   const qp::Problem& p = sim_.controller().qpProblem();
   const qp::Settings& s = sim_.controller().settings().qp;
+  nv_ = p.H.rows();
+  neq_ = p.Aeq.rows();
   out_.write(kMagic, sizeof kMagic);
   put<std::uint32_t>(out_, kVersion);
   for (const Eigen::Index v : {Eigen::Index(model.n), Eigen::Index(model.r), Eigen::Index(model.m + model.p),
@@ -174,11 +176,15 @@ void ProblemRecorder::begin(int plannedSteps) {
 }
 
 void ProblemRecorder::record(const StepRecord& s) {
-  const bool qp = isQpStatus(s.status);
+  const qp::Problem& p = sim_.controller().qpProblem();
+  const bool solved = isQpStatus(s.status);
+  // A recording holds one formulation, the header's sizes: a step on which the controller fell
+  // back from the reduced QP to the full one (docs/controller.md) is recorded without its QP.
+  const bool qp = solved && p.H.rows() == nv_ && p.Aeq.rows() == neq_;
   // As the controller decides: a QP step that ended Ok warm-starts the next QP; a failed QP or a
   // numerical failure makes it cold; an invalid input (no QP) leaves it as it was.
   const bool warm = lastQpOk_;
-  if (qp) lastQpOk_ = s.status == StepStatus::Ok;
+  if (solved) lastQpOk_ = s.status == StepStatus::Ok;
   if (s.status == StepStatus::NumericalFailure) lastQpOk_ = false;
   if (s.k < first_ || (count_ >= 0 && s.k >= first_ + count_)) return;
 
@@ -194,7 +200,6 @@ void ProblemRecorder::record(const StepRecord& s) {
   ++stepsWritten_;
   if (!qp) return;
 
-  const qp::Problem& p = sim_.controller().qpProblem();
   put<std::uint32_t>(out_, static_cast<std::uint32_t>(p.nin));
   const MatX ain = p.Ain.topRows(p.nin);
   const VecX bin = p.bin.head(p.nin);

@@ -135,8 +135,11 @@ TEST(ProblemRecording, RoundTripsWhatTheRunSawAndSolved) {
   }
   EXPECT_GT(withRows, 20);
   EXPECT_GT(changes, 10);
-  // Unchanged blocks share storage: one H for the whole run (theta is fixed).
-  EXPECT_EQ(rec.problems.front().H.get(), rec.problems.back().H.get());
+  // Unchanged blocks share storage: one set of bounds for the whole run (the actuation limits;
+  // H changes every step since the controller's QP is the reduced one over a, docs/controller.md).
+  EXPECT_EQ(rec.problems.front().lb.get(), rec.problems.back().lb.get());
+  EXPECT_EQ(rec.problems.front().ub.get(), rec.problems.back().ub.get());
+  EXPECT_NE(rec.problems.front().H.get(), rec.problems.back().H.get());
 }
 
 TEST(ProblemRecording, RecordsAWindow) {

@@ -86,6 +86,7 @@ class ProblemRecorder : public RunRecorder {
   std::string name_;
   int first_, count_;
   bool lastQpOk_ = false;
+  Eigen::Index nv_ = 0, neq_ = 0;  // the formulation the header announced
   int stepsWritten_ = 0, problemsWritten_ = 0;
   Reference ref_;
   qp::Problem last_;  // the previous problem written, to tell unchanged blocks
