@@ -35,18 +35,9 @@ CableHessianWorkspace::CableHessianWorkspace(const Model& model)
       pullJac(MatX::Zero(3, model.n)),
       pullCrossAxis(MatX::Zero(3, model.n)),
       precedes(model.n, model.n),
-      cableDofs(model.m),
       wanted(model.n, 0) {
   for (int k = 0; k < model.n; ++k)
     for (int i = 0; i < model.n; ++i) precedes(k, i) = trispace::precedes(model, k, i);
-  for (int c = 0; c < model.m; ++c) {
-    std::vector<int>& dofs = cableDofs[c];
-    for (const auto& point : model.cables[c].attachments)
-      if (point.link > 0)
-        for (int i : model.linkSupport[point.link - 1]) dofs.push_back(i);
-    std::sort(dofs.begin(), dofs.end());
-    dofs.erase(std::unique(dofs.begin(), dofs.end()), dofs.end());
-  }
 }
 
 void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
@@ -89,8 +80,8 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
     //   dpull_s/dq_k . J_i(P_s) + pull_s . d J_i(P_s)/dq_k,
     // and by the Jacobi identity d J_i(P)/dq_k = w_k x J_i(P) when k precedes i (i's axis moves
     // with q_k), w_i x J_k(P) otherwise (only P moves). Each is one 3-vector dot product; only
-    // the dofs that move the cable (ws.cableDofs) can give non-zero entries.
-    const std::vector<int>& dofs = ws.cableDofs[c];
+    // the dofs that move the cable (data.cableDofs) can give non-zero entries.
+    const std::vector<int>& dofs = data.cableDofs[c];
     for (int s = 0; s < count; ++s) {
       if (points[s].link == 0) continue;
       const Vec3& pull = ws.pull[s];

@@ -22,7 +22,6 @@ struct CableHessianWorkspace {
   MatX pullCrossAxis;            // 3 x n: pull x w_k (w_k the rotation axis of dof k) at one attachment
   // precedes(k, i): dof k lies before dof i on the path from the base, so that i's axis moves with q_k.
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> precedes;
-  std::vector<std::vector<int>> cableDofs;  // per cable: the dofs that move any of its attachments
   std::vector<char> wanted;                 // per dof: a column asked for (scratch)
 };
 
