@@ -152,7 +152,11 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
   // with few cables per dof (BMArm, SpiderArm), the full one for many (the 8S neck): measured in
   // docs/performance.md.
   const double nv = model.n + model.m + model.p, na = model.m + model.p;
-  reducedQp_ = n * na * na + na * na * na / 3.0 < n * nv * nv;
+  switch (settings.qpFormulation) {
+    case QpFormulation::Automatic: reducedQp_ = n * na * na + na * na * na / 3.0 < n * nv * nv; break;
+    case QpFormulation::Full: reducedQp_ = false; break;
+    case QpFormulation::Reduced: reducedQp_ = true; break;
+  }
   lastProblem_ = reducedQp_ ? &reduced_ : &problem_;
   lastResult_ = reducedQp_ ? &reducedResult_ : &result_;
 }

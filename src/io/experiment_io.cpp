@@ -354,7 +354,14 @@ void readController(const YamlNode& node, const Model& model, Experiment& ex) {
   }
   if (node.has("qp")) {
     const YamlNode q = node["qp"];
-    q.allowKeys({"max_iterations", "feasibility_tol", "dependency_tol"});
+    q.allowKeys({"formulation", "max_iterations", "feasibility_tol", "dependency_tol"});
+    if (q.has("formulation")) {
+      const std::string f = q["formulation"].asString();
+      if (f == "auto") c.qpFormulation = QpFormulation::Automatic;
+      else if (f == "full") c.qpFormulation = QpFormulation::Full;
+      else if (f == "reduced") c.qpFormulation = QpFormulation::Reduced;
+      else q["formulation"].fail("unknown QP formulation '" + f + "' (expected auto, full or reduced)");
+    }
     if (q.has("max_iterations")) c.qp.maxIterations = readCount(q["max_iterations"]);
     if (q.has("feasibility_tol")) c.qp.feasibilityTol = q["feasibility_tol"].asPositive();
     if (q.has("dependency_tol")) c.qp.dependencyTol = q["dependency_tol"].asPositive();

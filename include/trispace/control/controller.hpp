@@ -28,6 +28,12 @@ Vec3 orientationError(const Vec3& eulerDesired, const Mat3& actual);
 // position rows subtract, orientation rows take orientationError. Allocation-free.
 void operationalError(const Model& model, const Data& data, const VecX& xDesired, Eigen::Ref<VecX> e);
 
+// Which QP a step solves (docs/controller.md, "The QP over the actuation"): the one over [qdd; a]
+// as eq (25) writes it, the one over a alone with qdd = M^-1 (B a - C - G) eliminated, or
+// whichever the sizes say is cheaper. Both have the same unique minimiser; a reduced QP the solver
+// refuses or cannot finish falls back to the full one whatever the choice.
+enum class QpFormulation { Automatic, Full, Reduced };
+
 struct ControllerSettings {
   VecX kp, kd;  // r: diagonal PD gains (empty: 200 and 28 on every row, the paper's BMArm gains)
   VecX wq;      // n: diagonal of W_q (empty: ones)
@@ -47,6 +53,7 @@ struct ControllerSettings {
   // off; false skips that (StepOutput::manipulability is then NaN). Its eigen-decomposition of
   // L^T L over the cable-driven dofs is a third of a step for a large robot (the 8S neck, n = 24).
   bool monitorManipulability = true;
+  QpFormulation qpFormulation = QpFormulation::Automatic;
   ManipulabilitySettings manipulability;
   InterferenceSettings interference;
   JointLimitSettings jointLimits;
