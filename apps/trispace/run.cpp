@@ -1,13 +1,14 @@
 // trispace run EXPERIMENT --robot sim|ros [--ns NAME] [-o DIR] [--duration S]
 //   [--realtime|--as-fast-as-possible] [--set ...]: the controller online against a robot.
-#include <csignal>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "progress.hpp"
 #include "run_trials.hpp"
+#include "stop_signal.hpp"
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/io/log_writer.hpp"
 #include "trispace/io/online_io.hpp"
@@ -22,10 +23,6 @@ namespace trispace::cli {
 
 namespace {
 
-std::atomic<int> gStopSignal{0};
-
-extern "C" void onStopSignal(int signal) { gStopSignal.store(signal); }
-
 struct RunOptions {
   std::string experiment, output, robot = "sim", ns = "/trispace";
   std::vector<std::string> overrides;
@@ -37,10 +34,7 @@ struct RunOptions {
 
 // Exit codes: 0 success; 4 a safe stop (lost feedback, a failed run); 130 / 143 stopped by SIGINT / SIGTERM.
 int exitCodeFor(const OnlineResult& r) {
-  if (!r.safeStop.triggered) return 0;
-  if (gStopSignal.load() == SIGINT) return 130;
-  if (gStopSignal.load() == SIGTERM) return 143;
-  return 4;
+  return r.safeStop.triggered ? stopExitCode(4) : 0;
 }
 
 }  // namespace
@@ -103,7 +97,7 @@ void registerRun(CLI::App& app) {
     settings.watchdog = ex.watchdog;
     if (opts->maxAge > 0) settings.watchdog.maxAgePeriods = opts->maxAge;
     settings.lockMemory = settings.realtimeScheduling = !opts->noPriority;
-    settings.stopSignal = &gStopSignal;
+    settings.stopSignal = &stopSignal();
 
     // The threads the robot starts (ROS's I/O, the publisher) inherit a real-time class ten levels
     // below the control loop's, so a loaded machine does not starve them either.
@@ -115,12 +109,11 @@ void registerRun(CLI::App& app) {
     std::filesystem::create_directories(dir, ec);
     if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
     if (session) {
-      std::signal(SIGINT, onStopSignal);
-      std::signal(SIGTERM, onStopSignal);
+      const StopOnSignals stopOnSignals;
       opts->trials.quiet = opts->quiet;
       const int code = runTrials(ex, *robot, settings, opts->trials, dir, opts->robot);
       leaveRealtime(ioPriority);
-      if (code != 0) throw CLI::RuntimeError(gStopSignal.load() == SIGINT ? 130 : gStopSignal.load() == SIGTERM ? 143 : code);
+      if (code != 0) throw CLI::RuntimeError(stopExitCode(code));
       return;
     }
     OnlineRunner runner(ex, *robot, settings);
@@ -129,8 +122,7 @@ void registerRun(CLI::App& app) {
                           ? static_cast<int>(ex.controller.interference.pairs.size()) : 0;
     AsyncRecorder recorder(log, *ex.model, pairs);
 
-    std::signal(SIGINT, onStopSignal);
-    std::signal(SIGTERM, onStopSignal);
+    std::optional<StopOnSignals> stopOnSignals(std::in_place);
     ProgressBar bar("run " + ex.name + " (" + opts->robot + ")", !opts->quiet && runner.steps() >= 100);
     const int every = std::max(1, runner.steps() / 100);
     OnlineResult result = runner.run(ex.theta0, &recorder, [&](int done, int total) {
@@ -138,8 +130,7 @@ void registerRun(CLI::App& app) {
     });
     bar.finish();
     leaveRealtime(ioPriority);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    stopOnSignals.reset();
     result.logDropped = recorder.dropped();
     writeJson(dir + "/summary.json", onlineRunSummary(ex, ex.theta0, result, opts->robot));
     writeRunModel(dir, *ex.model);

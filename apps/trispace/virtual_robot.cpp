@@ -1,10 +1,10 @@
 // trispace virtual-robot EXPERIMENT [--ns NAME] [--rate HZ] [--duration S] [--stats FILE]:
 // a stand-in for the robot and its low-level control, speaking only ROS (docs/ros.md).
-#include <csignal>
 #include <iomanip>
 #include <iostream>
 
 #include "commands.hpp"
+#include "stop_signal.hpp"
 #include "trispace/io/experiment_io.hpp"
 #ifdef TRISPACE_WITH_ROS
 #include "trispace/ros/virtual_robot.hpp"
@@ -13,9 +13,6 @@
 namespace trispace::cli {
 
 namespace {
-
-std::atomic<int> gVirtualStop{0};
-extern "C" void onVirtualStop(int signal) { gVirtualStop.store(signal); }
 
 struct VirtualRobotCliOptions {
   std::string experiment, ns = "/trispace", stats;
@@ -46,11 +43,10 @@ void registerVirtualRobot(CLI::App& app) {
     o.rate = opts->rate;
     o.duration = opts->duration;
     o.statsPath = opts->stats;
-    std::signal(SIGINT, onVirtualStop);
-    std::signal(SIGTERM, onVirtualStop);
+    const StopOnSignals stopOnSignals;
     std::cout << "trispace virtual-robot: " << ex.model->name << " under " << o.ns << " at "
               << (o.rate > 0 ? o.rate : ex.robot.rate) << " Hz" << std::endl;
-    const VirtualRobotStats s = runVirtualRobot(ex, o, gVirtualStop);
+    const VirtualRobotStats s = runVirtualRobot(ex, o, stopSignal());
     std::cout << std::setprecision(4) << "trispace virtual-robot: stopped (" << s.stopReason << ") after " << s.ticks
               << " ticks, " << s.commands << " commands; feedback -> command latency p50 " << s.latencyP50Us
               << " us, p99 " << s.latencyP99Us << " us, max " << s.latencyMaxUs << " us; tick jitter p99 "
