@@ -29,7 +29,9 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build directory.
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build directory,
+# at -O1 (half the compile time of -O3 with the sanitizers; .ci/run runs it after make test).
+# LeakSanitizer ignores what Open MPI keeps from MPI_Init (tests/sanitize/lsan.supp).
 # Without the Python module: its tests load it into Debian's uninstrumented python3, where the
 # ASan runtime cannot come first (docs/reliability.md). SANITIZE_CTEST_ARGS selects tests, e.g.
 # SANITIZE_CTEST_ARGS="-E '^(integration|ros|viewer)\.'".
@@ -37,9 +39,9 @@ SANITIZE_DIR   ?= build-sanitize
 SANITIZE_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DTRISPACE_BUILD_BENCH=OFF -DCMAKE_DISABLE_FIND_PACKAGE_pybind11=ON \
-	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)"
+	  "-DCMAKE_CXX_FLAGS=$(SANITIZE_FLAGS)" "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG"
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
-	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp \
 	  ctest --test-dir $(SANITIZE_DIR) --output-on-failure -j $(JOBS) $(SANITIZE_CTEST_ARGS)
 
 # libFuzzer on the readers (tests/fuzz), built with clang in its own directory: FUZZ_SECONDS per

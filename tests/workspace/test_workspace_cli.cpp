@@ -17,9 +17,14 @@ using test::shellQuote;
 
 bool haveMpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
 
-// mpirun -np N trispace ARGS on this machine only; returns the exit code.
+// mpirun -np N trispace ARGS on this machine only; returns the exit code. Under the sanitizers
+// (make test-sanitize) the ranks unwind every allocation's stack fully: what Open MPI's own
+// uninstrumented code allocates (and keeps) in MPI_Init then carries the MPI frames that
+// tests/sanitize/lsan.supp names; fast unwinding stops at the first library without frame
+// pointers. Without AddressSanitizer the variable is unused.
 int runMpi(int ranks, const std::vector<std::string>& args, const std::string& scratch) {
-  std::string cmd = "OMPI_MCA_btl=self,vader OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
+  std::string cmd = "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}fast_unwind_on_malloc=0\" "
+                    "OMPI_MCA_btl=self,vader OMPI_MCA_btl_tcp_if_include=lo OMPI_MCA_oob_tcp_if_include=lo "
                     "mpirun --allow-run-as-root --oversubscribe -np " + std::to_string(ranks) + " " +
                     shellQuote(TRISPACE_CLI);
   for (const auto& a : args) cmd += " " + shellQuote(a);
