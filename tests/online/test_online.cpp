@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <random>
 #include <thread>
 
@@ -337,20 +338,41 @@ TEST(AsyncRecorder, DeliversEveryStepInOrder) {
 }
 
 TEST(AsyncRecorder, AFullRingDropsAndCountsInsteadOfWaiting) {
+  // The inner recorder is held at its first record until the run has produced all 500 steps, so
+  // the ring of 8 fills whatever the speed of the build (a sanitized step takes longer than any
+  // sleep we could choose). Were record() to wait for room, the run would never end.
   const Experiment ex = experiment("bmarm_star_row3");
   Simulation sim = ex.makeSimulation();
-  struct Slow : RunRecorder {
+  std::atomic<bool> produced{false};
+  struct Held : RunRecorder {
+    explicit Held(std::atomic<bool>& open) : open(open) {}
     void record(const StepRecord& s) override {
+      while (!open.load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
       t.push_back(s.t);
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
+    std::atomic<bool>& open;
     std::vector<double> t;
-  } slow;
-  AsyncRecorder async(slow, *ex.model, 0, 8);
-  (void)sim.run(ex.theta0, ex.seed, &async);  // 500 steps far faster than 200 us each
-  EXPECT_GT(async.dropped(), 0);
-  EXPECT_EQ(static_cast<long long>(slow.t.size()) + async.dropped(), 500);
-  EXPECT_TRUE(std::is_sorted(slow.t.begin(), slow.t.end()));
+  } held(produced);
+  constexpr int capacity = 8;
+  AsyncRecorder async(held, *ex.model, 0, capacity);
+  struct OpenAtEnd : RunRecorder {
+    OpenAtEnd(AsyncRecorder& a, std::atomic<bool>& open) : a(a), open(open) {}
+    void begin(int planned) override { a.begin(planned); }
+    void record(const StepRecord& s) override { a.record(s); }
+    void end(int steps) override {
+      open.store(true);
+      a.end(steps);
+    }
+    AsyncRecorder& a;
+    std::atomic<bool>& open;
+  } gate(async, produced);
+  (void)sim.run(ex.theta0, ex.seed, &gate);
+  // What the ring held, and the one record the writer had taken, reach the inner recorder in
+  // order; every other step is dropped and counted.
+  EXPECT_GE(static_cast<long long>(held.t.size()), 1);
+  EXPECT_LE(static_cast<long long>(held.t.size()), capacity + 1);
+  EXPECT_EQ(static_cast<long long>(held.t.size()) + async.dropped(), 500);
+  EXPECT_TRUE(std::is_sorted(held.t.begin(), held.t.end()));
 }
 
 }  // namespace
