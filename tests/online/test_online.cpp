@@ -291,33 +291,40 @@ TEST(TripleBuffer, TheReaderSeesOnlyWholeValuesAndTheNewest) {
     long long a = 0, b = 0;
   };
   TripleBuffer<Pair> buffer{Pair{}};
+  // The writer goes on until the reader has taken 1000 updates while it wrote, so the two really
+  // overlap: a count-limited writer finished its 2e6 values inside one VM freeze of the reader
+  // (100+ ms here) and the reader saw none (a CI failure, updates == 0).
   std::atomic<bool> done{false}, reading{false};
+  std::atomic<long long> seen{0}, written{0};
   std::thread writer([&] {
     while (!reading.load()) {
     }
-    for (long long i = 1; i <= 2000000; ++i) {
+    long long i = 0;
+    while (i < 2000000 || seen.load(std::memory_order_relaxed) < 1000) {
+      ++i;
       Pair& p = buffer.writeSlot();
       p.a = i;
       p.b = -i;
       buffer.publish();
     }
+    written = i;
     done = true;
   });
   long long last = 0, torn = 0, backwards = 0, updates = 0;
   reading = true;
   while (!done.load()) {
-    if (buffer.update()) ++updates;
+    if (buffer.update()) seen.store(++updates, std::memory_order_relaxed);
     const Pair& p = buffer.readSlot();
     if (p.a != -p.b) ++torn;
     if (p.a < last) ++backwards;
     last = p.a;
   }
   writer.join();
-  EXPECT_GT(updates, 0);
+  EXPECT_GE(updates, 1000);
   EXPECT_EQ(torn, 0);
   EXPECT_EQ(backwards, 0);
   buffer.update();
-  EXPECT_EQ(buffer.readSlot().a, 2000000);
+  EXPECT_EQ(buffer.readSlot().a, written.load());
 }
 
 TEST(AsyncRecorder, DeliversEveryStepInOrder) {
