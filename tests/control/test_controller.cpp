@@ -7,6 +7,7 @@
 #include <array>
 
 #include "support/alloc_counter.hpp"
+#include "support/controller_settings.hpp"
 #include "support/random_models.hpp"
 #include "trispace/control/controller.hpp"
 #include "trispace/dynamics/dynamics.hpp"
@@ -28,20 +29,11 @@ Reference nearbyReference(const Model& model, const VecX& q, std::mt19937& rng, 
   return ref;
 }
 
-ControllerSettings gainsFor(const Model& model) {
-  ControllerSettings s;
-  if (model.r == 6) {
-    s.kp = (VecX(6) << 40, 40, 40, 5, 5, 5).finished();
-    s.kd = (VecX(6) << 12.6, 12.6, 12.6, 4.5, 4.5, 4.5).finished();
-  }
-  return s;
-}
-
 TEST(Controller, SatisfiesEquationsOfMotionAndBounds) {
   std::mt19937 rng(51);
   for (const auto& name : test::shippedModels()) {
     const Model model = shipped(name);
-    ReactiveController controller(model, gainsFor(model));
+    ReactiveController controller(model, test::paperGains(model));
     StepOutput out(model);
     const VecX theta = ReactiveController::defaultTheta(model, 1e-6, 0.0);
     int ok = 0;
@@ -76,7 +68,7 @@ TEST(Controller, AchievesThePdLawWhenNothingCompetes) {
   std::mt19937 rng(52);
   for (const auto& name : test::shippedModels()) {
     const Model model = shipped(name);
-    ReactiveController controller(model, gainsFor(model));
+    ReactiveController controller(model, test::paperGains(model));
     StepOutput out(model);
     // alpha small enough that the effort term moves qdd by less than 1e-8 (it trades about
     // alpha |a| |M| of acceleration error for effort).
@@ -100,7 +92,7 @@ TEST(Controller, NullSpaceParameterMovesOnlyTheNullSpace) {
   std::mt19937 rng(53);
   for (const auto& name : test::shippedModels()) {
     const Model model = shipped(name);
-    ReactiveController controller(model, gainsFor(model));
+    ReactiveController controller(model, test::paperGains(model));
     StepOutput out(model);
     const VecX q = model.qInitial + test::randomVector(rng, model.n, 0.02);
     const Reference ref = nearbyReference(model, q, rng);
@@ -133,11 +125,11 @@ TEST(Controller, NullSpaceStabilisationIsTheProjectedJointPd) {
     const VecX qd = test::randomVector(rng, model.n, 0.05);
     const Reference ref = nearbyReference(model, q, rng);
     const VecX theta = ReactiveController::defaultTheta(model, 1e-6, 0.0);
-    ReactiveController plain(model, gainsFor(model));
+    ReactiveController plain(model, test::paperGains(model));
     StepOutput out(model);
     plain.step(q, qd, ref, theta, 0.01, out);
     const VecX qddPlain = plain.trackingAcceleration();
-    ControllerSettings settings = gainsFor(model);
+    ControllerSettings settings = test::paperGains(model);
     settings.nullSpaceKp = 400;
     settings.nullSpaceKd = 40;
     ReactiveController stabilised(model, settings);
@@ -183,7 +175,7 @@ TEST(OrientationError, CorrectNearTheEulerSingularity) {
 }
 
 ControllerSettings allAvoidance(const Model& model) {
-  ControllerSettings s = gainsFor(model);
+  ControllerSettings s = test::paperGains(model);
   s.manipulability.common.enabled = true;
   s.manipulability.common.hard = true;
   s.jointLimits.common.enabled = true;
@@ -223,7 +215,7 @@ TEST(Controller, StepAllocatesNothing) {
 
 TEST(Controller, InvalidInputNeverGivesNaNOrOutOfBounds) {
   const Model model = shipped("spiderarm");
-  ReactiveController controller(model, gainsFor(model));
+  ReactiveController controller(model, test::paperGains(model));
   StepOutput out(model);
   std::mt19937 rng(57);
   const VecX theta = ReactiveController::defaultTheta(model, 1e-6, 0.0);

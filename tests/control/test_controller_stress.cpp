@@ -22,6 +22,7 @@
 #include <random>
 
 #include "support/alloc_counter.hpp"
+#include "support/controller_settings.hpp"
 #include "support/random_models.hpp"
 #include "trispace/control/controller.hpp"
 #include "trispace/io/model_io.hpp"
@@ -50,18 +51,9 @@ const char* kindName(Kind k) {
 
 // Controllers of one robot: plain, with avoidance (soft and hard rows), huge gains, tiny gains.
 std::vector<ControllerSettings> variants(const Model& model) {
-  ControllerSettings plain;
-  if (model.r == 6) {
-    plain.kp = (VecX(6) << 40, 40, 40, 5, 5, 5).finished();
-    plain.kd = (VecX(6) << 12.6, 12.6, 12.6, 4.5, 4.5, 4.5).finished();
-  }
+  const ControllerSettings plain = test::paperGains(model);
   ControllerSettings avoiding = plain;
-  avoiding.manipulability.common.enabled = true;
-  avoiding.manipulability.common.hard = true;
-  avoiding.manipulability.common.k1 = 10;
-  avoiding.jointLimits.common.enabled = true;
-  avoiding.jointLimits.common.hard = true;
-  avoiding.jointLimits.common.k1 = 10;
+  test::enableHardAvoidance(avoiding);
   ControllerSettings huge = avoiding;
   huge.kp = VecX::Constant(model.r, 1e12);
   huge.kd = VecX::Constant(model.r, 1e6);

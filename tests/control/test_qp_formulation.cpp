@@ -15,6 +15,7 @@
 #include <limits>
 #include <random>
 
+#include "support/controller_settings.hpp"
 #include "support/random_models.hpp"
 #include "trispace/control/controller.hpp"
 #include "trispace/dynamics/dynamics.hpp"
@@ -29,19 +30,8 @@ struct Variant {
 };
 
 ControllerSettings settingsFor(const Model& model, const Variant& v, QpFormulation formulation) {
-  ControllerSettings s;
-  if (model.r == 6) {
-    s.kp = (VecX(6) << 40, 40, 40, 5, 5, 5).finished();
-    s.kd = (VecX(6) << 12.6, 12.6, 12.6, 4.5, 4.5, 4.5).finished();
-  }
-  if (v.avoid) {
-    s.manipulability.common.enabled = true;
-    s.manipulability.common.hard = true;
-    s.manipulability.common.k1 = 10;
-    s.jointLimits.common.enabled = true;
-    s.jointLimits.common.hard = true;
-    s.jointLimits.common.k1 = 10;
-  }
+  ControllerSettings s = test::paperGains(model);
+  if (v.avoid) test::enableHardAvoidance(s);
   s.qpFormulation = formulation;
   return s;
 }
