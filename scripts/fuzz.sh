@@ -14,6 +14,11 @@ export TRISPACE_SOURCE_DIR=$PWD
 # faults are dear on this VM: a third of the wall time on the CASPR readers. 16 MB still catches a
 # use after free within the same input.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=16}
+# The file-based harnesses (CASPR, study) write every input to a temporary file. On ext4 a file that
+# is truncated and rewritten is flushed to disk when it is closed (auto_da_alloc), and
+# fuzz_caspr_bodies spent a third of its time waiting on the disk: 315221 executions in 180 CPU s
+# of a 300 s run, against 747610 in 282 CPU s with the files in memory (2026-12-19).
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
 status=0
 mkdir -p "$build/artifacts" "$build/logs"
 for seeds in tests/fuzz/corpus/*/; do
