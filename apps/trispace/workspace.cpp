@@ -33,7 +33,8 @@ struct WorkspaceOptions {
 constexpr std::uint64_t kChunk = 1u << 16;
 
 bool isExperiment(const std::string& path) {
-  if (std::filesystem::is_directory(path)) return false;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return false;
   std::ifstream in(path);
   const std::regex key("^model\\s*:");
   for (std::string line; std::getline(in, line);)

@@ -160,14 +160,15 @@ nlohmann::json readJsonFile(const std::string& path) {
 
 nlohmann::json replayRunDirectory(const std::string& dir, const ReplayOptions& options, const std::string& label) {
   const std::string logPath = dir + "/log.csv";
-  if (!fs::is_regular_file(logPath))
+  std::error_code ec;  // each test below is false for a path the file system rejects (too long, a loop)
+  if (!fs::is_regular_file(logPath, ec))
     throw ConfigError(dir + ": no log.csv, so nothing to replay (a run directory holds log.csv, summary.json "
                             "and model.yaml, as `trispace simulate` writes them)");
   const nlohmann::json summary = readJsonFile(dir + "/summary.json");
   const RunLogTable log = readRunLog(logPath);
   requireMotion(log, summary, dir);
   const std::string modelPath = options.modelPath.empty() ? dir + "/model.yaml" : options.modelPath;
-  if (!fs::is_regular_file(modelPath))
+  if (!fs::is_regular_file(modelPath, ec))
     throw ConfigError(dir + ": no model.yaml beside log.csv (runs written before the replay existed lack it): "
                             "run the experiment again, or name the model with --model FILE");
   const Model model = loadModel(modelPath);
@@ -348,10 +349,11 @@ nlohmann::json replayRun(const Model& model, const RunLogTable& log, const nlohm
 }
 
 nlohmann::json replayDirectory(const std::string& directory, const ReplayOptions& options) {
-  if (!fs::is_directory(directory)) throw ConfigError(directory + ": no such directory");
-  const bool hasLog = fs::is_regular_file(directory + "/log.csv");
-  const bool learn = !hasLog && (fs::is_regular_file(directory + "/learn.json") ||
-                                 (fs::is_directory(directory + "/before") && fs::is_directory(directory + "/after")));
+  std::error_code ec;  // each test below is false for a path the file system rejects (too long, a loop)
+  if (!fs::is_directory(directory, ec)) throw ConfigError(directory + ": no such directory");
+  const bool hasLog = fs::is_regular_file(directory + "/log.csv", ec);
+  const bool learn = !hasLog && (fs::is_regular_file(directory + "/learn.json", ec) ||
+                                 (fs::is_directory(directory + "/before", ec) && fs::is_directory(directory + "/after", ec)));
   nlohmann::json out;
   if (!learn) {
     nlohmann::json run = replayRunDirectory(directory, options, "run");

@@ -68,7 +68,9 @@ Study loadStudy(const std::string& path) {
     row.experimentPath = std::filesystem::path(exp).is_absolute()
                              ? exp
                              : (std::filesystem::path(base.empty() ? "." : base) / exp).lexically_normal().string();
-    if (!std::filesystem::exists(row.experimentPath)) r["experiment"].fail("no such file: " + row.experimentPath);
+    std::error_code ec;  // a name too long for the file system is an error here, not a throw (fuzz_study)
+    if (!std::filesystem::exists(row.experimentPath, ec))
+      r["experiment"].fail((ec ? ec.message() + ": " : "no such file: ") + row.experimentPath);
     if (r.has("set")) {
       const YamlNode set = r["set"];
       for (size_t k = 0; k < set.size(); ++k) row.overrides.push_back(set.at(k).asString());
