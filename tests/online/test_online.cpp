@@ -320,7 +320,8 @@ TEST(TripleBuffer, TheReaderSeesOnlyWholeValuesAndTheNewest) {
     last = p.a;
   }
   writer.join();
-  EXPECT_GE(updates, 1000);
+  // No check of `updates` here: the writer stops only after the reader has taken 1000, so such a
+  // check would hold by construction. What can fail is below.
   EXPECT_EQ(torn, 0);
   EXPECT_EQ(backwards, 0);
   buffer.update();
