@@ -98,25 +98,57 @@ def read_log(path):
 # safe-stopped at 7.0 s by the experiment's 0.1 m error bound. Why is open (docs/online.md,
 # "Known issue"); until it is understood the comparison is made over the first star, which every
 # run so far has completed.
+def undisturbed_periods(rows):
+    """Indices of the periods the machine let both sides run: a CPU freeze (see LIMIT) stops the
+    robot or the loop for ~100 ms and leaves a transient the controller takes about 0.3 s to settle
+    (K_p = 200, K_d = 28). Periods within SETTLE of a freeze (feedback older than 5 ms, or the loop
+    woken 5 ms late) are left out; on the rest, a systematic difference (latency, a wrong length or
+    name, a sign) would show."""
+    SETTLE = 0.4
+    keep, last_freeze = [], None
+    for i, on in enumerate(rows):
+        t = float(on["t"])
+        if float(on["feedback_age_us"]) > 5000 or float(on["late_us"]) > 5000:
+            last_freeze = t
+        if last_freeze is None or t - last_freeze > SETTLE:
+            keep.append(i)
+    return keep
+
+
 def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
-    robot, stats = start_virtual_robot(ros_env)
-    try:
-        run = run_online(ros_env, str(tmp_path / "ros"))
-        out, err = run.communicate(timeout=120)
-    finally:
-        stop(robot)
-    assert run.returncode == 0, out + err
-    summary = json.load(open(tmp_path / "ros" / "summary.json"))
-    assert summary["success"] and summary["robot"] == "ros"
-    assert summary["error_from"] == "feedback"
-    steps = summary["steps"]
-    assert steps == 500
-    # Periods whose own work overran (woken on time): ours to answer for. Late wake-ups and the
-    # periods they skip are the machine's (reported, see docs/online.md).
-    assert summary["loop"]["overruns"] < 0.01 * steps, summary["loop"]
-    print("loop:", summary["loop"])
-    assert summary["feedback"]["rejected"] == 0
-    assert not summary["safe_stop"]["triggered"]
+    # Up to three online runs, each checked in full: a run is compared with simulate only if the
+    # machine left at least a quarter of its periods undisturbed. One clean-clone CI run
+    # (2026-12-19) had freezes often enough to leave 123 of 500, a condition of the machine (the
+    # loop had no overrun), so the test runs the star again rather than compare on too few periods
+    # or fail for the machine.
+    attempts = []
+    for attempt in range(3):
+        out_dir = tmp_path / f"ros{attempt}"
+        robot, stats = start_virtual_robot(ros_env)
+        try:
+            run = run_online(ros_env, str(out_dir))
+            out, err = run.communicate(timeout=120)
+        finally:
+            stop(robot)
+        assert run.returncode == 0, out + err
+        summary = json.load(open(out_dir / "summary.json"))
+        assert summary["success"] and summary["robot"] == "ros"
+        assert summary["error_from"] == "feedback"
+        steps = summary["steps"]
+        assert steps == 500
+        # Periods whose own work overran (woken on time): ours to answer for. Late wake-ups and the
+        # periods they skip are the machine's (reported, see docs/online.md).
+        assert summary["loop"]["overruns"] < 0.01 * steps, summary["loop"]
+        print("loop:", summary["loop"])
+        assert summary["feedback"]["rejected"] == 0
+        assert not summary["safe_stop"]["triggered"]
+        online_rows = read_log(out_dir / "log.csv")
+        keep = undisturbed_periods(online_rows)
+        attempts.append(len(keep))
+        if len(keep) >= 0.25 * len(online_rows):
+            break
+    else:
+        pytest.fail(f"the machine froze too often in three runs: {attempts} undisturbed periods of 500")
     # The offline runs of the same experiment, on six noise streams: the online run draws its own
     # noise (the robot samples at 1 kHz), and on row 3 the null-space motion, hence the cable
     # forces, differs by about 10 % from one stream to another; the online run must lie within
@@ -127,29 +159,14 @@ def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
         subprocess.run([CLI, "simulate", STAR, "-o", str(sim_dir), "-q", "--set", f"seed={seed}"], check=True,
                        capture_output=True)
         offline.append(read_log(sim_dir / "log.csv"))
-    # Compared where the machine let both sides run: a CPU freeze (see LIMIT) stops the robot or
-    # the loop for ~100 ms and leaves a transient the controller takes about 0.3 s to settle
-    # (K_p = 200, K_d = 28). Periods within SETTLE of a freeze (feedback older than 5 ms, or the
-    # loop woken 5 ms late) are left out; on the rest, a systematic difference (latency, a wrong
-    # length or name, a sign) would show.
-    SETTLE = 0.4
-    online_rows = read_log(tmp_path / "ros" / "log.csv")
     norm = lambda r: math.sqrt(sum(float(r[f"e_{a}"]) ** 2 for a in "xyz"))
     force = lambda r: math.sqrt(sum(float(v) ** 2 for k, v in r.items() if k.startswith("f_")))
-    keep, last_freeze = [], None
-    for i, on in enumerate(online_rows):
-        t = float(on["t"])
-        if float(on["feedback_age_us"]) > 5000 or float(on["late_us"]) > 5000:
-            last_freeze = t
-        if last_freeze is None or t - last_freeze > SETTLE:
-            keep.append(i)
-    assert len(keep) >= 0.25 * len(online_rows), f"the machine froze too often: {len(keep)} undisturbed periods"
     median = lambda v: sorted(v)[len(v) // 2]
     mean = lambda v: sum(v) / len(v)
     ours_e, ours_f = median([norm(online_rows[i]) for i in keep]), mean([force(online_rows[i]) for i in keep])
     theirs_e = [median([norm(rows[i]) for i in keep]) for rows in offline]
     theirs_f = [mean([force(rows[i]) for i in keep]) for rows in offline]
-    print(f"over {len(keep)} undisturbed periods: median |e| online {ours_e:.3e} m, simulate {min(theirs_e):.3e} to"
+    print(f"run {len(attempts)}, over {len(keep)} undisturbed periods: median |e| online {ours_e:.3e} m, simulate {min(theirs_e):.3e} to"
           f" {max(theirs_e):.3e} m; mean |f| online {ours_f:.2f} N, simulate {min(theirs_f):.2f} to {max(theirs_f):.2f} N;"
           f" RMSE online {summary['rmse']}")
     assert 0.75 * min(theirs_e) - 2e-4 <= ours_e <= 1.25 * max(theirs_e) + 2e-4, (ours_e, theirs_e)
