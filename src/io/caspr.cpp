@@ -488,7 +488,8 @@ CasprModelFiles findCasprModelFiles(const std::string& directory) {
   }
   std::vector<std::string> bodies, cables, opspaces;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (!entry.is_regular_file()) continue;
+    std::error_code entryError;  // a dangling link or an unreadable entry is skipped, not thrown
+    if (!entry.is_regular_file(entryError)) continue;
     const std::string name = entry.path().filename().string();
     if (endsWith(name, "_bodies.xml")) bodies.push_back(name);
     else if (endsWith(name, "_cables.xml")) cables.push_back(name);
