@@ -38,8 +38,8 @@ ElasticCableArm::ElasticCableArm(const Model& truth, const RobotSettings& settin
       T_(VecX::Zero(truth.m)),
       f_(VecX::Zero(truth.m)),
       a_(VecX::Zero(truth.m + truth.p)),
-      k1q_(truth.n), k1v_(truth.n), k2q_(truth.n), k2v_(truth.n), k3q_(truth.n), k3v_(truth.n),
-      k4q_(truth.n), k4v_(truth.n), qs_(truth.n), vs_(truth.n), ws_(truth.m) {}
+      rk4_(truth.n),
+      ws_(truth.m) {}
 
 void ElasticCableArm::forces(const Data& data, const VecX& qdot, const VecX& w, const VecX& wdot, VecX& T,
                              VecX& f) const noexcept {
@@ -51,32 +51,21 @@ void ElasticCableArm::forces(const Data& data, const VecX& qdot, const VecX& w, 
   }
 }
 
-void ElasticCableArm::derivative(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot,
-                                 VecX& dq, VecX& dv) noexcept {
+void ElasticCableArm::acceleration(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot,
+                                   VecX& qdd) noexcept {
   updateDynamics(truth_, data, q, v);
   forces(data, v, w, wdot, T_, f_);
   a_.head(truth_.m) = f_;
-  dq = v;
-  forwardDynamics(truth_, data, a_, dv);
+  forwardDynamics(truth_, data, a_, qdd);
 }
 
 bool ElasticCableArm::step(Data& data, VecX& q, VecX& qdot, const VecX& w, const VecX& wdot, double h) noexcept {
   // The winches move linearly over the step: w(t) = w + wdot t.
-  derivative(data, q, qdot, w, wdot, k1q_, k1v_);
-  ws_ = w + 0.5 * h * wdot;
-  qs_ = q + 0.5 * h * k1q_;
-  vs_ = qdot + 0.5 * h * k1v_;
-  derivative(data, qs_, vs_, ws_, wdot, k2q_, k2v_);
-  qs_ = q + 0.5 * h * k2q_;
-  vs_ = qdot + 0.5 * h * k2v_;
-  derivative(data, qs_, vs_, ws_, wdot, k3q_, k3v_);
-  ws_ = w + h * wdot;
-  qs_ = q + h * k3q_;
-  vs_ = qdot + h * k3v_;
-  derivative(data, qs_, vs_, ws_, wdot, k4q_, k4v_);
-  q += (h / 6.0) * (k1q_ + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
-  qdot += (h / 6.0) * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
-  return q.allFinite() && qdot.allFinite();
+  return rk4_(q, qdot, h, [&](double c, const VecX& qs, const VecX& vs, VecX& qdd) noexcept {
+    if (c == 0.0) return acceleration(data, qs, vs, w, wdot, qdd);
+    ws_ = w + c * h * wdot;
+    acceleration(data, qs, vs, ws_, wdot, qdd);
+  });
 }
 
 int ElasticCableArm::stableSubsteps(Data& data, const VecX& q, double dt) const {

@@ -21,35 +21,17 @@ Model perturbedModel(const Model& model, const PlantSettings& settings) {
   return truth;
 }
 
-Integrator::Integrator(const Model& model)
-    : k1q_(model.n), k1v_(model.n), k2q_(model.n), k2v_(model.n), k3q_(model.n), k3v_(model.n), k4q_(model.n),
-      k4v_(model.n), qs_(model.n), vs_(model.n) {}
-
-void Integrator::derivative(const Model& model, Data& data, const VecX& q, const VecX& v, const VecX& a, VecX& dq,
-                            VecX& dv) noexcept {
-  updateDynamics(model, data, q, v);
-  dq = v;
-  forwardDynamics(model, data, a, dv);
-}
+Integrator::Integrator(const Model& model) : rk4_(model.n) {}
 
 bool Integrator::integrate(const Model& model, Data& data, VecX& q, VecX& qdot, const VecX& a, double duration,
                            int substeps) noexcept {
   const double h = duration / substeps;
-  for (int s = 0; s < substeps; ++s) {
-    derivative(model, data, q, qdot, a, k1q_, k1v_);
-    qs_ = q + 0.5 * h * k1q_;
-    vs_ = qdot + 0.5 * h * k1v_;
-    derivative(model, data, qs_, vs_, a, k2q_, k2v_);
-    qs_ = q + 0.5 * h * k2q_;
-    vs_ = qdot + 0.5 * h * k2v_;
-    derivative(model, data, qs_, vs_, a, k3q_, k3v_);
-    qs_ = q + h * k3q_;
-    vs_ = qdot + h * k3v_;
-    derivative(model, data, qs_, vs_, a, k4q_, k4v_);
-    q += (h / 6.0) * (k1q_ + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
-    qdot += (h / 6.0) * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
-    if (!q.allFinite() || !qdot.allFinite()) return false;
-  }
+  auto acceleration = [&](double, const VecX& qs, const VecX& vs, VecX& qdd) noexcept {
+    updateDynamics(model, data, qs, vs);
+    forwardDynamics(model, data, a, qdd);
+  };
+  for (int s = 0; s < substeps; ++s)
+    if (!rk4_(q, qdot, h, acceleration)) return false;
   return true;
 }
 

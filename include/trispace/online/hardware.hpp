@@ -44,9 +44,10 @@ class ElasticCableArm {
   const Model& truth_;
   RobotSettings settings_;
   mutable VecX T_, f_, a_;
-  VecX k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, qs_, vs_, ws_;
-  void derivative(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot, VecX& dq,
-                  VecX& dv) noexcept;
+  Rk4Step rk4_;
+  VecX ws_;
+  // The arm's acceleration at (q, v) with the winches at w, moving at wdot.
+  void acceleration(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot, VecX& qdd) noexcept;
 };
 
 // A fixed-capacity delay line: items pushed at time t are released at t + delay. release(now)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "trispace/model/data.hpp"
+#include "trispace/sim/rk4.hpp"
 
 namespace trispace {
 
@@ -98,9 +99,7 @@ class Integrator {
                  int substeps) noexcept;
 
  private:
-  VecX k1q_, k1v_, k2q_, k2v_, k3q_, k3v_, k4q_, k4v_, qs_, vs_;
-  void derivative(const Model& model, Data& data, const VecX& q, const VecX& v, const VecX& a, VecX& dq,
-                  VecX& dv) noexcept;
+  Rk4Step rk4_;
 };
 
 class ForwardKinematicsSolver;
