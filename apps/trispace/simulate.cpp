@@ -40,7 +40,17 @@ void printRunSummary(const Experiment& ex, const RunResult& result, std::ostream
   out << "\n  min K(q) " << m.minManipulability;
   if (std::isfinite(m.minDistance)) out << ", min interference distance " << m.minDistance << " m";
   out << "\n  controller step: median " << m.stepP50Us << " us, 99th percentile " << m.stepP99Us << " us, max "
-      << m.stepMaxUs << " us; QP failures " << m.qpFailures << "; wall time " << result.wallTimeS << " s\n";
+      << m.stepMaxUs << " us; QP failures " << m.qpFailures;
+  if (m.qpFailures > 0) {  // which statuses they were
+    const char* sep = " (";
+    for (int k = 1; k < kStepStatusCount; ++k)
+      if (const int c = m.statusCounts[static_cast<size_t>(k)]; c > 0) {
+        out << sep << stepStatusName(static_cast<StepStatus>(k)) << " " << c;
+        sep = ", ";
+      }
+    out << ")";
+  }
+  out << "; wall time " << result.wallTimeS << " s\n";
 }
 
 void registerSimulate(CLI::App& app) {

@@ -58,6 +58,10 @@ nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const
                              {"max", toJson(m.stepMaxUs)}};
   s["steps"] = m.steps;
   s["qp_failures"] = m.qpFailures;
+  nlohmann::json status;
+  for (int k = 0; k < kStepStatusCount; ++k)
+    status[stepStatusName(static_cast<StepStatus>(k))] = m.statusCounts[static_cast<size_t>(k)];
+  s["step_status"] = status;
   s["wall_time_s"] = result.wallTimeS;
   s["frequency_hz"] = experiment.run.frequency;
   s["theta"] = toJson(theta);

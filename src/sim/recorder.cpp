@@ -131,7 +131,8 @@ void MetricsAccumulator::reset() {
   forceNormSum_ = directNormSum_ = pc2_ = pd2_ = 0.0;
   minK_ = std::numeric_limits<double>::infinity();
   minD_ = std::numeric_limits<double>::infinity();
-  steps_ = qpFailures_ = 0;
+  steps_ = 0;
+  statusCounts_.fill(0);
   stepTimes_.clear();
 }
 
@@ -146,7 +147,8 @@ void MetricsAccumulator::add(const VecX& e, const VecX& a, double K, double dmin
   pd2_ += directNorm * directNorm;
   if (std::isfinite(K)) minK_ = std::min(minK_, K);
   if (hasPairs_ && std::isfinite(dmin)) minD_ = std::min(minD_, dmin);
-  if (status != StepStatus::Ok) ++qpFailures_;
+  const int s = static_cast<int>(status);
+  if (s >= 0 && s < kStepStatusCount) ++statusCounts_[static_cast<size_t>(s)];
   stepTimes_.add(stepTimeUs);
   ++steps_;
 }
@@ -155,7 +157,8 @@ RunMetrics MetricsAccumulator::finish() const {
   RunMetrics mt;
   const int done = std::max(1, steps_);
   mt.steps = steps_;
-  mt.qpFailures = qpFailures_;
+  mt.statusCounts = statusCounts_;
+  mt.qpFailures = steps_ - statusCounts_[static_cast<size_t>(StepStatus::Ok)];
   mt.rmse = (sqErr_ / done).cwiseSqrt();
   mt.avgCableForceNorm = forceNormSum_ / done;
   mt.avgDirectNorm = p_ > 0 ? directNormSum_ / done : kNaN;

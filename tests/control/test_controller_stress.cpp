@@ -37,7 +37,7 @@ namespace trispace {
 namespace {
 
 constexpr int kTotalSteps = 1000000 / TRISPACE_STRESS_SCALE;
-constexpr int kStatuses = static_cast<int>(StepStatus::NumericalFailure) + 1;
+constexpr int kStatuses = kStepStatusCount;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 

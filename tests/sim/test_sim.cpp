@@ -137,6 +137,11 @@ TEST(Runner, ReportsRepeatedQpFailures) {
   const RunResult r = sim.run(ReactiveController::defaultTheta(*s.model, 1e-6, 0.01), 1);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.failureReason.find("QP failed for 3 consecutive steps"), std::string::npos) << r.failureReason;
+  // The summary tells the QP's failures from steps where it was not attempted.
+  const auto& counts = r.metrics.statusCounts;
+  auto count = [&](StepStatus st) { return counts[static_cast<size_t>(st)]; };
+  EXPECT_GE(count(StepStatus::QpInfeasible) + count(StepStatus::QpMaxIterations) + count(StepStatus::QpFailed), 3);
+  EXPECT_EQ(count(StepStatus::InvalidInput) + count(StepStatus::NumericalFailure), 0);
   EXPECT_TRUE(r.log.a.allFinite());
   for (int k = 0; k < r.log.rows; ++k)
     for (int i = 0; i < 6; ++i) {
@@ -152,6 +157,12 @@ TEST(Runner, NonFiniteParametersAreReportedNotCrashed) {
   theta[0] = std::numeric_limits<double>::quiet_NaN();
   const RunResult r = sim.run(theta, 1);
   EXPECT_FALSE(r.success);
+  // Counted as invalid input, not as a failure of the QP, which was never attempted.
+  const auto& counts = r.metrics.statusCounts;
+  EXPECT_GT(counts[static_cast<size_t>(StepStatus::InvalidInput)], 0);
+  EXPECT_EQ(counts[static_cast<size_t>(StepStatus::QpInfeasible)] + counts[static_cast<size_t>(StepStatus::QpFailed)] +
+                counts[static_cast<size_t>(StepStatus::QpMaxIterations)],
+            0);
   EXPECT_TRUE(r.log.a.allFinite());
 }
 

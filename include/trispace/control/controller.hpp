@@ -71,6 +71,8 @@ enum class StepStatus {
   // factorisation failed, or the gains overflow): the QP was not attempted; last feasible actuation
   NumericalFailure,
 };
+inline constexpr int kStepStatusCount = 6;  // the number of StepStatus values
+static_assert(static_cast<int>(StepStatus::NumericalFailure) + 1 == kStepStatusCount);
 const char* stepStatusName(StepStatus status);
 
 // The operational reference at t_k: x_d, xdot_d, xddot_d (r each; for orientation rows XYZ

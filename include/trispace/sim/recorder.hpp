@@ -130,7 +130,10 @@ struct RunMetrics {
   double minDistance = 0.0;          // NaN without an interference term
   double stepMeanUs = 0, stepP50Us = 0, stepP99Us = 0, stepMaxUs = 0;
   int steps = 0;
-  int qpFailures = 0;                // steps whose QP was not solved
+  // Steps without a QP solution: every status but ok (the QP failed, or was not attempted on
+  // invalid input or a numerical failure); statusCounts splits all steps by StepStatus.
+  int qpFailures = 0;
+  std::array<int, kStepStatusCount> statusCounts{};
   double PE = 0, PC = 0, PD = 0;     // ||E||_F, ||A_C||_F, ||A_D||_F
 };
 
@@ -148,7 +151,8 @@ class MetricsAccumulator {
   bool hasPairs_;
   VecX sqErr_;
   double forceNormSum_ = 0, directNormSum_ = 0, pc2_ = 0, pd2_ = 0, minK_ = 0, minD_ = 0;
-  int steps_ = 0, qpFailures_ = 0;
+  int steps_ = 0;
+  std::array<int, kStepStatusCount> statusCounts_{};
   LatencyHistogram stepTimes_;
 };
 
