@@ -194,7 +194,11 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
       failure = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
       break;
     }
-    info.feedbackValid = takeFeedback() ? 1 : 0;
+    // Period 0 acts on the start-up sample. The samples that came since are only a millisecond
+    // or so newer, and a velocity differenced over that gap is the sensors' noise divided by it
+    // (it gave the row-3 star a 1 rad/s kick at the start, which length mode turned into real
+    // motion). They are read at period 1, a period after the start-up sample.
+    info.feedbackValid = k == 0 || takeFeedback() ? 1 : 0;
     if (!failure.empty()) break;
     const double age = wake - lastValidArrival;
     info.feedbackAgeUs = age * 1e6;
