@@ -81,6 +81,12 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
   result.loop.periodUs = Ts * 1e6;
   s.controller.reset();
   s.estimator.reset(q0, qdot0);
+  // Samples arrive when the robot sends them, not a period apart: period 0 may read one a
+  // millisecond after the start-up sample, and a period woken late is followed by one a short
+  // gap later. A velocity differenced over such a gap is the sensors' noise divided by it (at
+  // period 0 it gave the row-3 star a 1.1 rad/s kick from rest, which length mode turned into
+  // motion); it is taken over half a period at least.
+  s.estimator.setMinVelocityGap(0.5 * Ts);
   s.commander.reset(q0, qdot0);
   s.metrics.reset();
   s.jitter.clear();
@@ -194,11 +200,7 @@ OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const O
       failure = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
       break;
     }
-    // Period 0 acts on the start-up sample. The samples that came since are only a millisecond
-    // or so newer, and a velocity differenced over that gap is the sensors' noise divided by it
-    // (it gave the row-3 star a 1 rad/s kick at the start, which length mode turned into real
-    // motion). They are read at period 1, a period after the start-up sample.
-    info.feedbackValid = k == 0 || takeFeedback() ? 1 : 0;
+    info.feedbackValid = takeFeedback() ? 1 : 0;
     if (!failure.empty()) break;
     const double age = wake - lastValidArrival;
     info.feedbackAgeUs = age * 1e6;

@@ -103,17 +103,22 @@ StateEstimator::StateEstimator(const Model& model, const SensingSettings& settin
       fk_(model, settings.fk),
       q_(model.qInitial),
       qdot_(VecX::Zero(model.n)),
-      qPrev_(model.qInitial) {}
+      qPrev_(model.qInitial),
+      qBase_(model.qInitial) {}
 
 void StateEstimator::reset(const VecX& q0, const VecX& qdot0) {
   q_ = q0;
   qPrev_ = q0;
+  qBase_ = q0;
+  sinceBase_ = 0.0;
   qdot_ = qdot0;
   fkResult_ = FkResult{};
 }
 
 void StateEstimator::setExact(const VecX& q, const VecX& qdot) {
   q_ = q;
+  qBase_ = q;
+  sinceBase_ = 0.0;
   qdot_ = qdot;
 }
 
@@ -124,10 +129,16 @@ bool StateEstimator::estimate(const VecX& lengths, const VecX& active, double dt
     q_ = qPrev_;
     return false;
   }
-  // Velocity: backward difference, first-order low-pass filtered.
-  const double gain =
-      settings_.velocityCutoffHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * settings_.velocityCutoffHz * dt) : 1.0;
-  qdot_ += gain * ((q_ - qPrev_) / dt - qdot_);
+  // Velocity: backward difference over at least minVelocityGap_, first-order low-pass filtered.
+  sinceBase_ += dt;
+  if (sinceBase_ >= minVelocityGap_) {
+    const double span = sinceBase_;
+    const double gain =
+        settings_.velocityCutoffHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * settings_.velocityCutoffHz * span) : 1.0;
+    qdot_ += gain * ((q_ - qBase_) / span - qdot_);
+    qBase_ = q_;
+    sinceBase_ = 0.0;
+  }
   return fkResult_.converged || fkResult_.residual < 1e-6;
 }
 

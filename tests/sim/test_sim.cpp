@@ -113,6 +113,41 @@ TEST(Estimation, NoiseIsSeededAndReproducible) {
   EXPECT_EQ(a.metrics.PE, b.metrics.PE);
 }
 
+// Online, samples can come a millisecond apart (the start-up sample and period 0's). With a
+// minimum gap, such a sample moves q only, and the velocity is the difference over the gap from
+// the last sample it was taken from.
+TEST(Estimation, VelocityIsDifferencedOverTheMinimumGapAtLeast) {
+  const Model model = loadModelYaml(test::shippedModelPath("bmarm"));
+  Data data(model);
+  const VecX active(0);
+  const VecX qa = model.qInitial;
+  VecX qb = qa, qc = qa;
+  qb[1] += 2e-4;  // 1 ms later: noise-sized, 0.2 rad/s if differenced
+  const VecX v = (VecX(4) << 0.1, -0.2, 0.05, 0.3).finished();
+  qc += v * 0.011;  // 10 ms after that
+  auto lengths = [&](const VecX& q) {
+    updateCableKinematics(model, data, q);
+    return VecX(data.l);
+  };
+  for (double gap : {0.0, 0.005}) {
+    SensingSettings sensing;
+    StateEstimator est(model, sensing);
+    est.setMinVelocityGap(gap);
+    est.reset(qa, VecX::Zero(model.n));
+    ASSERT_TRUE(est.estimate(lengths(qb), active, 0.001));
+    EXPECT_LT((est.q() - qb).norm(), 1e-9);
+    if (gap > 0.0) EXPECT_EQ(est.qdot().norm(), 0.0);  // 1 ms < gap: the velocity waits
+    else EXPECT_GT(est.qdot().norm(), 0.1);
+    ASSERT_TRUE(est.estimate(lengths(qc), active, 0.010));
+    EXPECT_LT((est.q() - qc).norm(), 1e-9);
+    if (gap == 0.0) {
+      EXPECT_LT((est.qdot() - (qc - qb) / 0.010).norm(), 1e-6);
+    } else {
+      EXPECT_LT((est.qdot() - v).norm(), 1e-6) << est.qdot().transpose();
+    }
+  }
+}
+
 TEST(Runner, StopsAndReportsWhenTheErrorPassesItsBound) {
   RunSetup s = bmarmStarSetup();
   s.run.failure.maxError = 1e-4;  // the star is tracked to about 1e-3: this must trip

@@ -70,7 +70,10 @@ class Sensor {
 };
 
 // q from measured cable lengths and encoders (forward kinematics, warm-started at the last
-// estimate) and qdot by differencing, optionally low-pass filtered.
+// estimate) and qdot by differencing, optionally low-pass filtered. The difference spans at
+// least minVelocityGap seconds (0 unless set): a sample that comes sooner after the last one the
+// velocity was taken from moves q only, since the sensors' noise divided by a short gap would
+// swamp the velocity (online, samples may come a millisecond apart).
 class StateEstimator {
  public:
   StateEstimator(const Model& model, const SensingSettings& settings);
@@ -81,6 +84,7 @@ class StateEstimator {
   bool estimate(const VecX& lengths, const VecX& active, double dt) noexcept;
   // Perfect sensing: the estimate is the true state.
   void setExact(const VecX& q, const VecX& qdot);
+  void setMinVelocityGap(double seconds) { minVelocityGap_ = seconds; }
 
   const VecX& q() const { return q_; }
   const VecX& qdot() const { return qdot_; }
@@ -90,6 +94,9 @@ class StateEstimator {
   SensingSettings settings_;
   ForwardKinematicsSolver fk_;
   VecX q_, qdot_, qPrev_;
+  VecX qBase_;                  // where the next velocity difference starts...
+  double sinceBase_ = 0.0;      // ...and the time since
+  double minVelocityGap_ = 0.0;
   FkResult fkResult_;
 };
 
