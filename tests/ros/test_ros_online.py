@@ -95,9 +95,10 @@ def read_log(path):
 # One star (5 s), not two. Online, row 3's manipulability K(q) comes lower than in simulate
 # (one clean-clone CI run, 2026-12-15: min K 0.0026 in the first star against 0.016 offline, seed
 # 1), and in the second star that run went on to K < 0 after a CPU freeze at 5.9 s and was
-# safe-stopped at 7.0 s by the experiment's 0.1 m error bound. Why is open (docs/online.md,
-# "Known issue"); until it is understood the comparison is made over the first star, which every
-# run so far has completed.
+# safe-stopped at 7.0 s by the experiment's 0.1 m error bound. One cause was found on 2026-12-20
+# (docs/online.md, "Known issue"): velocities differenced over a millisecond's gap between samples,
+# now taken over half a period at least. Until more runs show it was the only one, the comparison
+# is made over the first star, which every run so far has completed.
 def undisturbed_periods(rows):
     """Indices of the periods the machine let both sides run: a CPU freeze (see LIMIT) stops the
     robot or the loop for ~100 ms and leaves a transient the controller takes about 0.3 s to settle
