@@ -67,7 +67,8 @@ int runPlotScript(const std::string& directory, const std::string& output) {
     throw Error("plot: " + python +
                 " not found; plotting needs Debian's python3 with matplotlib: sudo apt-get install python3-matplotlib");
   const std::string script = plotScript();
-  if (!std::filesystem::is_regular_file(script))
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(script, ec))
     throw Error("plot: " + script + " not found; set TRISPACE_TOOLS to the directory that holds plot.py");
   std::vector<std::string> args = {python, script};
   if (!output.empty()) args.insert(args.end(), {"-o", output});

@@ -105,9 +105,7 @@ void registerRun(CLI::App& app) {
     if (settings.realtime && settings.realtimeScheduling)
       ioPriority = enterRealtime(false, true, settings.priority - 10);
     std::unique_ptr<Robot> robot = makeRobot(ex, opts->robot, opts->ns);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
+    createOutputDirectory(dir);
     if (session) {
       const StopOnSignals stopOnSignals;
       opts->trials.quiet = opts->quiet;

@@ -40,7 +40,7 @@ int runTrials(const Experiment& ex, Robot& robot, const OnlineSettings& settings
   cb.recorderFor = [&](int index) -> RunRecorder* {
     std::ostringstream name;
     name << dir << "/trial_" << std::setw(3) << std::setfill('0') << index;
-    std::filesystem::create_directories(name.str());
+    createOutputDirectory(name.str());
     recorder.reset();
     log = std::make_unique<CsvLogWriter>(name.str() + "/log.csv", ex, true);
     recorder = std::make_unique<AsyncRecorder>(*log, *ex.model, pairs);

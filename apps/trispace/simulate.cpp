@@ -68,9 +68,7 @@ void registerSimulate(CLI::App& app) {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
     const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
     Simulation sim = ex.makeSimulation();
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw ConfigError(SourceLocation{dir, 0, 0, ""}, "cannot create directory: " + ec.message());
+    createOutputDirectory(dir);
     // The log streams to disk as the run goes: memory stays flat however long the run.
     CsvLogWriter log(dir + "/log.csv", ex);
     std::ofstream problemFile;

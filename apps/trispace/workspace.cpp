@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trispace/io/experiment_io.hpp"
+#include "trispace/io/run_io.hpp"
 #include "trispace/io/workspace_io.hpp"
 
 namespace trispace::cli {
@@ -92,7 +93,7 @@ void run(const WorkspaceOptions& opts) {
   const int ranks = cluster::size(), me = cluster::rank();
   std::ofstream csv;
   if (cluster::root()) {
-    std::filesystem::create_directories(dir);
+    createOutputDirectory(dir);
     csv.open(dir + "/workspace.csv");
     if (!csv) throw ConfigError("cannot write " + dir + "/workspace.csv");
     csv << workspaceCsvHeader(*model, settings.conditions);

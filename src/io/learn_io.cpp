@@ -63,9 +63,7 @@ nlohmann::json learnSummary(const Experiment& experiment, const LearnOutputs& ou
 }
 
 void writeLearnOutputs(const std::string& directory, const Experiment& experiment, const LearnOutputs& outputs) {
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec) throw ConfigError(SourceLocation{directory, 0, 0, ""}, "cannot create directory: " + ec.message());
+  createOutputDirectory(directory);
   writeJson(directory + "/learn.json", learnSummary(experiment, outputs));
   const LearningResult& l = outputs.learning;
   std::ofstream csv(directory + "/iterations.csv");

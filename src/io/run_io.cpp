@@ -126,11 +126,15 @@ void writeRunModel(const std::string& directory, const Model& model) {
   saveModelYaml(model, directory + "/model.yaml");
 }
 
-void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
-                     const RunResult& result) {
+void createOutputDirectory(const std::string& directory) {
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
   if (ec) throw ConfigError(SourceLocation{directory, 0, 0, ""}, "cannot create directory: " + ec.message());
+}
+
+void writeRunOutputs(const std::string& directory, const Experiment& experiment, const VecX& theta,
+                     const RunResult& result) {
+  createOutputDirectory(directory);
   writeLogCsv(directory + "/log.csv", experiment, result);
   writeJson(directory + "/summary.json", runSummary(experiment, theta, result));
   writeRunModel(directory, *experiment.model);

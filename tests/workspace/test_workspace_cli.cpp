@@ -72,6 +72,15 @@ TEST(WorkspaceCli, BadGridSpecIsAClearError) {
   EXPECT_NE(c.err.find("unknown condition 'reach'"), std::string::npos) << c.err;
 }
 
+TEST(WorkspaceCli, AnOutputDirectoryThatCannotBeMadeIsAClearError) {
+  const std::string dir = scratchDir("ws_out");
+  { std::ofstream(dir + "/a_file") << "not a directory\n"; }
+  const auto r = runCli({"workspace", paths::sourceDir() + "/models/bmarm.yaml", "--grid", "rest=2", "-o",
+                         dir + "/a_file/out", "--no-plots", "-q"}, dir);
+  EXPECT_EQ(r.exitCode, 2) << r.err;  // was 3, "unexpected error: filesystem error: ..."
+  EXPECT_NE(r.err.find(dir + "/a_file/out: cannot create directory: Not a directory"), std::string::npos) << r.err;
+}
+
 TEST(WorkspaceCli, ThreeRanksGiveTheOneProcessOutputs) {
   if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
   const std::string dir = scratchDir("ws_mpi");

@@ -19,6 +19,8 @@ nlohmann::json runSummary(const Experiment& experiment, const VecX& theta, const
 
 void writeLogCsv(const std::string& path, const Experiment& experiment, const RunResult& result);
 void writeJson(const std::string& path, const nlohmann::json& value);
+// Creates an output directory and its parents; a ConfigError naming it when it cannot.
+void createOutputDirectory(const std::string& directory);
 
 // DIR/model.yaml: the run's model, so a run directory alone holds the geometry its replay needs
 // (`trispace view`, docs/viewer.md).
