@@ -12,7 +12,7 @@ namespace trispace {
 
 class Rk4Step {
  public:
-  explicit Rk4Step(int n) : k1v_(n), k2v_(n), k3v_(n), k4v_(n), k2q_(n), k3q_(n), k4q_(n), qs_(n), vs_(n) {}
+  explicit Rk4Step(int n) : k1v_(n), k2v_(n), k3v_(n), k4v_(n), k2q_(n), k3q_(n), qs_(n), vs_(n) {}
 
   // acceleration(double c, const VecX& q, const VecX& qdot, VecX& qdd) must not allocate or throw.
   // Advances (q, qdot) by h in place; returns false if the state became non-finite.
@@ -29,15 +29,14 @@ class Rk4Step {
     acceleration(0.5, qs_, vs_, k3v_);
     qs_ = q + h * k3q_;
     vs_ = qdot + h * k3v_;
-    k4q_ = vs_;
     acceleration(1.0, qs_, vs_, k4v_);
-    q += (h / 6.0) * (qdot + 2.0 * k2q_ + 2.0 * k3q_ + k4q_);
+    q += (h / 6.0) * (qdot + 2.0 * k2q_ + 2.0 * k3q_ + vs_);  // vs_: the fourth stage's velocity
     qdot += (h / 6.0) * (k1v_ + 2.0 * k2v_ + 2.0 * k3v_ + k4v_);
     return q.allFinite() && qdot.allFinite();
   }
 
  private:
-  VecX k1v_, k2v_, k3v_, k4v_, k2q_, k3q_, k4q_, qs_, vs_;
+  VecX k1v_, k2v_, k3v_, k4v_, k2q_, k3q_, qs_, vs_;  // k_iq: stage i's velocity
 };
 
 }  // namespace trispace
