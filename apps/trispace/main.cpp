@@ -3,7 +3,7 @@
 
 #include "cluster.hpp"
 #include "commands.hpp"
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace {
 // One rank's error ends the whole MPI job (the others would wait for it in a collective).

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 extern char** environ;
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace::io {
 

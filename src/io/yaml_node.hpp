@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace::io {
 

@@ -12,7 +12,7 @@
 #include <random>
 #include <thread>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace {
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace {
 

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace::detail {
 

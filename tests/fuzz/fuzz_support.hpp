@@ -13,7 +13,7 @@
 #include <string>
 
 #include "support/paths.hpp"
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace::fuzz {
 

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 #include "trispace/trajectory/shapes.hpp"
 #include "trispace/trajectory/trajectory.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 namespace trispace {
 

@@ -1,4 +1,4 @@
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 
 #include <sstream>
 

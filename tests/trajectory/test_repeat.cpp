@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "trispace/model/errors.hpp"
+#include "trispace/base/errors.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/shapes.hpp"
 
