@@ -20,13 +20,16 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# The library: every area under src/ (qp, model, kinematics, dynamics, trajectory, control,
-# sim, learning, io), one target.
-file(GLOB_RECURSE TRISPACE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+# The library: every area under src/ (docs/architecture.md), one target, and the simulated robot
+# (robots/sim/): a robot behind the seam like robots/ros/, built in because every experiment file
+# may describe it and `run --robot sim` needs nothing outside.
+file(GLOB_RECURSE TRISPACE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp
+  ${PROJECT_SOURCE_DIR}/robots/sim/src/*.cpp)
 add_library(trispace ${TRISPACE_SOURCES})
 add_library(trispace::trispace ALIAS trispace)
 target_include_directories(trispace PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/robots/sim/include>)
 target_link_libraries(trispace
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
@@ -44,7 +47,7 @@ if(TRISPACE_WITH_ROS)
   if(roscpp_FOUND AND TRISPACE_ROS_MSG_INCLUDE AND TRISPACE_ROS_VIS_INCLUDE AND TRISPACE_ROS_TF_INCLUDE)
     set(TRISPACE_ROS_FOUND ON)
     message(STATUS "trispace: ROS 1 found (roscpp ${roscpp_VERSION}): building the ROS adapter, run --robot ros and virtual-robot")
-    add_subdirectory(ros)
+    add_subdirectory(robots/ros)
   else()
     message(STATUS "trispace: ROS 1 not found (Debian: ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev): building without run --robot ros and virtual-robot")
   endif()

@@ -14,7 +14,7 @@
 #include "trispace/io/online_io.hpp"
 #include "trispace/io/run_io.hpp"
 #include "trispace/online/async_recorder.hpp"
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 #ifdef TRISPACE_WITH_ROS
 #include "trispace/ros/ros_robot.hpp"
 #endif

@@ -8,8 +8,8 @@
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/io/model_io.hpp"
-#include "trispace/online/hardware.hpp"
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/physics.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 
 using namespace trispace;
 

@@ -17,7 +17,7 @@
 #include "trispace/io/json.hpp"
 #include "trispace/online/async_recorder.hpp"
 #include "trispace/online/online_runner.hpp"
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/online/triple_buffer.hpp"
 #include "trispace/online/watchdog.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/io/trials_io.hpp"
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/online/trials.hpp"
 
 using namespace trispace;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "trispace/io/json.hpp"
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

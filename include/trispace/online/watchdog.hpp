@@ -5,7 +5,7 @@
 // is lost when no valid sample has arrived for maxAgePeriods control periods.
 
 #include "trispace/online/robot.hpp"
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

@@ -8,7 +8,7 @@
 
 #include "trispace/io/json.hpp"
 #include "trispace/online/realtime.hpp"
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/online/triple_buffer.hpp"
 #include "trispace/ros/ros_robot.hpp"
 #include "trispace/sim/recorder.hpp"

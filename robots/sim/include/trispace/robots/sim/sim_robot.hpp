@@ -23,7 +23,7 @@
 #include <memory>
 #include <random>
 
-#include "trispace/online/hardware.hpp"
+#include "trispace/robots/sim/physics.hpp"
 #include "trispace/online/robot.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/plant.hpp"

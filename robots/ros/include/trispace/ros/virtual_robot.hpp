@@ -8,7 +8,7 @@
 #include <atomic>
 #include <string>
 
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

@@ -1,4 +1,4 @@
-#include "trispace/sim/experiment.hpp"
+#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
 

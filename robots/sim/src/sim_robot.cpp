@@ -1,4 +1,4 @@
-#include "trispace/online/sim_robot.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "trispace/online/hardware.hpp"
+#include "trispace/robots/sim/physics.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
