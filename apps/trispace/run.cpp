@@ -39,16 +39,22 @@ int exitCodeFor(const OnlineResult& r) {
 
 }  // namespace
 
-std::unique_ptr<Robot> makeRobot(const Experiment& ex, const std::string& kind, const std::string& ns) {
+// The robot behind the seam, and its simulation when it runs in this process.
+struct RobotConnection {
+  std::unique_ptr<Robot> robot;
+  InProcessSimulation* simulation = nullptr;
+};
+
+RobotConnection makeRobot(const Experiment& ex, const std::string& kind, const std::string& ns) {
   if (kind == "sim") {
     auto robot = std::make_unique<SimulatedRobot>(*ex.model, ex.plant, ex.sensing, ex.robot);
-    robot->reset(ex.run.q0.size() ? ex.run.q0 : ex.model->qInitial,
-                 ex.run.qdot0.size() ? ex.run.qdot0 : VecX::Zero(ex.model->n), ex.seed);
-    return robot;
+    robot->reset(ex.run.q0, ex.run.qdot0, ex.seed);
+    InProcessSimulation* simulation = robot.get();
+    return {std::move(robot), simulation};
   }
   if (kind == "ros") {
 #ifdef TRISPACE_WITH_ROS
-    return std::make_unique<RosRobot>(*ex.model, ns);
+    return {std::make_unique<RosRobot>(*ex.model, ns), nullptr};
 #else
     (void)ns;
     throw ConfigError("--robot ros: this trispace was built without ROS (install Debian's ros-core, libroscpp-dev "
@@ -104,17 +110,19 @@ void registerRun(CLI::App& app) {
     RealtimeStatus ioPriority;
     if (settings.realtime && settings.realtimeScheduling)
       ioPriority = enterRealtime(false, true, settings.priority - 10);
-    std::unique_ptr<Robot> robot = makeRobot(ex, opts->robot, opts->ns);
+    RobotConnection connection = makeRobot(ex, opts->robot, opts->ns);
+    Robot& robot = *connection.robot;
+    settings.simulation = connection.simulation;
     createOutputDirectory(dir);
     if (session) {
       const StopOnSignals stopOnSignals;
       opts->trials.quiet = opts->quiet;
-      const int code = runTrials(ex, *robot, settings, opts->trials, dir, opts->robot);
+      const int code = runTrials(ex, robot, settings, opts->trials, dir, opts->robot);
       leaveRealtime(ioPriority);
       if (code != 0) throw CLI::RuntimeError(stopExitCode(code));
       return;
     }
-    OnlineRunner runner(ex, *robot, settings);
+    OnlineRunner runner(ex, robot, settings);
     CsvLogWriter log(dir + "/log.csv", ex, true);
     const int pairs = ex.controller.interference.common.enabled
                           ? static_cast<int>(ex.controller.interference.pairs.size()) : 0;

@@ -50,28 +50,31 @@ int runTrials(const Experiment& ex, Robot& robot, const OnlineSettings& settings
     recorder.reset();  // joins the writer: the log is complete
     log.reset();
   };
-  cb.afterTrial = [&](const std::vector<TrialRecord>& trials) {
+  cb.afterTrial = [&](const std::vector<TrialRecord>& trials, const LearningResult& scores) {
     const TrialRecord& t = trials.back();
     std::ofstream(csvPath, std::ios::app) << trialsCsvRow(t) << "\n";
-    writeJson(dir + "/learn.json", trialSessionJson(ex, trials, nullptr, o.learn));
+    writeJson(dir + "/learn.json", trialSessionJson(ex, trials, scores, false, o.learn));
     if (!o.quiet)
       std::cout << std::setprecision(4) << "  trial " << t.index << " (iteration " << t.iteration << "): "
                 << (t.success ? "ok" : "FAILED " + t.failureReason) << ", max |e| " << t.maxErrorNorm
-                << ", P_E " << t.PE << ", P_C " << t.PC << ", forces [" << t.minCableForce << ", "
+                << ", P " << t.P << " (P_E " << t.PE << ", P_C " << t.PC << "), forces [" << t.minCableForce << ", "
                 << t.maxCableForce << "] N, " << t.wallTimeS << " s" << std::endl;
   };
-  const TrialSessionResult r = runTrialSession(ex, robot, settings, ts, previous, cb);
-  nlohmann::json j = trialSessionJson(ex, r.trials, r.learned ? &r.learning : nullptr, o.learn);
+  const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, settings, ts, previous, cb);
+  nlohmann::json j = trialSessionJson(ex, r.trials, r.scores, r.learned, o.learn);
   j["robot"] = robotKind;
   if (r.interrupted) j["interrupted"] = r.interruption;
   writeJson(dir + "/learn.json", j);
   int failed = 0;
   for (const auto& t : r.trials) failed += t.success ? 0 : 1;
   std::cout << "  " << r.trials.size() << " trials, " << failed << " failed";
-  if (!r.trials.empty())
-    std::cout << std::setprecision(4) << "; P0 " << j["P0"].dump() << ", P* " << j["P_star"].dump()
-              << "; theta update " << j["theta_update_time_us"].dump() << " us, P evaluated in "
-              << j["score_time_us"].dump() << " us per trial";
+  if (!r.trials.empty()) {
+    double scoreUs = 0.0;
+    for (const auto& t : r.trials) scoreUs += t.scoreTimeUs;
+    std::cout << std::setprecision(4) << "; P0 " << r.scores.evaluations.front().P << ", P* " << r.scores.PStar;
+    if (r.learned) std::cout << "; theta update " << r.scores.updateTimeUs << " us";
+    std::cout << ", P evaluated in " << scoreUs / static_cast<double>(r.trials.size()) << " us per trial";
+  }
   std::cout << "\n  wrote " << csvPath << " and " << dir << "/learn.json\n";
   if (r.interrupted) {
     std::cerr << "trispace run: the session stopped: " << r.interruption << " (continue with --resume " << dir << ")\n";

@@ -2,6 +2,7 @@
 // `trispace run ... --trials N [--learn] [--resume DIR]`: the trial session behind run's options.
 #include <string>
 
+#include "trispace/experiment/experiment.hpp"
 #include "trispace/online/trials.hpp"
 
 namespace trispace::cli {

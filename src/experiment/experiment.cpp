@@ -2,8 +2,9 @@
 
 namespace trispace {
 
-Simulation Experiment::makeSimulation() const {
-  return Simulation(model, trajectory, controller, plant, sensing, run);
+LearningResult learnTheta(const Experiment& experiment, int jobs, const LearningCallback& progress,
+                          EvaluationSharing* sharing) {
+  return learnTheta(experiment, experiment.learning, jobs, progress, sharing);
 }
 
 }  // namespace trispace

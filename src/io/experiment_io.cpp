@@ -633,10 +633,11 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   // Catch what only the assembled pieces can tell (sizes, settings the controller rejects, a
   // theta0 outside the learning box).
   try {
+    resolveRunDefaults(ex);
     (void)ex.makeSimulation();
     if (ex.hasLearning) {
       VecX lower, upper;
-      learningBounds(ex, lower, upper);
+      learningBounds(ex.learning, ex.theta0, lower, upper);
     }
   } catch (const ConfigError& e) {
     root.fail(e.message());

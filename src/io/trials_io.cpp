@@ -132,25 +132,9 @@ std::vector<TrialRecord> readTrialsCsv(const std::string& path) {
 }
 
 nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRecord>& trials,
-                                const LearningResult* finished, bool learning) {
+                                const LearningResult& scores, bool finished, bool learning) {
   const LearningSettings& s = ex.learning;
-  std::vector<Evaluation> evals;
-  for (const auto& t : trials) evals.push_back(trialEvaluation(t));
-  // The running-best normalisers of the trials so far, or the search's own when it has finished.
-  Normalisers norm;
-  if (finished) {
-    norm = finished->normalisers;
-  } else {
-    bool seen = false;
-    for (const auto& e : evals) {
-      if (!e.success) continue;
-      if (!seen) norm = {e.PE, e.PC, e.PD};
-      norm.E = std::min(norm.E, e.PE);
-      norm.C = std::min(norm.C, e.PC);
-      norm.D = std::min(norm.D, e.PD);
-      seen = true;
-    }
-  }
+  const Normalisers& norm = scores.normalisers;
   nlohmann::json j;
   j["experiment"] = ex.name;
   j["method"] = !learning ? "none"
@@ -161,40 +145,32 @@ nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRec
   j["normalisers"] = {{"P_E", norm.E}, {"P_C", norm.C}, {"P_D", norm.D}};
   j["weights"] = {{"rho_e", s.rhoE}, {"rho_c", s.rhoC}, {"rho_d", s.rhoD}};
   int best = -1;
-  double bestP = std::numeric_limits<double>::infinity();
   nlohmann::json history = nlohmann::json::array(), list = nlohmann::json::array();
-  const int perIteration = s.method == LearningSettings::Method::ParticleSwarm ? std::max(1, s.particles) : 0;
-  for (size_t k = 0; k < evals.size(); ++k) {
-    const double p = performance(evals[k], norm, s);
-    if (p < bestP) {
-      bestP = p;
-      best = static_cast<int>(k);
-    }
+  const size_t scored = std::min(trials.size(), scores.evaluations.size());  // equal: one evaluation a trial
+  for (size_t k = 0; k < scored; ++k) {
+    const double p = scores.evaluations[k].P;
+    if (best < 0 || p < scores.evaluations[best].P) best = static_cast<int>(k);
     nlohmann::json t = trialJson(trials[k]);
     t["P"] = toJson(p);
     list.push_back(t);
-    if (perIteration > 0 && (k + 1) % perIteration == 0) history.push_back(toJson(bestP));
   }
-  if (finished) {
-    history = nlohmann::json::array();
-    for (double p : finished->PHistory) history.push_back(toJson(p));
-  }
-  j["theta0"] = toJson(finished ? finished->theta0 : ex.theta0);
+  for (double p : scores.PHistory) history.push_back(toJson(p));
+  j["theta0"] = toJson(scores.theta0);
   j["theta_star"] = best >= 0 ? toJson(trials[best].theta) : toJson(ex.theta0);
-  j["P0"] = evals.empty() ? nlohmann::json(nullptr) : toJson(performance(evals[0], norm, s));
-  j["P_star"] = best >= 0 ? toJson(bestP) : nlohmann::json(nullptr);
+  j["P0"] = scored == 0 ? nlohmann::json(nullptr) : toJson(scores.evaluations[0].P);
+  j["P_star"] = best >= 0 ? toJson(scores.evaluations[best].P) : nlohmann::json(nullptr);
   j["P_history"] = history;
   j["evaluations"] = trials.size();
-  j["iterations"] = finished ? finished->iterationsRun : (perIteration > 0 ? static_cast<int>(trials.size()) / perIteration : 0);
-  j["stop_reason"] = finished ? finished->stopReason : "running";
+  j["iterations"] = scores.iterationsRun;
+  j["stop_reason"] = scores.stopReason;
   double wall = 0.0, score = 0.0;
   for (const auto& t : trials) {
     wall += t.wallTimeS;
     score += t.scoreTimeUs;
   }
-  j["wall_time_s"] = finished ? finished->wallTimeS : wall;
+  j["wall_time_s"] = finished ? scores.wallTimeS : wall;
   j["evaluation_time_s"] = trials.empty() ? 0.0 : wall / static_cast<double>(trials.size());
-  j["theta_update_time_us"] = finished ? nlohmann::json(finished->updateTimeUs) : nlohmann::json(nullptr);
+  j["theta_update_time_us"] = finished ? nlohmann::json(scores.updateTimeUs) : nlohmann::json(nullptr);
   j["score_time_us"] = trials.empty() ? 0.0 : score / static_cast<double>(trials.size());
   if (!trials.empty()) {
     j["before"] = list[0];

@@ -5,318 +5,318 @@
 #include <limits>
 #include <sstream>
 
-#include "trispace/dynamics/dynamics.hpp"
-#include "trispace/kinematics/kinematics.hpp"
-
 namespace trispace {
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-int plannedSteps(const Experiment& ex, double duration) {
-  const double d = duration > 0.0 ? duration : (ex.run.duration > 0.0 ? ex.run.duration : ex.trajectory->duration());
-  const double steps = d * ex.run.frequency;
-  if (!(steps <= 1e9)) throw ConfigError("run: " + std::to_string(d) + " s is more than 1e9 control steps");
-  return std::max(1, static_cast<int>(std::llround(steps)));
-}
-
 }  // namespace
 
-struct OnlineRunner::Impl {
-  Impl(const Experiment& ex, const WatchdogSettings& watchdogSettings)
-      : controller(*ex.model, ex.controller),
-        estimator(*ex.model, ex.sensing),
-        commander(*ex.model, ex.plant),
-        watchdog(*ex.model, watchdogSettings),
-        data(*ex.model),
-        feedback(*ex.model),
-        candidate(*ex.model),
-        lastValid(*ex.model),
-        command(*ex.model),
-        ref(ex.model->r),
-        out(*ex.model),
-        e(VecX::Zero(ex.model->r)),
-        qTrue(VecX::Zero(ex.model->n)),
-        qdotTrue(VecX::Zero(ex.model->n)),
-        metrics(*ex.model, controller.interference() != nullptr) {}
-  ReactiveController controller;
-  StateEstimator estimator;
-  LengthCommander commander;
-  Watchdog watchdog;
-  Data data;
-  Feedback feedback, candidate, lastValid;
-  Command command;
-  Reference ref;
-  StepOutput out;
-  VecX e, qTrue, qdotTrue;
-  MetricsAccumulator metrics;
-  LatencyHistogram jitter, feedbackAge;
-};
+// One online run, in named parts: start (wait for the first valid sample), then per period wait
+// (pacing, lost periods), takeFeedback (watchdog, estimate), robotLost (staleness), the control
+// step, sendCommand, score; at the end safeStop when the run failed, and finish (statistics).
+class OnlineRunner::Loop {
+ public:
+  Loop(RunSetup setup, Robot& robot, const OnlineSettings& settings)
+      : setup_(withRunDefaults(std::move(setup))),
+        robot_(robot),
+        settings_(settings),
+        model_(*setup_.model),
+        Ts_(1.0 / setup_.run.frequency),
+        steps_(controlSteps(settings.duration > 0.0 ? settings.duration : runDuration(setup_.run, *setup_.trajectory),
+                            setup_.run.frequency)),
+        step_(setup_),
+        commander_(model_, setup_.plant),
+        watchdog_(model_, settings.watchdog),
+        feedback_(model_),
+        candidate_(model_),
+        lastValid_(model_),
+        command_(model_),
+        qTrue_(VecX::Zero(model_.n)),
+        qdotTrue_(VecX::Zero(model_.n)) {}
 
-OnlineRunner::OnlineRunner(const Experiment& experiment, Robot& robot, const OnlineSettings& settings)
-    : experiment_(experiment),
-      robot_(robot),
-      settings_(settings),
-      impl_(std::make_unique<Impl>(experiment, settings.watchdog)) {
-  steps_ = plannedSteps(experiment, settings.duration);
-  const VecX& q0 = experiment.run.q0.size() ? experiment.run.q0 : experiment.model->qInitial;
-  if (q0.size() != experiment.model->n) throw ConfigError("run: the initial state needs n values");
-}
+  int steps() const { return steps_; }
 
-OnlineRunner::~OnlineRunner() = default;
+  OnlineResult run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress) {
+    start(recorder);
+    int k = 0;  // the period: trajectory time k Ts
+    for (; k < steps_ && failure_.empty(); ++k) {
+      const Seconds wake = wait(k);
+      if (stopRequested()) break;
+      info_.feedbackValid = takeFeedback() ? 1 : 0;
+      if (!failure_.empty() || robotLost(wake)) break;
+      const StepOutput& out = step_.control(k * Ts_, theta, Ts_);
+      sendCommand(out, wake);
+      score(k, recorder);
+      if (progress) progress(periods_, steps_);
+    }
+    if (!failure_.empty()) safeStop(k);
+    return finish(recorder, progress);
+  }
 
-OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress) {
-  Impl& s = *impl_;
-  const Experiment& ex = experiment_;
-  const Model& model = *ex.model;
-  const double Ts = 1.0 / ex.run.frequency;
-  const double maxAge = settings_.watchdog.maxAgePeriods * Ts;
-  const VecX q0 = ex.run.q0.size() ? ex.run.q0 : model.qInitial;
-  const VecX qdot0 = ex.run.qdot0.size() ? ex.run.qdot0 : VecX::Zero(model.n);
-  const VecX* pairDistances = s.controller.interference() ? &s.controller.interference()->pairDistances() : nullptr;
+ private:
+  // Seconds on the run's clock: since the origin when paced, else the simulated time given.
+  Seconds now(Seconds virtualTime) const { return realtime_ ? monotonicNow() - origin_ : virtualTime; }
+  void advanceRobot(Seconds to) noexcept {
+    if (settings_.simulation) settings_.simulation->advanceTo(to);
+  }
 
-  OnlineResult result;
-  RunResult& run = result.run;
-  result.loop.periodUs = Ts * 1e6;
-  s.controller.reset();
-  s.estimator.reset(q0, qdot0);
-  // Samples arrive when the robot sends them, not a period apart: period 0 may read one a
-  // millisecond after the start-up sample, and a period woken late is followed by one a short
-  // gap later. A velocity differenced over such a gap is the sensors' noise divided by it (at
-  // period 0 it gave the row-3 star a 1.1 rad/s kick from rest, which length mode turned into
-  // motion); it is taken over half a period at least.
-  s.estimator.setMinVelocityGap(0.5 * Ts);
-  s.commander.reset(q0, qdot0);
-  s.metrics.reset();
-  s.jitter.clear();
-  s.feedbackAge.clear();
-  if (recorder) recorder->begin(steps_);
+  // Resets every part, enters real time, and waits for the first valid sample within the
+  // start-up timeout.
+  void start(RunRecorder* recorder) {
+    result_ = OnlineResult{};
+    result_.loop.periodUs = Ts_ * 1e6;
+    const RunSettings& run = setup_.run;
+    step_.reset(run.q0, run.qdot0);
+    // Samples arrive when the robot sends them, not a period apart: period 0 may read one a
+    // millisecond after the start-up sample, and a period woken late is followed by one a short
+    // gap later. The velocity is differenced over half a period at least (docs/online.md).
+    step_.estimator().setMinVelocityGap(0.5 * Ts_);
+    commander_.reset(run.q0, run.qdot0);
+    jitter_.clear();
+    feedbackAge_.clear();
+    failure_.clear();
+    lastValidStamp_ = lastValidArrival_ = kNoTime;
+    haveValid_ = stale_ = false;
+    periods_ = 0;
+    if (recorder) recorder->begin(steps_);
 
-  const bool realtime = settings_.realtime;
-  // The run's clock: seconds since `origin` when paced, the simulated time otherwise.
-  const Seconds origin = realtime ? monotonicNow() : 0.0;
-  robot_.setClockOrigin(origin);
-  auto now = [&](Seconds virtualTime) { return realtime ? monotonicNow() - origin : virtualTime; };
-  RealtimeStatus rt;
-  if (realtime) rt = enterRealtime(settings_.lockMemory, settings_.realtimeScheduling, settings_.priority);
-  result.loop.memoryLocked = rt.memoryLocked;
-  result.loop.realtimeScheduling = rt.realtimeScheduling;
-  result.loop.realtimeDetail = realtime ? rt.detail : "not real-time paced (--as-fast-as-possible)";
+    realtime_ = settings_.realtime;
+    origin_ = realtime_ ? monotonicNow() : 0.0;
+    robot_.setClockOrigin(origin_);
+    rt_ = RealtimeStatus{};
+    if (realtime_) rt_ = enterRealtime(settings_.lockMemory, settings_.realtimeScheduling, settings_.priority);
+    result_.loop.memoryLocked = rt_.memoryLocked;
+    result_.loop.realtimeScheduling = rt_.realtimeScheduling;
+    result_.loop.realtimeDetail = realtime_ ? rt_.detail : "not real-time paced (--as-fast-as-possible)";
+    wallStart_ = std::chrono::steady_clock::now();
 
-  std::string failure;  // the safe stop's reason; empty while running
-  Seconds lastValidStamp = kNoTime, lastValidArrival = kNoTime;
-  bool haveValid = false, stale = false;
-  const auto wallStart = std::chrono::steady_clock::now();
+    advanceRobot(now(0.0));
+    while (!takeFeedback()) {
+      if (settings_.stopSignal && settings_.stopSignal->load()) break;
+      if (!realtime_ || now(0.0) > settings_.watchdog.startupTimeout) break;
+      sleepUntil(monotonicNow() + 1e-3);
+      advanceRobot(now(0.0));
+    }
+    t0_ = now(0.0);
+    if (!haveValid_) failure_ = "no valid feedback from the robot within the start-up timeout";
+  }
+
+  // Sleeps until period k's deadline; returns the wake-up time. Woken more than a period late (the
+  // system did not run us), the periods in between are lost: the schedule moves on by them
+  // instead of running them back to back, and the trajectory resumes where it was (the robot held
+  // its last command meanwhile, so resuming the reference there asks for no jump).
+  Seconds wait(int k) {
+    const Seconds scheduled = t0_ + k * Ts_;
+    if (realtime_) sleepUntil(origin_ + scheduled);
+    const Seconds wake = now(scheduled);
+    late_ = wake - scheduled;
+    if (realtime_) jitter_.add(std::max(0.0, late_ * 1e6));
+    if (realtime_ && late_ >= Ts_) {
+      const int lost = static_cast<int>(std::floor(late_ / Ts_));
+      result_.loop.skippedPeriods += lost;
+      result_.loop.deadlineMisses += lost;
+      t0_ += lost * Ts_;
+    }
+    deadline_ = t0_ + k * Ts_;
+    advanceRobot(wake);
+    info_.lateUs = late_ * 1e6;
+    return wake;
+  }
+
+  bool stopRequested() {
+    if (!settings_.stopSignal || !settings_.stopSignal->load()) return false;
+    failure_ = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
+    return true;
+  }
 
   // Reads every sample that arrived since the last period, rejecting (and counting) those the
   // watchdog refuses, and estimates from the newest valid one; true when the estimate moved.
-  auto takeFeedback = [&]() -> bool {
+  bool takeFeedback() noexcept {
     bool valid = false;
-    while (robot_.next(s.feedback)) {
-      ++result.feedback.samples;
-      const FeedbackVerdict verdict = s.watchdog.check(s.feedback);
+    while (robot_.next(feedback_)) {
+      ++result_.feedback.samples;
+      const FeedbackVerdict verdict = watchdog_.check(feedback_);
       if (verdict != FeedbackVerdict::Valid) {
-        ++result.feedback.rejected;
-        result.feedback.lastRejection = feedbackVerdictName(verdict);
+        ++result_.feedback.rejected;
+        result_.feedback.lastRejection = feedbackVerdictName(verdict);
         continue;
       }
-      s.candidate.stamp = s.feedback.stamp;
-      s.candidate.arrival = s.feedback.arrival;
-      s.candidate.sourceStamp = s.feedback.sourceStamp;
-      s.candidate.lengths = s.feedback.lengths;
-      s.candidate.active = s.feedback.active;
+      candidate_ = feedback_;
       valid = true;
     }
     if (!valid) return false;
-    const Feedback& f = s.candidate;
-    const double dt = haveValid && f.stamp > lastValidStamp ? f.stamp - lastValidStamp : Ts;
-    const bool first = !haveValid;
-    const bool converged = s.estimator.estimate(f.lengths, f.active, dt);
-    if (first) s.estimator.setExact(s.estimator.q(), qdot0);  // no velocity from a single sample
-    if (!converged && failure.empty())
-      failure = "state estimation: forward kinematics from the cable lengths did not converge";
-    s.lastValid.lengths = f.lengths;
-    s.lastValid.active = f.active;
-    s.lastValid.sourceStamp = f.sourceStamp;
-    lastValidStamp = f.stamp;
-    lastValidArrival = f.arrival;
-    haveValid = true;
-    stale = false;
+    const Feedback& f = candidate_;
+    StateEstimator& estimator = step_.estimator();
+    const double dt = haveValid_ && f.stamp > lastValidStamp_ ? f.stamp - lastValidStamp_ : Ts_;
+    const bool converged = estimator.estimate(f.lengths, f.active, dt);
+    if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
+    if (!converged && failure_.empty()) failure_ = kEstimationFailure;
+    lastValid_ = f;
+    lastValidStamp_ = f.stamp;
+    lastValidArrival_ = f.arrival;
+    haveValid_ = true;
+    stale_ = false;
     return true;
-  };
-
-  // The first valid sample, within the start-up timeout.
-  {
-    robot_.advanceTo(now(0.0));
-    while (!takeFeedback()) {
-      if (settings_.stopSignal && settings_.stopSignal->load()) break;
-      if (!realtime || now(0.0) > settings_.watchdog.startupTimeout) break;
-      sleepUntil(monotonicNow() + 1e-3);
-      robot_.advanceTo(now(0.0));
-    }
   }
-  Seconds t0 = now(0.0);  // trajectory time 0 (moved on by the periods lost to late wake-ups)
-  int done = 0, periods = 0, consecutiveQpFailures = 0;  // periods run; periods passed (with skipped ones)
-  const int tenPercent = std::max(1, steps_ / 10);
-  if (!haveValid) failure = "no valid feedback from the robot within the start-up timeout";
 
-  OnlineStepInfo info;
-  StepRecord rec;
-  rec.xd = &s.ref.x;
-  rec.x = &s.data.x;
-  rec.e = &s.e;
-  rec.q = &s.qTrue;
-  rec.qdot = &s.qdotTrue;
-  rec.qEst = &s.estimator.q();
-  rec.qdotEst = &s.estimator.qdot();
-  rec.qdd = &s.out.qdd;
-  rec.a = &s.out.a;
-  rec.pairDistances = pairDistances;
-  rec.online = &info;
+  // The robot is lost when it has been silent for longer than the limit of our own running time:
+  // a period we were not run for (woken late) does not count against the robot.
+  bool robotLost(Seconds wake) {
+    const double age = wake - lastValidArrival_;
+    info_.feedbackAgeUs = age * 1e6;
+    feedbackAge_.add(std::max(0.0, info_.feedbackAgeUs));
+    const double maxAge = settings_.watchdog.maxAgePeriods * Ts_;
+    if (!(age - std::max(0.0, late_) > maxAge + 1e-9)) return false;
+    if (!stale_) ++result_.feedback.staleEvents;
+    stale_ = true;
+    std::ostringstream why;
+    why << "no valid feedback for " << age * 1e3 << " ms (the limit is " << settings_.watchdog.maxAgePeriods
+        << " periods, " << maxAge * 1e3 << " ms)";
+    failure_ = why.str();
+    return true;
+  }
 
-  int k = 0;  // the period: trajectory time k Ts
-  for (; k < steps_ && failure.empty(); ++k) {
-    const Seconds scheduled = t0 + k * Ts;
-    if (realtime) sleepUntil(origin + scheduled);
-    const Seconds wake = now(scheduled);
-    const double late = wake - scheduled;
-    if (realtime) s.jitter.add(std::max(0.0, late * 1e6));
-    // Woken more than a period late (the system did not run us): the periods in between are
-    // lost. The schedule moves on by them instead of running them back to back, and the
-    // trajectory resumes where it was: the robot held its last command meanwhile, so resuming
-    // the reference there asks for no jump.
-    if (realtime && late >= Ts) {
-      const int lost = static_cast<int>(std::floor(late / Ts));
-      result.loop.skippedPeriods += lost;
-      result.loop.deadlineMisses += lost;
-      t0 += lost * Ts;
-    }
-    const double t = k * Ts;
-    const Seconds deadline = t0 + t;
-    robot_.advanceTo(wake);
-    info.lateUs = late * 1e6;
-    if (settings_.stopSignal && settings_.stopSignal->load()) {
-      failure = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
-      break;
-    }
-    info.feedbackValid = takeFeedback() ? 1 : 0;
-    if (!failure.empty()) break;
-    const double age = wake - lastValidArrival;
-    info.feedbackAgeUs = age * 1e6;
-    s.feedbackAge.add(std::max(0.0, info.feedbackAgeUs));
-    // The robot is lost when it has been silent for longer than the limit of our own running
-    // time: a period we were not run for (woken late) does not count against the robot.
-    if (age - std::max(0.0, late) > maxAge + 1e-9) {
-      if (!stale) ++result.feedback.staleEvents;
-      stale = true;
-      std::ostringstream why;
-      why << "no valid feedback for " << age * 1e3 << " ms (the limit is " << settings_.watchdog.maxAgePeriods
-          << " periods, " << maxAge * 1e3 << " ms)";
-      failure = why.str();
-      break;
-    }
-
-    ex.trajectory->evaluate(t, s.ref.x, s.ref.xd, s.ref.xdd);
-    s.controller.step(s.estimator.q(), s.estimator.qdot(), s.ref, theta, Ts, s.out);
-    Command& c = s.command;
+  // The command of this period: the length-mode prediction's lengths and rates (a force-controlled
+  // robot gets the lengths it is at, for its own safety checks), the forces as feed-forward.
+  void sendCommand(const StepOutput& out, Seconds wake) {
+    const StateEstimator& estimator = step_.estimator();
+    Command& c = command_;
     c.stamp = wake;
-    c.period = Ts;
-    c.forces = s.out.a.head(model.m);
-    c.activeEfforts = s.out.a.tail(model.p);
-    if (ex.plant.mode == ActuationMode::Length) {
-      if (!s.commander.command(s.out.a, Ts, s.estimator.q(), s.estimator.qdot()))
-        failure = "the length-mode prediction became non-finite";
-      c.lengths = s.commander.lengths();
-      c.rates = s.commander.rates();
-      c.activePositions = s.commander.active();
-      c.activeRates = s.commander.activeRates();
+    c.period = Ts_;
+    c.forces = out.a.head(model_.m);
+    c.activeEfforts = out.a.tail(model_.p);
+    if (setup_.plant.mode == ActuationMode::Length) {
+      if (!commander_.command(out.a, Ts_, estimator.q(), estimator.qdot()))
+        failure_ = "the length-mode prediction became non-finite";
+      c.lengths = commander_.lengths();
+      c.rates = commander_.rates();
+      c.activePositions = commander_.active();
+      c.activeRates = commander_.activeRates();
     } else {
-      // A force-controlled robot still gets the lengths it is at, for its own safety checks.
-      c.lengths = s.lastValid.lengths;
+      c.lengths = lastValid_.lengths;
       c.rates.setZero();
-      c.activePositions = s.lastValid.active;
+      c.activePositions = lastValid_.active;
       c.activeRates.setZero();
     }
     c.hold = false;
-    c.feedbackSourceStamp = s.lastValid.sourceStamp;
-    c.targetTime = s.lastValid.sourceStamp + Ts;  // the prediction's time, on the robot's clock
-    c.qEstimate = s.estimator.q();
-    c.xDesired = s.ref.x;
-    if (failure.empty()) robot_.send(c);
-
-    // What the log and the metrics see: the robot's true pose where it is known, else the estimate.
-    result.errorFromGroundTruth = robot_.groundTruth(s.qTrue, s.qdotTrue);
-    if (!result.errorFromGroundTruth) {
-      s.qTrue = s.estimator.q();
-      s.qdotTrue = s.estimator.qdot();
-    }
-    linkPoses(model, s.data, s.qTrue);
-    operationalPose(model, s.data);
-    operationalError(model, s.data, s.ref.x, s.e);
-    const double dmin = pairDistances ? s.out.minDistance : kNaN;
-    s.metrics.add(s.e, s.out.a, s.out.manipulability, dmin, s.out.status, s.out.stepTimeUs);
-    if (recorder) {
-      rec.k = k;
-      rec.t = t;
-      rec.K = s.out.manipulability;
-      rec.dmin = dmin;
-      rec.status = s.out.status;
-      rec.stepTimeUs = s.out.stepTimeUs;
-      recorder->record(rec);
-    }
-    ++done;
-    periods = k + 1;
-    consecutiveQpFailures = s.out.status == StepStatus::Ok ? 0 : consecutiveQpFailures + 1;
-    if (failure.empty()) failure = runFailure(ex.run.failure, s.qTrue, s.qdotTrue, s.e, consecutiveQpFailures, s.out.status);
-    if (periods >= tenPercent && result.rssStartKb == 0) result.rssStartKb = residentMemoryKb();
-    if (realtime && now(deadline) > deadline + Ts) {
-      ++result.loop.deadlineMisses;
-      if (late < 0.5 * Ts) ++result.loop.overruns;  // our own work took the period, not a late wake
-    }
-    if (progress) progress(periods, steps_);
+    c.feedbackSourceStamp = lastValid_.sourceStamp;
+    c.targetTime = lastValid_.sourceStamp + Ts_;  // the prediction's time, on the robot's clock
+    c.qEstimate = estimator.q();
+    c.xDesired = step_.reference().x;
+    if (!failure_.empty()) return;
+    const SendStatus sent = robot_.send(c);
+    if (sent != SendStatus::Sent)
+      failure_ = std::string("the robot did not take the command (") + sendStatusName(sent) + ")";
   }
 
-  if (!failure.empty()) {
-    // Safe stop: hold where the robot last was, as far as we know it.
-    SafeStopInfo& stop = result.safeStop;
+  // What the log and the metrics see: the robot's true pose where it is simulated here, else the
+  // estimate.
+  void score(int k, RunRecorder* recorder) {
+    result_.errorFromGroundTruth = settings_.simulation != nullptr;
+    if (settings_.simulation) {
+      settings_.simulation->groundTruth(qTrue_, qdotTrue_);
+    } else {
+      qTrue_ = step_.estimator().q();
+      qdotTrue_ = step_.estimator().qdot();
+    }
+    std::string stop = step_.score(k, k * Ts_, qTrue_, qdotTrue_, recorder, &info_);
+    periods_ = k + 1;
+    if (failure_.empty()) failure_ = std::move(stop);
+    if (periods_ >= std::max(1, steps_ / 10) && result_.rssStartKb == 0) result_.rssStartKb = residentMemoryKb();
+    if (realtime_ && now(deadline_) > deadline_ + Ts_) {
+      ++result_.loop.deadlineMisses;
+      if (late_ < 0.5 * Ts_) ++result_.loop.overruns;  // our own work took the period, not a late wake
+    }
+  }
+
+  // Holds where the robot last was, as far as we know it, and says so more than once: a lost
+  // message must not leave the robot moving.
+  void safeStop(int k) {
+    SafeStopInfo& stop = result_.safeStop;
     stop.triggered = true;
-    stop.reason = failure;
-    stop.time = k * Ts;
-    stop.periodsAfterLastFeedback = haveValid ? (now(t0 + k * Ts) - lastValidArrival) / Ts : kNaN;
-    Command& c = s.command;
+    stop.reason = failure_;
+    stop.time = k * Ts_;
+    stop.periodsAfterLastFeedback = haveValid_ ? (now(t0_ + k * Ts_) - lastValidArrival_) / Ts_ : kNaN;
+    Command& c = command_;
     c.hold = true;
-    c.targetTime = std::numeric_limits<double>::quiet_NaN();
-    c.stamp = now(t0 + k * Ts);
-    c.period = Ts;
-    c.lengths = haveValid ? s.lastValid.lengths : s.commander.lengths();
-    c.activePositions = haveValid ? s.lastValid.active : s.commander.active();
+    c.targetTime = kNaN;
+    c.stamp = now(t0_ + k * Ts_);
+    c.period = Ts_;
+    c.lengths = haveValid_ ? lastValid_.lengths : commander_.lengths();
+    c.activePositions = haveValid_ ? lastValid_.active : commander_.active();
     c.rates.setZero();
     c.activeRates.setZero();
-    c.forces = s.out.a.head(model.m);
+    c.forces = step_.output().a.head(model_.m);
     c.activeEfforts.setZero();
-    for (int i = 0; i < 3; ++i) {  // more than once: a lost message must not leave the robot moving
+    for (int i = 0; i < 3; ++i) {
       robot_.send(c);
-      if (realtime) sleepUntil(monotonicNow() + Ts);
+      if (realtime_) sleepUntil(monotonicNow() + Ts_);
     }
+    stopTime_ = k * Ts_;
   }
-  if (realtime) leaveRealtime(rt);
-  if (recorder) recorder->end(periods);
-  if (progress) progress(periods, steps_);
 
-  run.success = failure.empty();
-  run.failureReason = failure;
-  run.failureTime = run.success ? kNaN : k * Ts;
-  run.metrics = s.metrics.finish();
-  run.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-  result.loop.jitterP50Us = realtime ? s.jitter.percentile(0.5) : 0.0;
-  result.loop.jitterP99Us = realtime ? s.jitter.percentile(0.99) : 0.0;
-  result.loop.jitterMaxUs = realtime ? s.jitter.max() : 0.0;
-  result.loop.feedbackAgeP50Us = s.feedbackAge.percentile(0.5);
-  result.loop.feedbackAgeMaxUs = s.feedbackAge.max();
-  result.rssEndKb = residentMemoryKb();
-  if (result.rssStartKb == 0) result.rssStartKb = result.rssEndKb;
-  return result;
+  OnlineResult finish(RunRecorder* recorder, const OnlineProgress& progress) {
+    if (realtime_) leaveRealtime(rt_);
+    if (recorder) recorder->end(periods_);
+    if (progress) progress(periods_, steps_);
+    RunResult& run = result_.run;
+    run.success = failure_.empty();
+    run.failureReason = failure_;
+    run.failureTime = run.success ? kNaN : stopTime_;
+    run.metrics = step_.metrics();
+    run.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+    LoopStats& loop = result_.loop;
+    loop.jitterP50Us = realtime_ ? jitter_.percentile(0.5) : 0.0;
+    loop.jitterP99Us = realtime_ ? jitter_.percentile(0.99) : 0.0;
+    loop.jitterMaxUs = realtime_ ? jitter_.max() : 0.0;
+    loop.feedbackAgeP50Us = feedbackAge_.percentile(0.5);
+    loop.feedbackAgeMaxUs = feedbackAge_.max();
+    result_.rssEndKb = residentMemoryKb();
+    if (result_.rssStartKb == 0) result_.rssStartKb = result_.rssEndKb;
+    return std::move(result_);
+  }
+
+  const RunSetup setup_;
+  Robot& robot_;
+  const OnlineSettings settings_;
+  const Model& model_;
+  const double Ts_;
+  const int steps_;
+  ControlStep step_;
+  LengthCommander commander_;
+  Watchdog watchdog_;
+  Feedback feedback_, candidate_, lastValid_;
+  Command command_;
+  VecX qTrue_, qdotTrue_;
+  LatencyHistogram jitter_, feedbackAge_;
+  OnlineStepInfo info_;
+
+  // One run's state.
+  OnlineResult result_;
+  std::string failure_;  // the safe stop's reason; empty while running
+  bool realtime_ = false;
+  RealtimeStatus rt_;
+  Seconds origin_ = 0.0;
+  Seconds t0_ = 0.0;  // trajectory time 0 (moved on by the periods lost to late wake-ups)
+  Seconds late_ = 0.0, deadline_ = 0.0;
+  Seconds lastValidStamp_ = kNoTime, lastValidArrival_ = kNoTime;
+  bool haveValid_ = false, stale_ = false;
+  int periods_ = 0;  // periods run
+  double stopTime_ = 0.0;
+  std::chrono::steady_clock::time_point wallStart_;
+};
+
+OnlineRunner::OnlineRunner(RunSetup setup, Robot& robot, const OnlineSettings& settings)
+    : loop_(std::make_unique<Loop>(std::move(setup), robot, settings)) {}
+
+OnlineRunner::~OnlineRunner() = default;
+
+int OnlineRunner::steps() const { return loop_->steps(); }
+
+OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress) {
+  return loop_->run(theta, recorder, progress);
 }
 
 }  // namespace trispace

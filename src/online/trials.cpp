@@ -101,18 +101,30 @@ Evaluation trialEvaluation(const TrialRecord& t) {
   return e;
 }
 
-double returnToStart(const Experiment& ex, Robot& robot, const OnlineSettings& online, const VecX& q,
+LearningResult scoreTrials(const std::vector<TrialRecord>& trials, const LearningSettings& learning,
+                           const VecX& theta0) {
+  std::vector<Evaluation> evaluations;
+  for (const TrialRecord& t : trials) evaluations.push_back(trialEvaluation(t));
+  const int perIteration =
+      learning.method == LearningSettings::Method::ParticleSwarm ? std::max(1, learning.particles) : 0;
+  return scoreEvaluations(std::move(evaluations), learning, theta0, perIteration);
+}
+
+double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
                      double duration, double settle) {
-  const Model& model = *ex.model;
-  const double Ts = 1.0 / ex.run.frequency;
+  const Model& model = *setup.model;
+  const double Ts = 1.0 / setup.run.frequency;
   const bool realtime = online.realtime;
   const Seconds origin = realtime ? monotonicNow() : 0.0;
   robot.setClockOrigin(origin);
   auto now = [&](Seconds virtualTime) { return realtime ? monotonicNow() - origin : virtualTime; };
+  auto advanceRobot = [&](Seconds to) {
+    if (online.simulation) online.simulation->advanceTo(to);
+  };
   Feedback fb(model);
-  ForwardKinematicsSolver fk(model, ex.sensing.fk);
+  ForwardKinematicsSolver fk(model, setup.sensing.fk);
   Data data(model);
-  robot.advanceTo(now(0.0));
+  advanceRobot(now(0.0));
   bool got = false;
   while (!got) {
     while (robot.next(fb)) got = true;  // the newest of what arrived
@@ -133,7 +145,7 @@ double returnToStart(const Experiment& ex, Robot& robot, const OnlineSettings& o
     const double t = k * Ts;
     if (realtime) sleepUntil(origin + t);
     const Seconds wake = now(t);
-    robot.advanceTo(wake);
+    advanceRobot(wake);
     if (online.stopSignal && online.stopSignal->load()) return kNaN;
     bool fresh = false;
     while (robot.next(fb)) fresh = true;
@@ -161,18 +173,17 @@ double returnToStart(const Experiment& ex, Robot& robot, const OnlineSettings& o
   return (qEnd - q).norm();
 }
 
-TrialSessionResult runTrialSession(const Experiment& ex, Robot& robot, const OnlineSettings& online,
-                                   const TrialSettings& settings, const std::vector<TrialRecord>& previous,
-                                   const TrialCallbacks& callbacks) {
-  const Model& model = *ex.model;
-  const VecX q0 = ex.run.q0.size() ? ex.run.q0 : model.qInitial;
+TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings& learning, Robot& robot,
+                                   const OnlineSettings& online, const TrialSettings& settings,
+                                   const std::vector<TrialRecord>& previous, const TrialCallbacks& callbacks) {
+  const RunSetup setup = withRunDefaults(given);
+  const Model& model = *setup.model;
   TrialSessionResult out;
-  OnlineRunner runner(ex, robot, online);
+  OnlineRunner runner(setup, robot, online);
+  const VecX& q0 = setup.run.q0;
   std::vector<TrialRecord>& trials = out.trials;
   bool ranOne = false;
-  // The running-best normalisers of the trials so far, for the P printed after each trial.
-  Normalisers running;
-  bool haveRunning = false;
+  Scorer running(learning, true);
 
   // One online trial with theta (or the record of it, resuming).
   auto trial = [&](const VecX& theta, int iteration) -> TrialRecord {
@@ -193,7 +204,7 @@ TrialSessionResult runTrialSession(const Experiment& ex, Robot& robot, const Onl
     // Every trial starts from the start: the first of a fresh session is there already.
     rec.returnErrorNorm = kNaN;
     if (index > 0 || ranOne) {
-      rec.returnErrorNorm = returnToStart(ex, robot, online, q0, settings.returnDuration, settings.settleDuration);
+      rec.returnErrorNorm = returnToStart(setup, robot, online, q0, settings.returnDuration, settings.settleDuration);
       if (!std::isfinite(rec.returnErrorNorm))
         throw SessionInterrupted("the robot's feedback was lost (or a stop was requested) during the move back "
                                  "to the start");
@@ -221,27 +232,22 @@ TrialSessionResult runTrialSession(const Experiment& ex, Robot& robot, const Onl
     rec.stepP99Us = r.run.metrics.stepP99Us;
     rec.stepMaxUs = r.run.metrics.stepMaxUs;
     rec.wallTimeS = r.run.wallTimeS;
-    // Evaluating P (eq 43) from the finished trial, as the paper timed it.
+    // Evaluating P (eq 43) from the finished trial, as the paper timed it (under the running-best
+    // normalisers; the session's scores below put every trial under the latest ones).
     const Evaluation e = trialEvaluation(rec);
-    if (e.success) {
-      if (!haveRunning) running = {e.PE, e.PC, e.PD};
-      running.E = std::min(running.E, e.PE);
-      running.C = std::min(running.C, e.PC);
-      running.D = std::min(running.D, e.PD);
-      haveRunning = true;
-    }
-    (void)performance(e, running, ex.learning);
+    running.observe(e);
+    rec.P = running.P(e);
     rec.scoreTimeUs = std::chrono::duration<double, std::micro>(Clock::now() - scoreStart).count();
     trials.push_back(rec);
-    if (callbacks.afterTrial) callbacks.afterTrial(trials);
+    if (callbacks.afterTrial) callbacks.afterTrial(trials, scoreTrials(trials, learning, setup.theta0));
     return rec;
   };
 
   try {
     if (settings.learn) {
-      LearningSettings ls = ex.learning;
+      LearningSettings ls = learning;
       VecX lower, upper;
-      learningBounds(ex, lower, upper);
+      learningBounds(learning, setup.theta0, lower, upper);
       // --trials caps the search's budget.
       const int free = static_cast<int>((lower.array() != upper.array()).count());
       if (ls.method == LearningSettings::Method::ParticleSwarm)
@@ -253,15 +259,16 @@ TrialSessionResult runTrialSession(const Experiment& ex, Robot& robot, const Onl
         for (const VecX& theta : thetas) evals.push_back(trialEvaluation(trial(theta, iteration)));
         return evals;
       };
-      out.learning = optimiseTheta(ls, ex.theta0, lower, upper, model.p > 0, ex.seed, batch);
+      out.scores = optimiseTheta(ls, setup.theta0, lower, upper, model.p > 0, setup.seed, batch);
       out.learned = true;
     } else {
-      for (int k = 0; k < settings.trials; ++k) trial(ex.theta0, 0);
+      for (int k = 0; k < settings.trials; ++k) trial(setup.theta0, 0);
     }
   } catch (const SessionInterrupted& e) {
     out.interrupted = true;
     out.interruption = e.what();
   }
+  if (!out.learned) out.scores = scoreTrials(trials, learning, setup.theta0);
   return out;
 }
 

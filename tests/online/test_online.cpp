@@ -32,13 +32,15 @@ Experiment experiment(const std::string& name, const std::vector<std::string>& o
 struct SimRobot : SimulatedRobot {
   explicit SimRobot(const Experiment& ex) : SimulatedRobot(*ex.model, ex.plant, ex.sensing, ex.robot) { start(ex); }
   void start(const Experiment& ex) {
-    reset(ex.run.q0.size() ? ex.run.q0 : ex.model->qInitial, VecX::Zero(ex.model->n), ex.seed);
+    reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
   }
 };
 
-OnlineSettings asFastAsPossible() {
+// Not paced; `simulation` is the simulated robot behind whatever robot the runner talks to.
+OnlineSettings asFastAsPossible(InProcessSimulation* simulation) {
   OnlineSettings s;
   s.realtime = false;
+  s.simulation = simulation;
   return s;
 }
 
@@ -47,7 +49,6 @@ OnlineSettings asFastAsPossible() {
 class FaultyRobot : public Robot {
  public:
   FaultyRobot(SimulatedRobot& inner, const Model& model) : inner_(inner), last_(model) {}
-  const char* kind() const override { return "faulty"; }
   bool next(Feedback& out) noexcept override {
     if (silentAfter_ >= 0 && inner_sequence_ >= silentAfter_) return false;  // nothing new arrives
     if (!inner_.next(out)) return false;
@@ -62,19 +63,18 @@ class FaultyRobot : public Robot {
     }
     return true;
   }
-  void send(const Command& c) noexcept override {
-    inner_.send(c);
+  SendStatus send(const Command& c) noexcept override {
     ++sent_;
     lastHold_ = c.hold;
     lastLengths_ = c.lengths;
     if (!c.lengths.allFinite() || !c.forces.allFinite()) ++nonFinite_;
+    if (disconnectAfter_ >= 0 && sent_ > disconnectAfter_) return SendStatus::Disconnected;
+    return inner_.send(c);
   }
-  void advanceTo(Seconds now) noexcept override { inner_.advanceTo(now); }
-  bool groundTruth(VecX& q, VecX& qdot) const noexcept override { return inner_.groundTruth(q, qdot); }
 
   SimulatedRobot& inner_;
   Feedback last_;
-  long long inner_sequence_ = 0, silentAfter_ = -1;
+  long long inner_sequence_ = 0, silentAfter_ = -1, disconnectAfter_ = -1;
   unsigned long long corruptEvery_ = 0;
   int corrupted_ = 0, sent_ = 0, nonFinite_ = 0;
   bool lastHold_ = false;
@@ -89,7 +89,7 @@ TEST(OnlineRunner, TracksAsSimulateDoesOnTheSimulatedRobot) {
     Simulation sim = ex.makeSimulation();
     const RunResult offline = sim.run(ex.theta0, ex.seed, false);
     SimRobot robot(ex);
-    OnlineRunner runner(ex, robot, asFastAsPossible());
+    OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
     const OnlineResult online = runner.run(ex.theta0, nullptr);
     ASSERT_TRUE(offline.success) << name;
     ASSERT_TRUE(online.run.success) << name << ": " << online.run.failureReason;
@@ -111,7 +111,7 @@ TEST(OnlineRunner, ForceModeTracksToo) {
   Simulation sim = ex.makeSimulation();
   const RunResult offline = sim.run(ex.theta0, ex.seed, false);
   SimRobot robot(ex);
-  OnlineRunner runner(ex, robot, asFastAsPossible());
+  OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
   const OnlineResult online = runner.run(ex.theta0, nullptr);
   ASSERT_TRUE(online.run.success) << online.run.failureReason;
   // The robot integrates at 1 kHz, simulate with 2 RK4 steps per 10 ms period: close, not equal.
@@ -124,7 +124,7 @@ TEST(OnlineRunner, RejectsNanAndImpossibleFeedbackAndCountsIt) {
   FaultyRobot robot(inner, *ex.model);
   robot.corruptEvery_ = 7;
   // One corrupt sample in seven leaves a valid one in every two periods: within the limit.
-  OnlineRunner runner(ex, robot, asFastAsPossible());
+  OnlineRunner runner(ex, robot, asFastAsPossible(&inner));
   RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
   const OnlineResult r = runner.run(ex.theta0, &log);
   EXPECT_TRUE(r.run.success) << r.run.failureReason;
@@ -139,7 +139,7 @@ TEST(OnlineRunner, LostFeedbackTriggersTheSafeStopWithinTheLimit) {
   SimRobot inner(ex);
   FaultyRobot robot(inner, *ex.model);
   robot.silentAfter_ = 200;  // the robot goes quiet after its 200th sample (t = 1.99 s)
-  OnlineSettings settings = asFastAsPossible();
+  OnlineSettings settings = asFastAsPossible(&inner);
   settings.watchdog.maxAgePeriods = 2;
   OnlineRunner runner(ex, robot, settings);
   RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
@@ -159,11 +159,26 @@ TEST(OnlineRunner, LostFeedbackTriggersTheSafeStopWithinTheLimit) {
   EXPECT_NEAR(log.t[log.rows - 1], 2.0, 0.011);
 }
 
+TEST(OnlineRunner, ARobotThatCannotTakeACommandIsASafeStop) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.disconnectAfter_ = 50;  // the 51st command finds the transport down
+  OnlineRunner runner(ex, robot, asFastAsPossible(&inner));
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  EXPECT_FALSE(r.run.success);
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_EQ(r.safeStop.reason, "the robot did not take the command (disconnected)");
+  EXPECT_EQ(r.run.metrics.steps, 51);  // the period whose command failed is scored, then the stop
+  EXPECT_NEAR(r.safeStop.time, 0.51, 1e-9);
+  EXPECT_TRUE(robot.lastHold_);
+}
+
 TEST(OnlineRunner, AStopRequestEndsTheRunCleanly) {
   const Experiment ex = experiment("bmarm_star_row3");
   SimRobot robot(ex);
   std::atomic<int> stop{0};
-  OnlineSettings settings = asFastAsPossible();
+  OnlineSettings settings = asFastAsPossible(&robot);
   settings.stopSignal = &stop;
   OnlineRunner runner(ex, robot, settings);
   const OnlineResult r = runner.run(ex.theta0, nullptr, [&](int done, int) {
@@ -177,14 +192,16 @@ TEST(OnlineRunner, AStopRequestEndsTheRunCleanly) {
 TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
   class Mute : public Robot {
    public:
-    const char* kind() const override { return "mute"; }
     bool next(Feedback&) noexcept override { return false; }
-    void send(const Command&) noexcept override { ++sent; }
+    SendStatus send(const Command&) noexcept override {
+      ++sent;
+      return SendStatus::Sent;
+    }
     int sent = 0;
   };
   const Experiment ex = experiment("bmarm_star_row3");
   Mute robot;
-  OnlineRunner runner(ex, robot, asFastAsPossible());
+  OnlineRunner runner(ex, robot, asFastAsPossible(nullptr));
   const OnlineResult r = runner.run(ex.theta0, nullptr);
   ASSERT_TRUE(r.safeStop.triggered);
   EXPECT_NE(r.safeStop.reason.find("start-up"), std::string::npos);
@@ -194,7 +211,7 @@ TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
 TEST(OnlineRunner, TheLoopAllocatesNothing) {
   const Experiment ex = experiment("spiderarm_rose", {"duration=2"});
   SimRobot robot(ex);
-  OnlineRunner runner(ex, robot, asFastAsPossible());
+  OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
   RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
   (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
   // The whole run, start to end, with a recorder that only counts.

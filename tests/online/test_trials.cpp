@@ -26,9 +26,10 @@ std::unique_ptr<SimulatedRobot> robotFor(const Experiment& ex) {
   return r;
 }
 
-OnlineSettings fast() {
+OnlineSettings fast(SimulatedRobot& robot) {
   OnlineSettings s;
   s.realtime = false;
+  s.simulation = &robot;
   return s;
 }
 
@@ -41,7 +42,7 @@ TEST(Trials, ReturnMoveRestoresTheStartSoTheNextTrialRepeatsTheFirst) {
   ts.trials = 3;
   ts.returnDuration = 2.0;
   ts.settleDuration = 0.2;
-  const TrialSessionResult r = runTrialSession(ex, *robot, fast(), ts, {});
+  const TrialSessionResult r = runTrialSession(ex, ex.learning, *robot, fast(*robot), ts, {});
   ASSERT_EQ(r.trials.size(), 3u);
   EXPECT_FALSE(r.interrupted);
   for (const auto& t : r.trials) EXPECT_TRUE(t.success) << t.failureReason;
@@ -61,10 +62,10 @@ TEST(Trials, LearningLowersPAndAResumedSessionContinuesTheSameSearch) {
   ts.returnDuration = 1.0;
   ts.settleDuration = 0.1;
   auto robot = robotFor(ex);
-  const TrialSessionResult full = runTrialSession(ex, *robot, fast(), ts, {});
+  const TrialSessionResult full = runTrialSession(ex, ex.learning, *robot, fast(*robot), ts, {});
   ASSERT_TRUE(full.learned);
   ASSERT_EQ(full.trials.size(), 6u);
-  EXPECT_LE(full.learning.PStar, full.learning.P0);
+  EXPECT_LE(full.scores.PStar, full.scores.P0);
   // trials.csv round trip, then a new session (a new robot) from the first four.
   const std::string path = ::testing::TempDir() + "/trispace_trials.csv";
   {
@@ -75,16 +76,16 @@ TEST(Trials, LearningLowersPAndAResumedSessionContinuesTheSameSearch) {
   const std::vector<TrialRecord> previous = readTrialsCsv(path);
   ASSERT_EQ(previous.size(), 4u);
   auto fresh = robotFor(ex);
-  const TrialSessionResult resumed = runTrialSession(ex, *fresh, fast(), ts, previous);
+  const TrialSessionResult resumed = runTrialSession(ex, ex.learning, *fresh, fast(*fresh), ts, previous);
   ASSERT_EQ(resumed.trials.size(), 6u);
   for (int k = 4; k < 6; ++k) {
     EXPECT_LT((resumed.trials[k].theta - full.trials[k].theta).norm(), 1e-12) << k;
     EXPECT_NEAR(resumed.trials[k].PE, full.trials[k].PE, 1e-9 * full.trials[k].PE) << k;
   }
-  EXPECT_NEAR(resumed.learning.PStar, full.learning.PStar, 1e-9 * full.learning.PStar);
+  EXPECT_NEAR(resumed.scores.PStar, full.scores.PStar, 1e-9 * full.scores.PStar);
   // A record that does not belong to this search is refused.
   std::vector<TrialRecord> wrong = previous;
   wrong[1].theta[0] += 0.5;
   auto other = robotFor(ex);
-  EXPECT_THROW(runTrialSession(ex, *other, fast(), ts, wrong), ConfigError);
+  EXPECT_THROW(runTrialSession(ex, ex.learning, *other, fast(*other), ts, wrong), ConfigError);
 }

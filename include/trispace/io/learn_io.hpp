@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "trispace/experiment/experiment.hpp"
 #include "trispace/io/json.hpp"
 #include "trispace/learning/learning.hpp"
 

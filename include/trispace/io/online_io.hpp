@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "trispace/experiment/experiment.hpp"
 #include "trispace/io/json.hpp"
 #include "trispace/online/online_runner.hpp"
 

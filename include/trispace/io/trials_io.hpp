@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "trispace/experiment/experiment.hpp"
 #include "trispace/io/json.hpp"
 #include "trispace/online/trials.hpp"
 
@@ -17,9 +18,9 @@ std::string trialsCsvRow(const TrialRecord& trial);
 // Reads DIR/trials.csv (empty when it does not exist). Throws ConfigError (file, line) when malformed.
 std::vector<TrialRecord> readTrialsCsv(const std::string& path);
 
-// learn.json of a session: learn's keys (P under the running-best normalisers of the trials so
-// far while it runs; the search's own at the end) plus `trials` (one object per trial).
+// learn.json of a session: learn's keys from the trials' scores (scoreTrials while it runs; the
+// search's own result once it has finished) plus `trials` (one object per trial).
 nlohmann::json trialSessionJson(const Experiment& experiment, const std::vector<TrialRecord>& trials,
-                                const LearningResult* finished, bool learning);
+                                const LearningResult& scores, bool finished, bool learning);
 
 }  // namespace trispace

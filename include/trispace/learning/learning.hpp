@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "trispace/experiment/experiment.hpp"
+#include "trispace/learning/settings.hpp"
+#include "trispace/sim/runner.hpp"
 
 namespace trispace {
 
@@ -43,6 +44,24 @@ struct Normalisers {
 // Terms whose normaliser is 0 (no direct actuation: P_D = P_D* = 0) are left out.
 double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s);
 
+// The performance function with its normalisers: fixed ones (setFixed), or the running best of
+// the successful evaluations observed so far (the smallest P_E, P_C, P_D; 1 before any). The one
+// place P is computed: by the searches, for online trials, for what the files report.
+class Scorer {
+ public:
+  Scorer(const LearningSettings& settings, bool runningBest);
+  void setFixed(const Normalisers& n) { norm_ = n; }
+  void observe(const Evaluation& e);
+  double P(const Evaluation& e) const;
+  const Normalisers& normalisers() const { return norm_; }
+
+ private:
+  LearningSettings settings_;
+  bool running_;
+  bool seen_ = false;
+  Normalisers norm_;
+};
+
 // Spreads each batch's evaluations over several processes (the MPI adapter, mpi/, implements it):
 // this process runs the evaluations k of the batch with evaluatesHere(k, size), then share() fills
 // in the others from the processes that ran them, so that every process holds the whole batch
@@ -66,7 +85,7 @@ void runInParallel(size_t count, size_t workers, const std::function<void(size_t
 // only this process's part of each batch).
 class Evaluator {
  public:
-  Evaluator(const Experiment& experiment, int jobs, EvaluationSharing* sharing = nullptr);
+  Evaluator(const RunSetup& setup, const LearningSettings& settings, int jobs, EvaluationSharing* sharing = nullptr);
   ~Evaluator();
   // Evaluates every theta; evaluation k of the whole search (counting across batches), made in
   // iteration i, uses the noise stream noiseSeed(k, i). Results come back in the order of `thetas`.
@@ -76,7 +95,8 @@ class Evaluator {
   std::uint64_t noiseSeed(int evaluation, int iteration) const;
 
  private:
-  const Experiment& experiment_;
+  std::uint64_t seed_;
+  LearningSettings::Noise noise_;
   EvaluationSharing* sharing_;
   std::vector<std::unique_ptr<Simulation>> sims_;
   int done_ = 0;
@@ -102,6 +122,13 @@ struct LearningResult {
   std::string stopReason;
 };
 
+// Scores evaluations made one after the other without a search (online trials with theta0, or a
+// session so far): P of each under the running-best normalisers of them all, theta* the best and
+// P* its P, P0 the first evaluation of theta0, and the best P after every perIteration
+// evaluations (none when 0). The stop reason is "running".
+LearningResult scoreEvaluations(std::vector<Evaluation> evaluations, const LearningSettings& settings,
+                                const VecX& theta0, int perIteration);
+
 // Evaluates a batch of thetas made in one iteration (in order); the searches know nothing else.
 using BatchFunction = std::function<std::vector<Evaluation>(const std::vector<VecX>&, int)>;
 
@@ -112,11 +139,11 @@ LearningResult optimiseTheta(const LearningSettings& settings, const VecX& theta
                              const VecX& upper, bool hasDirectActuation, std::uint64_t seed,
                              const BatchFunction& evaluate, const LearningCallback& progress = {});
 
-// The box Theta: the experiment's bounds, or the documented defaults around theta0.
-void learningBounds(const Experiment& experiment, VecX& lower, VecX& upper);
+// The box Theta: the settings' bounds, or the documented defaults around theta0 (n + 2 values).
+void learningBounds(const LearningSettings& settings, const VecX& theta0, VecX& lower, VecX& upper);
 
-// Learns theta for the experiment (which must have a learning section or use the defaults).
-LearningResult learnTheta(const Experiment& experiment, int jobs, const LearningCallback& progress = {},
-                          EvaluationSharing* sharing = nullptr);
+// Learns theta for the run from setup.theta0, each evaluation a whole run of the setup.
+LearningResult learnTheta(const RunSetup& setup, const LearningSettings& settings, int jobs,
+                          const LearningCallback& progress = {}, EvaluationSharing* sharing = nullptr);
 
 }  // namespace trispace

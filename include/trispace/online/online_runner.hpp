@@ -14,7 +14,7 @@
 #include "trispace/online/realtime.hpp"
 #include "trispace/online/robot.hpp"
 #include "trispace/online/watchdog.hpp"
-#include "trispace/experiment/experiment.hpp"
+#include "trispace/sim/runner.hpp"
 
 namespace trispace {
 
@@ -27,6 +27,9 @@ struct OnlineSettings {
   int priority = 80;            // SCHED_FIFO priority of the control thread
   // Set (from a signal handler, say) to stop at the next period; stopReason names why.
   const std::atomic<int>* stopSignal = nullptr;
+  // The robot's simulation, when it runs in this process (robots/sim): the loop advances its time
+  // and logs its true pose. Null for a real robot: the log then has the estimate.
+  InProcessSimulation* simulation = nullptr;
 };
 
 struct LoopStats {
@@ -69,20 +72,18 @@ using OnlineProgress = std::function<void(int step, int total)>;
 
 class OnlineRunner {
  public:
-  OnlineRunner(const Experiment& experiment, Robot& robot, const OnlineSettings& settings);
+  // Resolves the setup's defaults (resolveRunDefaults); the run lasts settings.duration when
+  // positive, else the setup's.
+  OnlineRunner(RunSetup setup, Robot& robot, const OnlineSettings& settings);
   ~OnlineRunner();
   // One trajectory with parameters theta. The recorder receives every step from the loop thread;
   // give it an AsyncRecorder so that writing never delays a period.
   OnlineResult run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress = {});
-  int steps() const { return steps_; }
+  int steps() const;
 
  private:
-  struct Impl;
-  const Experiment& experiment_;
-  Robot& robot_;
-  OnlineSettings settings_;
-  int steps_ = 0;
-  std::unique_ptr<Impl> impl_;
+  class Loop;
+  std::unique_ptr<Loop> loop_;
 };
 
 }  // namespace trispace

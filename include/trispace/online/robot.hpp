@@ -1,9 +1,10 @@
 #pragma once
-// The seam between the controller and a robot (docs/online.md). The online runner reads the
-// latest feedback and writes commands through a Robot; behind it is the in-process simulated
-// robot (sim_robot.hpp) or ROS topics (the ros/ adapter), so a lab swaps the virtual robot for
-// its own without touching the controller. Every call on the control path is noexcept and
-// allocation-free once the buffers are sized (Feedback and Command are sized from the Model).
+// The seam between the controller and a robot (docs/online.md, docs/architecture.md). The online
+// runner reads the latest feedback and writes commands through a Robot; behind it is a robot in
+// its own folder under robots/: the in-process simulated robot (robots/sim) or ROS topics
+// (robots/ros), so a lab swaps the virtual robot for its own without touching the controller.
+// Every call on the control path is noexcept and allocation-free once the buffers are sized
+// (Feedback and Command are sized from the Model, and move by assignment between equal sizes).
 
 #include <limits>
 
@@ -53,26 +54,35 @@ struct Command {
   VecX xDesired;             // r
 };
 
+// What became of a command handed to a robot.
+enum class SendStatus {
+  Sent,          // handed to the robot (or its transport)
+  Disconnected,  // the robot cannot take commands now (its transport is down)
+};
+const char* sendStatusName(SendStatus status);
+
 class Robot {
  public:
   virtual ~Robot() = default;
-  virtual const char* kind() const = 0;  // "sim" or "ros"
   // Copies the oldest sample not yet read into `out`; false when there is none. The runner reads
   // every sample that arrived since the last period, so each one is checked by the watchdog.
   virtual bool next(Feedback& out) noexcept = 0;
-  virtual void send(const Command& command) noexcept = 0;
-  // Lets a robot that lives in this process run until time `now` (the simulated robot integrates
-  // its plant; a remote robot runs by itself and ignores it).
-  virtual void advanceTo(Seconds now) noexcept { (void)now; }
+  virtual SendStatus send(const Command& command) noexcept = 0;
   // The CLOCK_MONOTONIC time (s) the runner's clock counts from; a robot that stamps arrivals
-  // itself (ROS) subtracts it.
+  // itself (ROS) subtracts it; a new run or trial sets it again.
   virtual void setClockOrigin(Seconds monotonicOrigin) noexcept { (void)monotonicOrigin; }
-  // The true pose, where the robot knows it (the simulated robot); false otherwise.
-  virtual bool groundTruth(VecX& q, VecX& qdot) const noexcept {
-    (void)q;
-    (void)qdot;
-    return false;
-  }
+};
+
+// What only a robot simulated in this process offers the loop (robots/sim; given to the runner
+// through OnlineSettings::simulation, never found through the Robot): its time runs when the loop
+// says, and its true state is known.
+class InProcessSimulation {
+ public:
+  virtual ~InProcessSimulation() = default;
+  // Runs the robot until time `now` on the runner's clock.
+  virtual void advanceTo(Seconds now) noexcept = 0;
+  // The robot's true state.
+  virtual void groundTruth(VecX& q, VecX& qdot) const noexcept = 0;
 };
 
 }  // namespace trispace

@@ -39,6 +39,7 @@ struct TrialRecord {
   double minCableForce = 0, maxCableForce = 0;  // N: over the trial's commands a*
   double rmseNorm = 0;              // ||rmse||
   double stepMeanUs = 0, stepP99Us = 0, stepMaxUs = 0;
+  double P = 0;                     // eq (43) under the running-best normalisers after it (not in trials.csv)
   double scoreTimeUs = 0;           // the time to evaluate P from the finished trial
   double wallTimeS = 0;             // the trial's loop
   double returnErrorNorm = 0;       // rad: ||q_est - q0|| after the return move (NaN on the first)
@@ -47,7 +48,8 @@ struct TrialRecord {
 struct TrialSessionResult {
   std::vector<TrialRecord> trials;
   bool learned = false;
-  LearningResult learning;        // when learned
+  // P of every trial, theta*, P0, P*: the search's result when learned, else scoreTrials.
+  LearningResult scores;
   OnlineResult firstOnline;       // the loop and feedback statistics of the first trial run here
   // The session stopped before its end: feedback lost, or a stop requested (SIGINT, SIGTERM).
   // The trials finished so far are in `trials`; --resume continues from there.
@@ -56,8 +58,8 @@ struct TrialSessionResult {
 };
 
 struct TrialCallbacks {
-  // After each trial (resumed ones are not repeated): the trials so far.
-  std::function<void(const std::vector<TrialRecord>&)> afterTrial;
+  // After each trial (resumed ones are not repeated): the trials so far and their scores.
+  std::function<void(const std::vector<TrialRecord>&, const LearningResult&)> afterTrial;
   // A trial's step recorder (a log file), or nullptr; called before the trial starts.
   std::function<RunRecorder*(int index)> recorderFor;
   std::function<void(int index)> trialDone;  // after its recorder's end()
@@ -66,17 +68,22 @@ struct TrialCallbacks {
 // An Evaluation (the search's view) of a trial.
 Evaluation trialEvaluation(const TrialRecord& trial);
 
+// The trials scored without a search (scoreEvaluations): their P under the running-best
+// normalisers of them all, the best after every swarm iteration's worth of trials.
+LearningResult scoreTrials(const std::vector<TrialRecord>& trials, const LearningSettings& learning,
+                           const VecX& theta0);
+
 // Runs the session on `robot`, which is at the experiment's start when it begins (or, resuming,
 // wherever the last session left it: it is brought back first). Throws ConfigError when a
 // resumed record does not match the experiment (a different theta asked for).
-TrialSessionResult runTrialSession(const Experiment& experiment, Robot& robot, const OnlineSettings& online,
-                                   const TrialSettings& settings, const std::vector<TrialRecord>& previous,
-                                   const TrialCallbacks& callbacks = {});
+TrialSessionResult runTrialSession(const RunSetup& setup, const LearningSettings& learning, Robot& robot,
+                                   const OnlineSettings& online, const TrialSettings& settings,
+                                   const std::vector<TrialRecord>& previous, const TrialCallbacks& callbacks = {});
 
 // Moves the robot from where its feedback says it is to q over `duration` (a minimum-jerk
 // joint-space path, as cable-length commands at the control rate), then holds for `settle`.
 // Returns the estimate's distance to q at the end; NaN when the feedback was lost.
-double returnToStart(const Experiment& experiment, Robot& robot, const OnlineSettings& online, const VecX& q,
+double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
                      double duration, double settle);
 
 }  // namespace trispace

@@ -5,9 +5,16 @@
 // is lost when no valid sample has arrived for maxAgePeriods control periods.
 
 #include "trispace/online/robot.hpp"
-#include "trispace/experiment/experiment.hpp"
 
 namespace trispace {
+
+// What the online runner accepts from a robot (the experiment's `online:`).
+struct WatchdogSettings {
+  double maxAgePeriods = 2.0;     // feedback older than this many control periods is stale
+  double startupTimeout = 5.0;    // s: how long to wait for the first valid sample
+  VecX lengthMin, lengthMax;      // m per cable (empty: 0 and the longest the cable can be)
+  double jointMargin = 0.1;       // active joints: accepted within their range widened by this fraction
+};
 
 // An upper bound of each cable's length over every pose within the joint limits (infinite when
 // a prismatic joint on its path is unlimited): the triangle inequality along the link chain.

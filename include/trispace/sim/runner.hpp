@@ -11,30 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "trispace/control/controller.hpp"
-#include "trispace/sim/estimation.hpp"
+#include "trispace/sim/control_step.hpp"
 #include "trispace/sim/plant.hpp"
 #include "trispace/sim/recorder.hpp"
-#include "trispace/trajectory/trajectory.hpp"
+#include "trispace/sim/run_setup.hpp"
 
 namespace trispace {
-
-struct FailureSettings {
-  double maxError = 0.1;  // bound on ||e|| (true tracking error, m and rad mixed as in x)
-  int maxQpFailures = 5;  // consecutive steps without a QP solution
-};
-
-// Why a run must stop at this step, or empty: a non-finite state, the tracking error past its
-// bound, or too many consecutive QP failures.
-std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
-                       int consecutiveQpFailures, StepStatus status);
-
-struct RunSettings {
-  double frequency = 100.0;  // Hz: the control rate
-  double duration = 0.0;     // s; 0 = the trajectory's duration
-  VecX q0, qdot0;            // initial state (empty: the model's q_initial, at rest)
-  FailureSettings failure;
-};
 
 struct RunResult {
   bool success = false;
@@ -51,9 +33,8 @@ using ProgressCallback = std::function<void(int, int)>;
 // Everything one run needs, built once and reused across runs (one per worker thread).
 class Simulation {
  public:
-  Simulation(std::shared_ptr<const Model> model, std::shared_ptr<const Trajectory> trajectory,
-             const ControllerSettings& controller, const PlantSettings& plant, const SensingSettings& sensing,
-             const RunSettings& run);
+  // Resolves the setup's defaults (resolveRunDefaults) and keeps its model and trajectory.
+  explicit Simulation(RunSetup setup);
 
   // Runs the whole trajectory with parameters theta (eq 24) and the noise stream `seed`, handing
   // every step to `recorder` (none: only the metrics, what learning needs).
@@ -62,27 +43,19 @@ class Simulation {
   // The same with the log kept in memory in RunResult::log (keepLog = false: metrics only).
   RunResult run(const VecX& theta, std::uint64_t seed, bool keepLog = true, const ProgressCallback& progress = {});
 
-  const Model& model() const { return *model_; }
-  const Trajectory& trajectory() const { return *trajectory_; }
-  const ReactiveController& controller() const { return controller_; }
-  const RunSettings& settings() const { return run_; }
+  const Model& model() const { return *setup_.model; }
+  const Trajectory& trajectory() const { return *setup_.trajectory; }
+  const ReactiveController& controller() const { return step_.controller(); }
+  const RunSettings& settings() const { return setup_.run; }
   int steps() const { return steps_; }
 
  private:
-  std::shared_ptr<const Model> model_;
-  std::shared_ptr<const Trajectory> trajectory_;
-  ReactiveController controller_;
+  RunSetup setup_;
+  ControlStep step_;
   Plant plant_;
-  SensingSettings sensing_;
   Sensor sensor_;
-  StateEstimator estimator_;
-  RunSettings run_;
   int steps_ = 0;
-  Data truthData_;
-  Reference ref_;
-  StepOutput out_;
-  VecX eTrue_, lengths_, active_;
-  MetricsAccumulator metrics_;
+  VecX lengths_, active_;
 };
 
 }  // namespace trispace

@@ -93,7 +93,7 @@ geometry_msgs::Point point(const Vec3& v) {
 
 struct RosRobot::Impl {
   Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
-      : model(m), ns(n), settings(s), feedback(Feedback(m), 512), scratch(m),
+      : model(m), ns(n), settings(s), feedback(Feedback(m), 512),
         activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
         data(m) {
     sem_init(&commandPosted, 0, 0);
@@ -112,7 +112,6 @@ struct RosRobot::Impl {
   // Spinner thread -> control loop (every sample, in order), and control loop -> publisher
   // thread (the newest command): wait-free both ways.
   SpscRing<Feedback> feedback;
-  Feedback scratch;           // the spinner thread's own (both callbacks run on it)
   unsigned long long sequence = 0;
   VecX activeLatest;
   Seconds activeStamp = kNoTime;
@@ -128,20 +127,17 @@ struct RosRobot::Impl {
 
   void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
     const Seconds arrival = monotonicNow() - origin.load();
-    // Entries the message does not give stay NaN, so an incomplete or malformed message is
-    // rejected by the watchdog, not half used.
-    scratch.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());
-    rosByName(cableNames, msg->name, msg->position, scratch.lengths);
-    scratch.hasTensions = !msg->effort.empty();
-    scratch.tensions.setConstant(std::numeric_limits<double>::quiet_NaN());
-    if (scratch.hasTensions) rosByName(cableNames, msg->name, msg->effort, scratch.tensions);
-    const double stamp = msg->header.stamp.toSec();
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
     Feedback& sample = *slot;
-    sample.lengths = scratch.lengths;
-    sample.tensions = scratch.tensions;
-    sample.hasTensions = scratch.hasTensions;
+    // Entries the message does not give stay NaN, so an incomplete or malformed message is
+    // rejected by the watchdog, not half used.
+    sample.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());
+    rosByName(cableNames, msg->name, msg->position, sample.lengths);
+    sample.hasTensions = !msg->effort.empty();
+    sample.tensions.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (sample.hasTensions) rosByName(cableNames, msg->name, msg->effort, sample.tensions);
+    const double stamp = msg->header.stamp.toSec();
     sample.active = activeLatest;
     sample.activeStamp = activeStamp;
     sample.arrival = arrival;
@@ -323,35 +319,18 @@ bool RosRobot::next(Feedback& out) noexcept {
   Impl& s = *impl_;
   const Feedback* sample = s.feedback.peek();
   if (!sample) return false;
-  const Feedback& f = *sample;
-  out.stamp = f.stamp;
-  out.arrival = f.arrival;
-  out.sequence = f.sequence;
-  out.sourceStamp = f.sourceStamp;
-  out.lengths = f.lengths;
-  out.tensions = f.tensions;
-  out.hasTensions = f.hasTensions;
-  out.active = f.active;
-  out.activeStamp = f.activeStamp;
+  out = *sample;
   s.feedback.release();
   return true;
 }
 
-void RosRobot::send(const Command& c) noexcept {
+SendStatus RosRobot::send(const Command& c) noexcept {
   Impl& s = *impl_;
-  Command& slot = s.commands.writeSlot();
-  slot.lengths = c.lengths;
-  slot.rates = c.rates;
-  slot.forces = c.forces;
-  slot.activePositions = c.activePositions;
-  slot.activeRates = c.activeRates;
-  slot.activeEfforts = c.activeEfforts;
-  slot.qEstimate = c.qEstimate;
-  slot.xDesired = c.xDesired;
-  slot.feedbackSourceStamp = c.feedbackSourceStamp;
-  slot.hold = c.hold;
+  if (!ros::ok()) return SendStatus::Disconnected;
+  s.commands.writeSlot() = c;
   s.commands.publish();
   sem_post(&s.commandPosted);
+  return SendStatus::Sent;
 }
 
 void RosRobot::setClockOrigin(Seconds monotonicOrigin) noexcept { impl_->origin.store(monotonicOrigin); }

@@ -8,8 +8,8 @@
 
 #include "trispace/io/json.hpp"
 #include "trispace/online/realtime.hpp"
-#include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/online/triple_buffer.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/ros/ros_robot.hpp"
 #include "trispace/sim/recorder.hpp"
 
@@ -21,8 +21,7 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   RobotSettings robotSettings = ex.robot;
   if (options.rate > 0.0) robotSettings.rate = options.rate;
   RobotPlant plant(model, ex.plant, ex.sensing, robotSettings);
-  plant.reset(ex.run.q0.size() ? ex.run.q0 : model.qInitial,
-              ex.run.qdot0.size() ? ex.run.qdot0 : VecX::Zero(model.n), ex.seed);
+  plant.reset(ex.run.q0, ex.run.qdot0, ex.seed);
 
   // As a motor controller would run: real-time priority for the loop and, inherited, for the ROS
   // threads it starts, so a loaded machine delays neither.

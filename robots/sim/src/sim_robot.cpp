@@ -7,21 +7,6 @@
 
 namespace trispace {
 
-Feedback::Feedback(const Model& model)
-    : lengths(VecX::Zero(model.m)),
-      tensions(VecX::Constant(model.m, std::numeric_limits<double>::quiet_NaN())),
-      active(VecX::Zero(model.p)) {}
-
-Command::Command(const Model& model)
-    : lengths(VecX::Zero(model.m)),
-      rates(VecX::Zero(model.m)),
-      forces(VecX::Zero(model.m)),
-      activePositions(VecX::Zero(model.p)),
-      activeRates(VecX::Zero(model.p)),
-      activeEfforts(VecX::Zero(model.p)),
-      qEstimate(model.qInitial),
-      xDesired(VecX::Zero(model.r)) {}
-
 namespace {
 
 // Room in a delay line for every item pushed within the delay (one per tick at most), and slack.
@@ -263,19 +248,14 @@ bool SimulatedRobot::next(Feedback& out) noexcept {
   sample_.arrival = plant_.time() - origin_;  // the stamp, unless the feedback is delayed
   sample_.sequence = ++sequence_;
   sampledAt_ = plant_.time();
-  out.stamp = sample_.stamp;
-  out.sourceStamp = sample_.sourceStamp;
-  out.arrival = sample_.arrival;
-  out.sequence = sample_.sequence;
-  out.lengths = sample_.lengths;
-  out.tensions = sample_.tensions;
-  out.hasTensions = sample_.hasTensions;
-  out.active = sample_.active;
-  out.activeStamp = sample_.activeStamp;
+  out = sample_;
   return true;
 }
 
-void SimulatedRobot::send(const Command& command) noexcept { plant_.command(command, plant_.time()); }
+SendStatus SimulatedRobot::send(const Command& command) noexcept {
+  plant_.command(command, plant_.time());
+  return SendStatus::Sent;
+}
 
 
 void SimulatedRobot::advanceTo(Seconds now) noexcept {
@@ -290,10 +270,9 @@ void SimulatedRobot::setClockOrigin(Seconds monotonicOrigin) noexcept {
   sampledAt_ = kNoTime;  // a new run starts with a fresh sample of where the robot is
 }
 
-bool SimulatedRobot::groundTruth(VecX& q, VecX& qdot) const noexcept {
+void SimulatedRobot::groundTruth(VecX& q, VecX& qdot) const noexcept {
   q = plant_.q();
   qdot = plant_.qdot();
-  return true;
 }
 
 }  // namespace trispace

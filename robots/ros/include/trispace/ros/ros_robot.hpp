@@ -43,9 +43,8 @@ class RosRobot : public Robot {
  public:
   RosRobot(const Model& model, const std::string& ns, const RosRobotSettings& settings = {});
   ~RosRobot() override;
-  const char* kind() const override { return "ros"; }
   bool next(Feedback& out) noexcept override;
-  void send(const Command& command) noexcept override;
+  SendStatus send(const Command& command) noexcept override;
   void setClockOrigin(Seconds monotonicOrigin) noexcept override;
 
  private:

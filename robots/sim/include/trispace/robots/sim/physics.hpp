@@ -9,6 +9,7 @@
 
 #include "trispace/model/data.hpp"
 #include "trispace/online/robot.hpp"
+#include "trispace/robots/sim/settings.hpp"
 #include "trispace/sim/plant.hpp"
 
 namespace trispace {

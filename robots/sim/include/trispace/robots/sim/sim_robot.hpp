@@ -23,8 +23,9 @@
 #include <memory>
 #include <random>
 
-#include "trispace/robots/sim/physics.hpp"
 #include "trispace/online/robot.hpp"
+#include "trispace/robots/sim/physics.hpp"
+#include "trispace/robots/sim/settings.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/plant.hpp"
 
@@ -92,19 +93,18 @@ class RobotPlant {
   void segmentAt(Seconds t) noexcept;
 };
 
-// RobotPlant in this process: advanceTo() runs its ticks; next() samples the sensors once when
-// time has advanced since the last sample (so one read per control period draws the same noise
-// stream as `simulate`).
-class SimulatedRobot : public Robot {
+// RobotPlant in this process, a Robot and its InProcessSimulation: advanceTo() runs its ticks;
+// next() samples the sensors once when time has advanced since the last sample (so one read per
+// control period draws the same noise stream as `simulate`).
+class SimulatedRobot : public Robot, public InProcessSimulation {
  public:
   SimulatedRobot(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
                  const RobotSettings& robot);
   void reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed);
-  const char* kind() const override { return "sim"; }
   bool next(Feedback& out) noexcept override;
-  void send(const Command& command) noexcept override;
+  SendStatus send(const Command& command) noexcept override;
   void advanceTo(Seconds now) noexcept override;
-  bool groundTruth(VecX& q, VecX& qdot) const noexcept override;
+  void groundTruth(VecX& q, VecX& qdot) const noexcept override;
   // The runner's clock starts again (a new trial): the robot keeps running, its time now is 0.
   void setClockOrigin(Seconds monotonicOrigin) noexcept override;
   bool healthy() const { return healthy_; }

@@ -1,17 +1,12 @@
-#include "trispace/learning/learning.hpp"
-
+// The searches over theta: pattern search (Algorithm 1) and particle swarm, and the box Theta.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <new>
 #include <optional>
 #include <random>
-#include <thread>
 
+#include "internal.hpp"
 #include "trispace/base/errors.hpp"
 
 namespace trispace {
@@ -19,14 +14,6 @@ namespace trispace {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// SplitMix64: well-mixed, reproducible noise seeds from (experiment seed, evaluation index).
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -40,34 +27,6 @@ VecX project(const VecX& theta, const VecX& lower, const VecX& upper) {
   }
   return out;
 }
-
-// The search's view of performance: components of every evaluation so far, normalisers from
-// them (running best) or fixed ones, and P under the current normalisers.
-class Scorer {
- public:
-  Scorer(const LearningSettings& settings, bool running) : settings_(settings), running_(running) {}
-  void setFixed(const Normalisers& n) { norm_ = n; }
-  void observe(const Evaluation& e) {
-    if (!e.success) return;
-    if (running_) {
-      auto better = [&](double& best, double v) {
-        if (!seen_ || v < best) best = v;
-      };
-      better(norm_.E, e.PE);
-      better(norm_.C, e.PC);
-      better(norm_.D, e.PD);
-      seen_ = true;
-    }
-  }
-  double P(const Evaluation& e) const { return performance(e, norm_, settings_); }
-  const Normalisers& normalisers() const { return norm_; }
-
- private:
-  const LearningSettings& settings_;
-  bool running_;
-  bool seen_ = false;
-  Normalisers norm_;
-};
 
 struct Search {
   const BatchFunction& evaluate;
@@ -175,7 +134,7 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
                             int plannedEvaluations) {
   const LearningSettings& s = search.s;
   const int dim = static_cast<int>(theta0.size());
-  std::mt19937_64 rng(splitmix(search.seed ^ 0x5053'4f00ull));  // "PSO"
+  std::mt19937_64 rng(detail::splitmix(search.seed ^ 0x5053'4f00ull));  // "PSO"
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   VecX span = search.upper - search.lower;
   for (int j = 0; j < dim; ++j)
@@ -227,124 +186,8 @@ SearchOutcome particleSwarm(Search& search, Scorer& scorer, const VecX& theta0, 
 
 }  // namespace
 
-double performance(const Evaluation& e, const Normalisers& n, const LearningSettings& s) {
-  if (!e.success) {
-    const double done = e.plannedSteps > 0 ? std::min(1.0, double(e.metrics.steps) / e.plannedSteps) : 0.0;
-    return kFailurePenalty * (2.0 - done);
-  }
-  double p = 0.0;
-  auto term = [&](double rho, double value, double star) {
-    if (rho == 0.0) return;
-    // A normaliser of 0 with a nonzero value (every other run had P_D = 0, say): large, finite,
-    // and still below the failure penalty.
-    if (star > 0.0) p += rho * value / star;
-    else if (value > 0.0) p += 1e3 * rho;
-  };
-  term(s.rhoE, e.PE, n.E);
-  term(s.rhoC, e.PC, n.C);
-  term(s.rhoD, e.PD, n.D);
-  return p;
-}
-
-Evaluator::Evaluator(const Experiment& experiment, int jobs, EvaluationSharing* sharing)
-    : experiment_(experiment), sharing_(sharing) {
-  jobs = std::max(1, jobs);
-  for (int j = 0; j < jobs; ++j)
-    sims_.push_back(std::make_unique<Simulation>(experiment.model, experiment.trajectory, experiment.controller,
-                                                 experiment.plant, experiment.sensing, experiment.run));
-}
-
-Evaluator::~Evaluator() = default;
-
-std::uint64_t Evaluator::noiseSeed(int evaluation, int iteration) const {
-  switch (experiment_.learning.noise) {
-    case LearningSettings::Noise::Common: return experiment_.seed;
-    case LearningSettings::Noise::PerIteration:
-      return splitmix(experiment_.seed * 0x100000001B3ull + static_cast<std::uint64_t>(iteration));
-    case LearningSettings::Noise::PerEvaluation: break;
-  }
-  return splitmix(experiment_.seed * 0x100000001B3ull + (1ull << 40) + static_cast<std::uint64_t>(evaluation));
-}
-
-void runInParallel(size_t count, size_t workers, const std::function<void(size_t, size_t)>& work,
-                   const std::function<std::string(size_t)>& describe) {
-  std::atomic<size_t> next{0};
-  std::mutex failureMutex;
-  std::exception_ptr failure;
-  size_t failed = 0;
-  auto worker = [&](size_t w) {
-    for (size_t k = next.fetch_add(1); k < count; k = next.fetch_add(1)) {
-      try {
-        work(k, w);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure) {
-          failure = std::current_exception();
-          failed = k;
-        }
-        next = count;
-      }
-    }
-  };
-  workers = std::min(workers, count);
-  if (workers <= 1) {
-    worker(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (size_t w = 0; w < workers; ++w) pool.emplace_back(worker, w);
-    for (auto& th : pool) th.join();
-  }
-  if (!failure) return;
-  const std::string where = describe(failed) + " failed: ";
-  try {
-    std::rethrow_exception(failure);
-  } catch (const std::bad_alloc&) {
-    throw Error(where + "out of memory");
-  } catch (const std::exception& e) {
-    throw Error(where + e.what());
-  } catch (...) {
-    throw Error(where + "an exception that is not a std::exception");
-  }
-}
-
-std::vector<Evaluation> Evaluator::evaluate(const std::vector<VecX>& thetas, int iteration) {
-  std::vector<Evaluation> out(thetas.size());
-  const int first = done_;
-  std::vector<size_t> here;
-  for (size_t k = 0; k < thetas.size(); ++k)
-    if (!sharing_ || sharing_->evaluatesHere(static_cast<int>(k), static_cast<int>(thetas.size()))) here.push_back(k);
-  // A run does not throw, but running out of memory (or a bug) still can.
-  runInParallel(
-      here.size(), sims_.size(),
-      [&](size_t h, size_t w) {
-        const size_t k = here[h];
-        Evaluation& e = out[k];
-        e.index = first + static_cast<int>(k);
-        e.iteration = iteration;
-        e.theta = thetas[k];
-        const RunResult r = sims_[w]->run(thetas[k], noiseSeed(e.index, iteration), false);
-        e.success = r.success;
-        e.failureReason = r.failureReason;
-        e.metrics = r.metrics;
-        e.plannedSteps = sims_[w]->steps();
-        e.PE = r.metrics.PE;
-        e.PC = r.metrics.PC;
-        e.PD = r.metrics.PD;
-        e.wallTimeS = r.wallTimeS;
-      },
-      [&](size_t h) {
-        return "learning: evaluation " + std::to_string(first + static_cast<int>(here[h])) + " (iteration " +
-               std::to_string(iteration) + ")";
-      });
-  if (sharing_) sharing_->share(out);
-  done_ += static_cast<int>(thetas.size());
-  return out;
-}
-
-void learningBounds(const Experiment& ex, VecX& lower, VecX& upper) {
-  const int n = ex.model->n;
-  const VecX& t0 = ex.theta0;
-  const LearningSettings& s = ex.learning;
+void learningBounds(const LearningSettings& s, const VecX& t0, VecX& lower, VecX& upper) {
+  const int n = static_cast<int>(t0.size()) - 2;
   lower = s.thetaMin;
   upper = s.thetaMax;
   if (lower.size() == 0) {
@@ -430,45 +273,13 @@ LearningResult optimiseTheta(const LearningSettings& s, const VecX& theta0, cons
       pso ? particleSwarm(search, scorer, start0, iterationBase, planned)
           : patternSearch(search, scorer, start0, iterationBase, planned, initial ? &*initial : nullptr);
 
-  // Report every P with the final normalisers, so that the history is one function of theta:
-  // the best P after iteration i is the smallest P among the evaluations made by then.
-  result.normalisers = scorer.normalisers();
-  for (auto& e : result.evaluations) e.P = performance(e, result.normalisers, s);
-  // theta* is the best theta evaluated (the paper's theta_{i+1} = argmin_s P(theta_s)); P0 is the
-  // initial theta's first run.
-  const Evaluation* bestEvaluation = nullptr;
-  for (const auto& e : result.evaluations)
-    if (!bestEvaluation || e.P < bestEvaluation->P) bestEvaluation = &e;
-  result.thetaStar = bestEvaluation->theta;
-  result.PStar = bestEvaluation->P;
-  for (const auto& e : result.evaluations) {
-    if (e.theta == start0) {
-      result.P0 = e.P;
-      break;
-    }
-  }
-  double best = kInf;
-  size_t k = 0;
-  for (int count : outcome.evaluationsAfterIteration) {
-    for (; k < static_cast<size_t>(count); ++k) best = std::min(best, result.evaluations[k].P);
-    result.PHistory.push_back(best);
-  }
+  detail::scoreAll(result, scorer.normalisers(), s, start0, outcome.evaluationsAfterIteration);
   result.thetaHistory = outcome.thetaHistory;
   result.iterationsRun = outcome.iterations;
   result.stopReason = outcome.stopReason;
   result.updateTimeUs = search.updates > 0 ? search.updateTimeTotalUs / search.updates : 0.0;
   result.wallTimeS = seconds(start);
   return result;
-}
-
-LearningResult learnTheta(const Experiment& ex, int jobs, const LearningCallback& progress, EvaluationSharing* sharing) {
-  Evaluator evaluator(ex, jobs, sharing);
-  VecX lower, upper;
-  learningBounds(ex, lower, upper);
-  const BatchFunction batch = [&](const std::vector<VecX>& thetas, int iteration) {
-    return evaluator.evaluate(thetas, iteration);
-  };
-  return optimiseTheta(ex.learning, ex.theta0, lower, upper, ex.model->p > 0, ex.seed, batch, progress);
 }
 
 }  // namespace trispace

@@ -1,0 +1,70 @@
+#pragma once
+// One control step, as every loop runs it (docs/architecture.md): the offline runner against the
+// plant, and the online runner against a robot. The loop hands over a state estimate (through
+// estimator()); the step evaluates the reference, runs the reactive controller, then scores the
+// step at the pose the loop knows (the plant's true pose offline; online the robot's where it
+// tells it, else the estimate): the tracking error, the run's metrics, the count of consecutive
+// failed steps, and the StepRecord for a recorder. Allocation-free after construction.
+
+#include <string>
+
+#include "trispace/control/controller.hpp"
+#include "trispace/model/data.hpp"
+#include "trispace/sim/estimation.hpp"
+#include "trispace/sim/recorder.hpp"
+#include "trispace/sim/run_setup.hpp"
+
+namespace trispace {
+
+// Why a run must stop at this step, or empty: a non-finite state, the tracking error past its
+// bound, or too many consecutive QP failures.
+std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                       int consecutiveQpFailures, StepStatus status);
+
+// The reason a run stops when the state estimate failed.
+inline constexpr const char* kEstimationFailure =
+    "state estimation: forward kinematics from the cable lengths did not converge";
+
+class ControlStep {
+ public:
+  // Keeps references to the setup's model and trajectory (they must outlive the step).
+  explicit ControlStep(const RunSetup& setup);
+  ControlStep(const ControlStep&) = delete;  // its record points into its own buffers
+  ControlStep& operator=(const ControlStep&) = delete;
+
+  // A new run from the known state (q0, qdot0): the controller, the estimator and the metrics start again.
+  void reset(const VecX& q0, const VecX& qdot0);
+  StateEstimator& estimator() { return estimator_; }
+  const StateEstimator& estimator() const { return estimator_; }
+
+  // The reference at trajectory time t and the controller at the estimate, period Ts.
+  const StepOutput& control(double t, const VecX& theta, double Ts) noexcept;
+  // Scores step k (time t) at the pose (q, qdot): the error, the metrics, the record handed to
+  // `recorder` (with the online columns when given). Returns why the run must stop, or empty.
+  std::string score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
+                    const OnlineStepInfo* online = nullptr);
+  RunMetrics metrics() const { return metrics_.finish(); }
+
+  const ReactiveController& controller() const { return controller_; }
+  const StepOutput& output() const { return out_; }
+  const Reference& reference() const { return ref_; }
+  // The pose and the error of the last score().
+  const VecX& pose() const { return data_.x; }
+  const VecX& error() const { return e_; }
+
+ private:
+  const Model& model_;
+  const Trajectory& trajectory_;
+  FailureSettings failure_;
+  ReactiveController controller_;
+  StateEstimator estimator_;
+  Data data_;
+  Reference ref_;
+  StepOutput out_;
+  VecX e_;
+  MetricsAccumulator metrics_;
+  StepRecord rec_;
+  int consecutiveFailures_ = 0;
+};
+
+}  // namespace trispace

@@ -1,0 +1,28 @@
+#include "trispace/online/robot.hpp"
+
+namespace trispace {
+
+Feedback::Feedback(const Model& model)
+    : lengths(VecX::Zero(model.m)),
+      tensions(VecX::Constant(model.m, std::numeric_limits<double>::quiet_NaN())),
+      active(VecX::Zero(model.p)) {}
+
+Command::Command(const Model& model)
+    : lengths(VecX::Zero(model.m)),
+      rates(VecX::Zero(model.m)),
+      forces(VecX::Zero(model.m)),
+      activePositions(VecX::Zero(model.p)),
+      activeRates(VecX::Zero(model.p)),
+      activeEfforts(VecX::Zero(model.p)),
+      qEstimate(model.qInitial),
+      xDesired(VecX::Zero(model.r)) {}
+
+const char* sendStatusName(SendStatus status) {
+  switch (status) {
+    case SendStatus::Sent: return "sent";
+    case SendStatus::Disconnected: return "disconnected";
+  }
+  return "unknown";
+}
+
+}  // namespace trispace

@@ -1,0 +1,82 @@
+#include "trispace/sim/control_step.hpp"
+
+#include <limits>
+#include <sstream>
+
+#include "trispace/dynamics/dynamics.hpp"
+
+namespace trispace {
+
+ControlStep::ControlStep(const RunSetup& setup)
+    : model_(*setup.model),
+      trajectory_(*setup.trajectory),
+      failure_(setup.run.failure),
+      controller_(model_, setup.controller),
+      estimator_(model_, setup.sensing),
+      data_(model_),
+      ref_(model_.r),
+      out_(model_),
+      e_(VecX::Zero(model_.r)),
+      metrics_(model_, controller_.interference() != nullptr) {
+  rec_.xd = &ref_.x;
+  rec_.x = &data_.x;
+  rec_.e = &e_;
+  rec_.qEst = &estimator_.q();
+  rec_.qdotEst = &estimator_.qdot();
+  rec_.qdd = &out_.qdd;
+  rec_.a = &out_.a;
+  rec_.pairDistances = controller_.interference() ? &controller_.interference()->pairDistances() : nullptr;
+}
+
+void ControlStep::reset(const VecX& q0, const VecX& qdot0) {
+  controller_.reset();
+  estimator_.reset(q0, qdot0);
+  metrics_.reset();
+  consecutiveFailures_ = 0;
+}
+
+const StepOutput& ControlStep::control(double t, const VecX& theta, double Ts) noexcept {
+  trajectory_.evaluate(t, ref_.x, ref_.xd, ref_.xdd);
+  controller_.step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
+  return out_;
+}
+
+std::string ControlStep::score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
+                               const OnlineStepInfo* online) {
+  linkPoses(model_, data_, q);
+  operationalPose(model_, data_);
+  operationalError(model_, data_, ref_.x, e_);
+  const double dmin = rec_.pairDistances ? out_.minDistance : std::numeric_limits<double>::quiet_NaN();
+  metrics_.add(e_, out_.a, out_.manipulability, dmin, out_.status, out_.stepTimeUs);
+  if (recorder) {
+    rec_.k = k;
+    rec_.t = t;
+    rec_.q = &q;
+    rec_.qdot = &qdot;
+    rec_.K = out_.manipulability;
+    rec_.dmin = dmin;
+    rec_.status = out_.status;
+    rec_.stepTimeUs = out_.stepTimeUs;
+    rec_.online = online;
+    recorder->record(rec_);
+  }
+  consecutiveFailures_ = out_.status == StepStatus::Ok ? 0 : consecutiveFailures_ + 1;
+  return runFailure(failure_, q, qdot, e_, consecutiveFailures_, out_.status);
+}
+
+std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                       int consecutiveQpFailures, StepStatus status) {
+  if (!q.allFinite() || !qdot.allFinite()) return "the state became non-finite";
+  const double errorNorm = e.norm();
+  if (!(errorNorm <= settings.maxError)) {
+    std::ostringstream s;
+    s << "tracking error " << errorNorm << " passed the bound " << settings.maxError;
+    return s.str();
+  }
+  if (consecutiveQpFailures >= settings.maxQpFailures)
+    return "the QP failed for " + std::to_string(consecutiveQpFailures) + " consecutive steps (" +
+           stepStatusName(status) + ")";
+  return {};
+}
+
+}  // namespace trispace
