@@ -32,18 +32,9 @@ TEST(ForwardKinematics, RecoversTheJointsFromExactLengths) {
   }
 }
 
-struct RunSetup {
-  std::shared_ptr<Model> model;
-  std::shared_ptr<const Trajectory> trajectory;
-  ControllerSettings controller;
-  PlantSettings plant;
-  SensingSettings sensing;
-  RunSettings run;
-};
-
 RunSetup bmarmStarSetup() {
   RunSetup s;
-  s.model = std::make_shared<Model>(loadModelYaml(test::shippedModelPath("bmarm")));
+  s.model = std::make_shared<const Model>(loadModelYaml(test::shippedModelPath("bmarm")));
   s.trajectory = std::make_shared<QuinticSpline>(bmarmStar());
   s.run.q0 = (VecX(4) << 0.18, 0, 0, -0.45).finished();
   s.sensing.perfect = true;
@@ -54,9 +45,9 @@ RunSetup bmarmStarSetup() {
 TEST(Plant, ForceAndLengthModeAgreeWithPerfectFeedback) {
   RunSetup s = bmarmStarSetup();
   s.plant.mode = ActuationMode::Force;
-  Simulation force(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation force(s);
   s.plant.mode = ActuationMode::Length;
-  Simulation length(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation length(s);
   const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
   const RunResult a = force.run(theta, 1), b = length.run(theta, 1);
   ASSERT_TRUE(a.success);
@@ -79,9 +70,9 @@ TEST(Plant, LengthModePredictionFromTheEstimateTurnsNoiseIntoMotion) {
   s.sensing.perfect = false;
   s.sensing.lengthNoiseStd = 1e-5;
   s.plant.predictFrom = PredictionStart::Command;
-  Simulation noisyCommand(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation noisyCommand(s);
   s.plant.predictFrom = PredictionStart::Estimate;
-  Simulation noisyEstimate(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation noisyEstimate(s);
   auto roughness = [](const RunLog& log) {  // mean |q_k+1 - q_k - Ts (qdot_k + qdot_k+1) / 2|
     const Eigen::Index n = log.rows - 1;
     const MatX jump = log.q.bottomRows(n) - log.q.topRows(n) - 0.005 * (log.qdot.bottomRows(n) + log.qdot.topRows(n));
@@ -93,9 +84,9 @@ TEST(Plant, LengthModePredictionFromTheEstimateTurnsNoiseIntoMotion) {
 TEST(Plant, PerturbedInertiaChangesTheForceModeRun) {
   RunSetup s = bmarmStarSetup();
   s.plant.mode = ActuationMode::Force;
-  Simulation nominal(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation nominal(s);
   s.plant.massScale = 1.2;
-  Simulation heavier(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation heavier(s);
   const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
   const RunResult a = nominal.run(theta, 1), b = heavier.run(theta, 1);
   EXPECT_GT((a.log.q - b.log.q).cwiseAbs().maxCoeff(), 1e-4);
@@ -105,7 +96,7 @@ TEST(Estimation, NoiseIsSeededAndReproducible) {
   RunSetup s = bmarmStarSetup();
   s.sensing.perfect = false;
   s.sensing.lengthNoiseStd = 1e-5;
-  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation sim(s);
   const VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
   const RunResult a = sim.run(theta, 7), b = sim.run(theta, 7), c = sim.run(theta, 8);
   EXPECT_EQ((a.log.q - b.log.q).cwiseAbs().maxCoeff(), 0.0);
@@ -151,7 +142,7 @@ TEST(Estimation, VelocityIsDifferencedOverTheMinimumGapAtLeast) {
 TEST(Runner, StopsAndReportsWhenTheErrorPassesItsBound) {
   RunSetup s = bmarmStarSetup();
   s.run.failure.maxError = 1e-4;  // the star is tracked to about 1e-3: this must trip
-  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation sim(s);
   const RunResult r = sim.run(ReactiveController::defaultTheta(*s.model, 1e-6, 0.0), 1);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.failureReason.find("tracking error"), std::string::npos) << r.failureReason;
@@ -168,7 +159,7 @@ TEST(Runner, ReportsRepeatedQpFailures) {
   s.controller.manipulability.hardMin = 2.0;     // always inside the hard region...
   s.controller.manipulability.common.hardRate = 1e9;  // ...with a rate no actuation can meet
   s.run.failure.maxQpFailures = 3;
-  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation sim(s);
   const RunResult r = sim.run(ReactiveController::defaultTheta(*s.model, 1e-6, 0.01), 1);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.failureReason.find("QP failed for 3 consecutive steps"), std::string::npos) << r.failureReason;
@@ -187,7 +178,7 @@ TEST(Runner, ReportsRepeatedQpFailures) {
 
 TEST(Runner, NonFiniteParametersAreReportedNotCrashed) {
   RunSetup s = bmarmStarSetup();
-  Simulation sim(s.model, s.trajectory, s.controller, s.plant, s.sensing, s.run);
+  Simulation sim(s);
   VecX theta = ReactiveController::defaultTheta(*s.model, 1e-6, 0.0);
   theta[0] = std::numeric_limits<double>::quiet_NaN();
   const RunResult r = sim.run(theta, 1);
