@@ -34,6 +34,10 @@ target_link_libraries(trispace
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
 target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
+# Always position-independent, whatever is built beside it: the Python module links the static
+# library into a shared object, and so may a project that installs trispace (find_package) and
+# builds a plugin. One set of objects for every configuration; the cost on x86-64 is negligible.
+set_target_properties(trispace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Optional adapters: found or skipped, with a message; the core above never depends on them.
 option(TRISPACE_WITH_ROS "Build the ROS 1 adapter when ROS is found" ON)
@@ -98,4 +102,9 @@ add_subdirectory(viewer)
 
 # Optional adapters, each in its own folder that the library never includes: the Python module
 # (skipped, with a message, without pybind11).
-add_subdirectory(python)
+option(TRISPACE_WITH_PYTHON "Build the Python module when pybind11 is found" ON)
+if(TRISPACE_WITH_PYTHON)
+  add_subdirectory(python)
+else()
+  message(STATUS "trispace: TRISPACE_WITH_PYTHON=OFF: building without the Python module")
+endif()

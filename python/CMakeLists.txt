@@ -13,9 +13,6 @@ if(NOT pybind11_FOUND)
 endif()
 message(STATUS "trispace: Python module for ${Python_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
 
-# The static library goes into a shared object.
-set_target_properties(trispace PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
 set(PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/trispace)
 file(GLOB MODULE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 # No link-time optimisation: the time is spent in the library, and LTO would only lengthen the link.
