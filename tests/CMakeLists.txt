@@ -6,8 +6,7 @@ find_package(ALGLIB QUIET)
 
 file(GLOB TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${TEST_AREAS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area STREQUAL "support" AND NOT area STREQUAL "fixtures"
-     AND NOT area STREQUAL "fuzz")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area MATCHES "^(support|fixtures|fuzz|layers)$")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       set(target test_${area})
@@ -58,3 +57,12 @@ endif()
 add_test(NAME tools.scaling_scripts
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 set_tests_properties(tools.scaling_scripts PROPERTIES ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+
+# The build itself. build.layers: every #include of the core, the CLI and the adapters against the
+# layers table of docs/architecture.md; build.layers_check_can_fail: that check on small trees
+# with one bad include each (pytest).
+add_test(NAME build.layers
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py --root ${PROJECT_SOURCE_DIR})
+add_test(NAME build.layers_check_can_fail
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/layers)
+set_tests_properties(build.layers_check_can_fail PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
