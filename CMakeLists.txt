@@ -19,6 +19,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
+include(GNUInstallDirs)
 
 # The library: every area under src/ (docs/architecture.md), one target, and the simulated robot
 # (robots/sim/): a robot behind the seam like robots/ros/, built in because every experiment file
@@ -29,7 +30,8 @@ add_library(trispace ${TRISPACE_SOURCES})
 add_library(trispace::trispace ALIAS trispace)
 target_include_directories(trispace PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/robots/sim/include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/robots/sim/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(trispace
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
@@ -38,6 +40,30 @@ target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
 # library into a shared object, and so may a project that installs trispace (find_package) and
 # builds a plugin. One set of objects for every configuration; the cost on x86-64 is negligible.
 set_target_properties(trispace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The installed package: `find_package(trispace CONFIG REQUIRED)` and trispace::trispace, from
+# `cmake --install BUILD --component Development` (tests/consumer checks it). The headers of
+# include/ and robots/sim/include/ go into one include/ tree, as they are one library.
+include(CMakePackageConfigHelpers)
+set(TRISPACE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/trispace)
+install(TARGETS trispace EXPORT trispaceTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Development)
+install(DIRECTORY include/ robots/sim/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  COMPONENT Development FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT trispaceTargets NAMESPACE trispace:: DESTINATION ${TRISPACE_CMAKE_DIR}
+  COMPONENT Development)
+# A static library's PRIVATE dependencies (yaml-cpp, tinyxml2) are still needed when a consumer
+# links: the export names them as $<LINK_ONLY:...>, and the config finds them (cmake/).
+get_target_property(TRISPACE_LIBRARY_TYPE trispace TYPE)
+configure_package_config_file(cmake/trispaceConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/trispaceConfig.cmake INSTALL_DESTINATION ${TRISPACE_CMAKE_DIR})
+# 0.x: a minor version may change the API, so only the same minor version is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/trispaceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/trispaceConfig.cmake ${PROJECT_BINARY_DIR}/trispaceConfigVersion.cmake
+  DESTINATION ${TRISPACE_CMAKE_DIR} COMPONENT Development)
 
 # Optional adapters: found or skipped, with a message; the core above never depends on them.
 option(TRISPACE_WITH_ROS "Build the ROS 1 adapter when ROS is found" ON)

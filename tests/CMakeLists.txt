@@ -6,7 +6,7 @@ find_package(ALGLIB QUIET)
 
 file(GLOB TEST_AREAS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(area ${TEST_AREAS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area MATCHES "^(support|fixtures|fuzz|layers)$")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${area} AND NOT area MATCHES "^(support|fixtures|fuzz|layers|consumer)$")
     file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
     if(area_sources)
       set(target test_${area})
@@ -66,3 +66,11 @@ add_test(NAME build.layers
 add_test(NAME build.layers_check_can_fail
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/layers)
 set_tests_properties(build.layers_check_can_fail PROPERTIES ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# build.consumer: `cmake --install` into a temporary prefix, then tests/consumer, a project of its
+# own, through find_package(trispace) (consumer/run_consumer.cmake).
+add_test(NAME build.consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DGENERATOR=${CMAKE_GENERATOR} -DCXX=${CMAKE_CXX_COMPILER}
+    "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(build.consumer PROPERTIES TIMEOUT 600)

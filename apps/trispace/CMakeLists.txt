@@ -11,3 +11,6 @@ endif()
 # plot.cpp finds tools/plot.py in the source tree when it is not installed beside the binary.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/plot.cpp PROPERTIES
   COMPILE_DEFINITIONS TRISPACE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `cmake --install BUILD` puts the CLI in bin/. Installed, `plot` and `view` find their script and
+# page through TRISPACE_TOOLS and TRISPACE_VIEWER_PAGE (docs/plots.md, docs/viewer.md).
+install(TARGETS trispace_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
