@@ -21,9 +21,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 include(GNUInstallDirs)
 
-# The library: every area under src/ (docs/architecture.md), one target, and the simulated robot
-# (robots/sim/): a robot behind the seam like robots/ros/, built in because every experiment file
-# may describe it and `run --robot sim` needs nothing outside.
+# The library: every area under src/, one target, and the simulated robot (robots/sim/): a robot
+# behind the seam like robots/ros/, built in because every experiment file may describe it and
+# `run --robot sim` needs nothing outside. One target, not one per area: the layers are held by
+# the layering test (build.layers, over the table of docs/architecture.md), not by the linker,
+# which would miss header-only uses ("Why one library target" there).
 file(GLOB_RECURSE TRISPACE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp
   ${PROJECT_SOURCE_DIR}/robots/sim/src/*.cpp)
 add_library(trispace ${TRISPACE_SOURCES})
