@@ -1,0 +1,31 @@
+#pragma once
+// The readers of an experiment file's sections, one file each (trajectory_io.cpp, controller_io.cpp,
+// plant_io.cpp, robot_io.cpp, learning_io.cpp), and the small readers they share
+// (experiment_io.cpp). Private to the library.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "trispace/io/experiment_io.hpp"
+#include "yaml_node.hpp"
+
+namespace trispace::io {
+
+// A path inside a file, taken relative to the file's directory unless absolute.
+std::string resolvePath(const std::string& base, const std::string& path);
+// A count such as an iteration limit: an integer of at least 1 (0 would make every run fail or
+// every solve stop at once).
+int readCount(const YamlNode& node);
+// A noise seed: an integer >= 0 (a negative one would wrap round to a huge unsigned number).
+std::uint64_t readSeed(const YamlNode& node);
+
+std::shared_ptr<const Trajectory> readTrajectory(const YamlNode& node, const std::string& baseDir, const Model& model);
+void readController(const YamlNode& node, const Model& model, Experiment& ex);
+void readPlant(const YamlNode& node, Experiment& ex);
+void readSensing(const YamlNode& node, Experiment& ex);
+void readRobot(const YamlNode& node, Experiment& ex);
+void readOnline(const YamlNode& node, const Model& model, Experiment& ex);
+void readLearning(const YamlNode& node, const Model& model, Experiment& ex);
+
+}  // namespace trispace::io

@@ -1,0 +1,56 @@
+// The `plant:` and `sensing:` sections of an experiment file.
+#include "experiment_sections.hpp"
+
+namespace trispace::io {
+
+void readPlant(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"mode", "substeps", "predict_from", "mass_scale", "inertia_scale", "random_relative", "seed"});
+  PlantSettings& p = ex.plant;
+  if (node.has("mode")) {
+    const std::string mode = node["mode"].asString();
+    if (mode == "length") p.mode = ActuationMode::Length;
+    else if (mode == "force") p.mode = ActuationMode::Force;
+    else node["mode"].fail("unknown plant mode '" + mode + "' (expected length or force)");
+  }
+  if (node.has("predict_from")) {
+    const std::string from = node["predict_from"].asString();
+    if (from == "estimate") p.predictFrom = PredictionStart::Estimate;
+    else if (from == "command") p.predictFrom = PredictionStart::Command;
+    else node["predict_from"].fail("unknown prediction start '" + from + "' (expected estimate or command)");
+  }
+  if (node.has("substeps")) p.substeps = readCount(node["substeps"]);
+  if (node.has("mass_scale")) p.massScale = node["mass_scale"].asPositive();
+  if (node.has("inertia_scale")) p.inertiaScale = node["inertia_scale"].asPositive();
+  if (node.has("random_relative")) {
+    p.randomRelative = node["random_relative"].asNonNegative();
+    if (p.randomRelative >= 1.0) node["random_relative"].fail("random_relative must be below 1");
+  }
+  if (node.has("seed")) p.seed = readSeed(node["seed"]);
+  // In length mode the plant goes where the commanded lengths put it: its own inertia plays no
+  // part, so a perturbation there would be silently ignored.
+  if (p.mode == ActuationMode::Length) {
+    for (const char* key : {"mass_scale", "inertia_scale", "random_relative"})
+      if (node.has(key))
+        node[key].fail(std::string(key) + " has no effect in length mode (the plant follows the commanded cable "
+                       "lengths); use mode: force to simulate a plant heavier or lighter than the model");
+  }
+}
+
+void readSensing(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"perfect", "length_noise_std", "encoder_noise_std", "velocity_cutoff_hz", "fk"});
+  SensingSettings& s = ex.sensing;
+  if (node.has("perfect")) s.perfect = node["perfect"].asBool();
+  if (node.has("length_noise_std")) s.lengthNoiseStd = node["length_noise_std"].asNonNegative();
+  if (node.has("encoder_noise_std")) s.encoderNoiseStd = node["encoder_noise_std"].asNonNegative();
+  if (node.has("velocity_cutoff_hz")) s.velocityCutoffHz = node["velocity_cutoff_hz"].asNonNegative();
+  if (node.has("fk")) {
+    const YamlNode f = node["fk"];
+    f.allowKeys({"max_iterations", "tolerance", "step_tolerance", "damping"});
+    if (f.has("max_iterations")) s.fk.maxIterations = readCount(f["max_iterations"]);
+    if (f.has("tolerance")) s.fk.tolerance = f["tolerance"].asPositive();
+    if (f.has("step_tolerance")) s.fk.stepTolerance = f["step_tolerance"].asPositive();
+    if (f.has("damping")) s.fk.damping = f["damping"].asPositive();
+  }
+}
+
+}  // namespace trispace::io

@@ -1,0 +1,110 @@
+// The `robot:` (the hardware-like robot) and `online:` (the watchdog) sections of an experiment
+// file.
+#include "experiment_sections.hpp"
+
+namespace trispace::io {
+
+namespace {
+
+// A positive scale per link: one number for every link, or a list.
+VecX readLinkScales(const YamlNode& node, int links) {
+  const VecX v = node.isScalar() ? VecX::Constant(links, node.asPositive()) : node.asVector(links);
+  if (!(v.array() > 0.0).all()) node.fail("scales must be positive");
+  return v;
+}
+}  // namespace
+
+// The hardware-like robot (docs/experiment-format.md, `robot:`); every effect is off by default.
+void readRobot(const YamlNode& node, Experiment& ex) {
+  node.allowKeys({"rate", "substeps", "settle_time", "mismatch", "cables", "friction", "winch", "encoder",
+                  "load_cells", "latency"});
+  RobotSettings& r = ex.robot;
+  const Model& model = *ex.model;
+  if (node.has("rate")) r.rate = node["rate"].asPositive();
+  if (node.has("substeps")) r.substeps = readCount(node["substeps"]);
+  if (node.has("settle_time")) r.settleTime = node["settle_time"].asNonNegative();
+  if (node.has("mismatch")) {
+    const YamlNode m = node["mismatch"];
+    m.allowKeys({"mass_scale", "inertia_scale", "com_offset", "attachment_offset", "seed"});
+    if (m.has("mass_scale")) r.mismatch.massScale = readLinkScales(m["mass_scale"], model.numLinks());
+    if (m.has("inertia_scale")) r.mismatch.inertiaScale = readLinkScales(m["inertia_scale"], model.numLinks());
+    if (m.has("com_offset")) {
+      const YamlNode c = m["com_offset"];
+      // [x, y, z] for every link, or one [x, y, z] per link.
+      const bool perLink = c.isSequence() && c.size() > 0 && c.at(0).isSequence();
+      if (perLink && static_cast<int>(c.size()) != model.numLinks())
+        c.fail("com_offset: expected one [x, y, z] per link (" + std::to_string(model.numLinks()) + ")");
+      for (int k = 0; k < model.numLinks(); ++k) r.mismatch.comOffset.push_back(perLink ? c.at(k).asVec3() : c.asVec3());
+    }
+    if (m.has("attachment_offset")) r.mismatch.attachmentOffset = m["attachment_offset"].asNonNegative();
+    if (m.has("seed")) r.mismatch.seed = readSeed(m["seed"]);
+  }
+  if (node.has("cables")) {
+    const YamlNode c = node["cables"];
+    c.allowKeys({"stiffness", "damping"});
+    if (c.has("stiffness")) r.cables.stiffness = c["stiffness"].asPositive();
+    if (c.has("damping")) r.cables.damping = c["damping"].asNonNegative();
+  }
+  if (node.has("friction")) {
+    const YamlNode f = node["friction"];
+    f.allowKeys({"coulomb", "viscous", "velocity_epsilon"});
+    if (f.has("coulomb")) r.friction.coulomb = f["coulomb"].asNonNegative();
+    if (f.has("viscous")) r.friction.viscous = f["viscous"].asNonNegative();
+    if (f.has("velocity_epsilon")) r.friction.velocityEpsilon = f["velocity_epsilon"].asPositive();
+  }
+  if (node.has("winch")) {
+    const YamlNode w = node["winch"];
+    w.allowKeys({"bandwidth_hz", "rate_limit", "tension_max", "force_feedforward"});
+    if (w.has("bandwidth_hz")) r.winch.bandwidthHz = w["bandwidth_hz"].asPositive();
+    if (w.has("rate_limit")) r.winch.rateLimit = w["rate_limit"].asPositive();
+    if (w.has("tension_max")) r.winch.tensionMax = w["tension_max"].asPositive();
+    if (w.has("force_feedforward")) r.winch.forceFeedforward = w["force_feedforward"].asBool();
+  }
+  if (node.has("encoder")) {
+    const YamlNode e = node["encoder"];
+    e.allowKeys({"resolution", "noise_std", "stretch_compensation"});
+    if (e.has("resolution")) r.sensors.encoderResolution = e["resolution"].asPositive();
+    if (e.has("stretch_compensation")) r.sensors.stretchCompensation = e["stretch_compensation"].asBool();
+    if (e.has("noise_std")) r.sensors.encoderNoiseStd = e["noise_std"].asNonNegative();
+  }
+  if (node.has("load_cells")) {
+    const YamlNode l = node["load_cells"];
+    l.allowKeys({"noise_std"});
+    r.sensors.loadCells = true;
+    if (l.has("noise_std")) r.sensors.loadCellNoiseStd = l["noise_std"].asNonNegative();
+  }
+  if (node.has("latency")) {
+    const YamlNode l = node["latency"];
+    l.allowKeys({"feedback", "command"});
+    if (l.has("feedback")) r.feedbackLatency = l["feedback"].asNonNegative();
+    if (l.has("command")) r.commandLatency = l["command"].asNonNegative();
+  }
+  // Friction, winch dynamics and load cells act through the cables' tensions: they need elastic
+  // cables (an ideal, inextensible cable has no tension of its own in length mode).
+  if (!r.elastic()) {
+    for (const char* key : {"friction", "winch", "load_cells"})
+      if (node.has(key) && !(std::string(key) == "load_cells" && ex.plant.mode == ActuationMode::Force))
+        node[key].fail(std::string(key) + " acts through the cables' tensions: give cables.stiffness (elastic "
+                       "cables between winch and attachment)");
+  } else {
+    if (ex.plant.mode != ActuationMode::Length)
+      node["cables"].fail("elastic cables model length-controlled winches: use plant mode length");
+    if (model.p > 0) node["cables"].fail("elastic cables are modelled for robots without active joints (an MCDR)");
+  }
+}
+
+void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
+  node.allowKeys({"max_feedback_age_periods", "startup_timeout", "length_min", "length_max", "joint_margin"});
+  WatchdogSettings& w = ex.watchdog;
+  if (node.has("max_feedback_age_periods")) w.maxAgePeriods = node["max_feedback_age_periods"].asPositive();
+  if (node.has("startup_timeout")) w.startupTimeout = node["startup_timeout"].asPositive();
+  if (node.has("length_min")) w.lengthMin = node["length_min"].isScalar()
+                                               ? VecX::Constant(model.m, node["length_min"].asNonNegative())
+                                               : node["length_min"].asVector(model.m);
+  if (node.has("length_max")) w.lengthMax = node["length_max"].isScalar()
+                                               ? VecX::Constant(model.m, node["length_max"].asPositive())
+                                               : node["length_max"].asVector(model.m);
+  if (node.has("joint_margin")) w.jointMargin = node["joint_margin"].asNonNegative();
+}
+
+}  // namespace trispace::io
