@@ -7,7 +7,7 @@
 #include "trispace/model/spatial.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/pose.hpp"
-#include "trispace/trajectory/shapes.hpp"
+#include "trispace/trajectory/shape_table.hpp"
 #include "trispace/trajectory/spline.hpp"
 
 namespace trispace::python {
@@ -51,48 +51,41 @@ struct Waypoints {
   }
 };
 
-// A shape's keyword arguments, read into its params struct (whose defaults stand for the keys
-// not given); every key asked for is known, and any other is an error.
-class KwargsReader {
+// A shape's keyword arguments: its frame's and its fields' (shape_table.hpp); any other is an
+// error.
+class KwargsValues final : public ShapeValues {
  public:
-  explicit KwargsReader(const py::kwargs& kw) : kw_(kw) {}
-  bool has(const char* key) {
-    known_.push_back(key);
-    return kw_.contains(key);
+  KwargsValues(const py::kwargs& kw, const std::vector<std::string>& known, const char* className) : kw_(kw) {
+    for (auto item : kw_) {
+      const std::string key = item.first.cast<std::string>();
+      if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw py::type_error(std::string(className) + "() got an unexpected keyword argument '" + key + "' (expected " +
+                           list + ")");
+    }
   }
-  void real(const char* key, double& value) {
-    if (has(key)) value = toDouble(kw_[key], key);
-  }
-  void integer(const char* key, int& value) {
-    if (!has(key)) return;
+  bool has(const char* key) const override { return kw_.contains(key); }
+  double real(const char* key) const override { return toDouble(kw_[key], key); }
+  int integer(const char* key) const override {
     const long long v = toInteger(kw_[key], key);
     if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
       throw py::value_error(std::string(key) + ": " + std::to_string(v) + " is out of range");
-    value = static_cast<int>(v);
+    return static_cast<int>(v);
   }
-  Vec3 vec3(const char* key, const Vec3& fallback) { return has(key) ? Vec3(toVector(kw_[key], key, 3)) : fallback; }
-  void rejectUnknown(const char* shapeName) const {
-    for (auto item : kw_) {
-      const std::string key = item.first.cast<std::string>();
-      if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
-      std::string list;
-      for (const auto& k : known_) list += (list.empty() ? "" : ", ") + k;
-      throw py::type_error(std::string(shapeName) + "() got an unexpected keyword argument '" + key + "' (expected " +
-                           list + ")");
-    }
+  Vec3 vec3(const char* key, const Vec3& fallback) const {
+    return has(key) ? Vec3(toVector(kw_[key], key, 3)) : fallback;
   }
 
  private:
   const py::kwargs& kw_;
-  std::vector<std::string> known_;
 };
 
 // The frame as the experiment file gives it: centre with u and v, orientation, or normal with u_hint.
-ShapeFrame readFrame(KwargsReader& r) {
+ShapeFrame readFrame(const KwargsValues& r) {
   const Vec3 centre = r.vec3("centre", Vec3::Zero());
-  // `|`, not `||`: both keys are asked for, so both are known.
-  const bool uv = r.has("u") | r.has("v"), orientation = r.has("orientation"),
-             normal = r.has("normal") | r.has("u_hint");
+  const bool uv = r.has("u") || r.has("v"), orientation = r.has("orientation"),
+             normal = r.has("normal") || r.has("u_hint");
   if (uv + orientation + normal > 1)
     throw py::value_error("give the shape's axes one way: u and v, orientation, or normal (with u_hint)");
   if (uv) return ShapeFrame{centre, r.vec3("u", Vec3::UnitX()), r.vec3("v", Vec3::UnitY())};
@@ -105,19 +98,24 @@ Where the shape lies, as in an experiment file: centre (3), and its axes either 
 (orthonormal), as orientation (XYZ Euler angles of [u v w]), or as normal (w) with u_hint.
 duration is in seconds. Formulas, start points and defaults: docs/trajectories.md.)doc";
 
-// A shape class whose constructor takes keyword arguments: the frame, duration and what
-// readOwn reads.
-template <typename Shape, typename Params>
-void bindShape(py::module_& m, const char* name, const char* doc, void (*readOwn)(KwargsReader&, Params&)) {
-  py::class_<Shape, Trajectory, std::shared_ptr<Shape>>(m, name, (std::string(doc) + "\n" + kFrameDoc).c_str())
-      .def(py::init([name, readOwn](const py::kwargs& kw) {
-        KwargsReader r(kw);
-        Params p;
-        p.frame = readFrame(r);
-        r.real("duration", p.duration);
-        readOwn(r, p);
-        r.rejectUnknown(name);
-        return std::make_shared<Shape>(p);
+// A shape class of the table, whose constructor takes the frame and the fields as keyword
+// arguments: "Star(centre=, radius=0.1, ...): what it draws", a line per field, the frame.
+template <typename Spec>
+void bindShape(py::module_& m, const Spec& spec) {
+  using Shape = typename Spec::Shape;
+  std::vector<std::string> known(std::begin(kShapeFrameKeys), std::end(kShapeFrameKeys));
+  std::string signature = std::string(spec.className) + "(centre=";
+  std::string fields;
+  for (const auto& f : spec.fields) {
+    known.push_back(f.key);
+    signature += std::string(", ") + f.key + "=" + formatShapeDefault(f.defaultValue);
+    fields += std::string("\n") + f.key + (*f.unit ? std::string(" (") + f.unit + ")" : "") + ": " + f.meaning;
+  }
+  const std::string doc = signature + ", ...): " + spec.summary + ".\n" + fields + "\n" + kFrameDoc;
+  py::class_<Shape, Trajectory, std::shared_ptr<Shape>>(m, spec.className, doc.c_str())
+      .def(py::init([&spec, known](const py::kwargs& kw) {
+        const KwargsValues values(kw, known, spec.className);
+        return std::make_shared<Shape>(shapeParams(spec, readFrame(values), values));
       }));
 }
 
@@ -204,63 +202,7 @@ trajectory of the angles (usually a QuinticSpline).
            }),
            py::arg("position"), py::arg("orientation"));
 
-  bindShape<Star, StarParams>(
-      m, "Star",
-      "Star(centre=, radius=0.1, first_vertex_angle=pi/2, duration=5, laps=1, ...): a regular five-pointed star\n"
-      "drawn through its outer vertices in pentagram order, at rest at each vertex.",
-      [](KwargsReader& r, StarParams& p) {
-        r.real("radius", p.radius);
-        r.real("first_vertex_angle", p.firstVertexAngle);
-        r.integer("laps", p.laps);
-      });
-  bindShape<Rectangle, RectangleParams>(
-      m, "Rectangle",
-      "Rectangle(centre=, width=0.2, height=0.1, duration=8, laps=1, ...): width along u, height along v,\n"
-      "counter-clockwise about w, at rest at each corner.",
-      [](KwargsReader& r, RectangleParams& p) {
-        r.real("width", p.width);
-        r.real("height", p.height);
-        r.integer("laps", p.laps);
-      });
-  bindShape<Toroidal, ToroidalParams>(
-      m, "Toroidal",
-      "Toroidal(centre=, major_radius=0.1, minor_radius=0.03, turns=8, laps=1, duration=20, ...): a helix wound\n"
-      "on a torus of axis w.",
-      [](KwargsReader& r, ToroidalParams& p) {
-        r.real("major_radius", p.majorRadius);
-        r.real("minor_radius", p.minorRadius);
-        r.integer("turns", p.turns);
-        r.integer("laps", p.laps);
-      });
-  bindShape<SphericalHelix, SphericalHelixParams>(
-      m, "SphericalHelix",
-      "SphericalHelix(centre=, radius=0.1, turns=5, polar_start=0, polar_end=pi, duration=20, ...): a helix on a\n"
-      "sphere about the polar axis w.",
-      [](KwargsReader& r, SphericalHelixParams& p) {
-        r.real("radius", p.radius);
-        r.real("turns", p.turns);
-        r.real("polar_start", p.polarStart);
-        r.real("polar_end", p.polarEnd);
-      });
-  bindShape<Rose, RoseParams>(
-      m, "Rose",
-      "Rose(centre=, amplitude=0.45, k=2, laps=1, duration=20, ...): a rhodonea r = A cos(k phi) in the (u, v)\n"
-      "plane, starting at its centre.",
-      [](KwargsReader& r, RoseParams& p) {
-        r.real("amplitude", p.amplitude);
-        r.integer("k", p.k);
-        r.integer("laps", p.laps);
-      });
-  bindShape<CylindricalSine, CylindricalSineParams>(
-      m, "CylindricalSine",
-      "CylindricalSine(centre=, radius=0.1, amplitude=0.03, waves=4, laps=1, duration=20, ...): a sine wave\n"
-      "wound round a cylinder of axis w.",
-      [](KwargsReader& r, CylindricalSineParams& p) {
-        r.real("radius", p.radius);
-        r.real("amplitude", p.amplitude);
-        r.integer("waves", p.waves);
-        r.integer("laps", p.laps);
-      });
+  forEachShape([&](const auto& spec) { bindShape(m, spec); });
 }
 
 }  // namespace trispace::python

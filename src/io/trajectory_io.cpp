@@ -6,12 +6,15 @@
 #include "trispace/model/spatial.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/pose.hpp"
-#include "trispace/trajectory/shapes.hpp"
+#include "trispace/trajectory/shape_table.hpp"
 #include "trispace/trajectory/spline.hpp"
 
 namespace trispace::io {
 
 namespace {
+
+// A spline's keys, as a trajectory or as a pose trajectory's orientation.
+const std::vector<const char*> kSplineKeys = {"points", "times", "durations", "velocities", "accelerations"};
 
 ShapeFrame readFrame(const YamlNode& node) {
   const Vec3 centre = node["centre"].asVec3();
@@ -57,31 +60,26 @@ std::shared_ptr<const Trajectory> readSpline(const YamlNode& node, int dim) {
   }
 }
 
-// One key of a shape's parameters: a real or an integer member of its params struct.
-template <typename Params>
-struct ShapeField {
-  const char* key;
-  double Params::*real = nullptr;
-  int Params::*integer = nullptr;
-  ShapeField(const char* k, double Params::*m) : key(k), real(m) {}
-  ShapeField(const char* k, int Params::*m) : key(k), integer(m) {}
+// A shape's fields as the experiment file gives them.
+class YamlShapeValues final : public ShapeValues {
+ public:
+  explicit YamlShapeValues(const YamlNode& node) : node_(node) {}
+  bool has(const char* key) const override { return node_.has(key); }
+  double real(const char* key) const override { return node_[key].asDouble(); }
+  int integer(const char* key) const override { return node_[key].asInt(); }
+
+ private:
+  const YamlNode& node_;
 };
 
-// A parametric shape: its frame, its duration and its own fields, each defaulting to the
-// params struct's documented default.
-template <typename Shape, typename Params>
-std::shared_ptr<const Trajectory> readShape(const YamlNode& node, std::initializer_list<ShapeField<Params>> fields) {
-  Params p;
-  p.frame = readFrame(node);
-  if (node.has("duration")) p.duration = node["duration"].asDouble();
-  for (const auto& f : fields) {
-    if (!node.has(f.key)) continue;
-    if (f.real) p.*f.real = node[f.key].asDouble();
-    else p.*f.integer = node[f.key].asInt();
-  }
+// A parametric shape of the table (shape_table.hpp): its frame and its fields, each defaulting to
+// the params struct's documented default.
+std::shared_ptr<const Trajectory> readShape(const YamlNode& node, const std::string& type) {
+  const ShapeFrame frame = readFrame(node);
   try {
-    return std::make_shared<Shape>(p);
+    return makeShape(type, frame, YamlShapeValues(node));
   } catch (const ConfigError& e) {
+    if (!e.where().file.empty()) throw;  // a value the file gives, already located
     node.fail(e.message());
   }
 }
@@ -89,15 +87,15 @@ std::shared_ptr<const Trajectory> readShape(const YamlNode& node, std::initializ
 std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, const std::string& baseDir, int dim) {
   const std::string type = node["type"].asString();
   // Only the keys this type reads: a 'duration' on a spline or 'laps' on a spherical helix would
-  // otherwise be ignored without a word. Shapes also take a frame and a duration.
-  auto allow = [&](std::initializer_list<const char*> own, bool shape) {
+  // otherwise be ignored without a word. Shapes also take a frame.
+  auto allow = [&](const std::vector<const char*>& own, bool shape) {
     std::vector<const char*> keys = {"type", "repeat", "orientation_euler", "orientation_spline"};
-    if (shape) keys.insert(keys.end(), {"centre", "normal", "u_hint", "u", "v", "orientation", "duration"});
+    if (shape) keys.insert(keys.end(), std::begin(kShapeFrameKeys), std::end(kShapeFrameKeys));
     keys.insert(keys.end(), own.begin(), own.end());
     node.allowKeys(keys, "for a " + type + " trajectory");
   };
   if (type == "spline") {
-    allow({"points", "times", "durations", "velocities", "accelerations"}, false);
+    allow(kSplineKeys, false);
     return readSpline(node, dim);
   }
   if (type == "bmarm_star") {
@@ -119,46 +117,16 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     }
   }
   if (dim != 3) node.fail("a " + type + " is a position shape; for a pose space add orientation_euler or orientation_spline");
-  if (type == "star") {
-    allow({"radius", "first_vertex_angle", "laps"}, true);
-    return readShape<Star, StarParams>(node, {{"radius", &StarParams::radius},
-                                               {"first_vertex_angle", &StarParams::firstVertexAngle},
-                                               {"laps", &StarParams::laps}});
+  if (const ShapeTypeInfo* shape = findShapeType(type)) {
+    std::vector<const char*> own;
+    for (const auto& f : shape->fields) own.push_back(f.key.c_str());
+    allow(own, true);
+    return readShape(node, type);
   }
-  if (type == "rectangle") {
-    allow({"width", "height", "laps"}, true);
-    return readShape<Rectangle, RectangleParams>(
-        node, {{"width", &RectangleParams::width}, {"height", &RectangleParams::height}, {"laps", &RectangleParams::laps}});
-  }
-  if (type == "toroidal") {
-    allow({"major_radius", "minor_radius", "turns", "laps"}, true);
-    return readShape<Toroidal, ToroidalParams>(node, {{"major_radius", &ToroidalParams::majorRadius},
-                                                      {"minor_radius", &ToroidalParams::minorRadius},
-                                                      {"turns", &ToroidalParams::turns},
-                                                      {"laps", &ToroidalParams::laps}});
-  }
-  if (type == "spherical_helix") {
-    allow({"radius", "turns", "polar_start", "polar_end"}, true);
-    return readShape<SphericalHelix, SphericalHelixParams>(node, {{"radius", &SphericalHelixParams::radius},
-                                                                  {"turns", &SphericalHelixParams::turns},
-                                                                  {"polar_start", &SphericalHelixParams::polarStart},
-                                                                  {"polar_end", &SphericalHelixParams::polarEnd}});
-  }
-  if (type == "rose") {
-    allow({"amplitude", "k", "laps"}, true);
-    return readShape<Rose, RoseParams>(
-        node, {{"amplitude", &RoseParams::amplitude}, {"k", &RoseParams::k}, {"laps", &RoseParams::laps}});
-  }
-  if (type == "cylindrical_sine") {
-    allow({"radius", "amplitude", "waves", "laps"}, true);
-    return readShape<CylindricalSine, CylindricalSineParams>(node, {{"radius", &CylindricalSineParams::radius},
-                                                                    {"amplitude", &CylindricalSineParams::amplitude},
-                                                                    {"waves", &CylindricalSineParams::waves},
-                                                                    {"laps", &CylindricalSineParams::laps}});
-  }
-  node["type"].fail("unknown trajectory type '" + type +
-                    "' (expected spline, bmarm_star, caspr, star, rectangle, toroidal, spherical_helix, rose or "
-                    "cylindrical_sine)");
+  std::string expected = "spline, bmarm_star, caspr";
+  for (size_t i = 0; i < shapeTypes().size(); ++i)
+    expected += (i + 1 == shapeTypes().size() ? " or " : ", ") + shapeTypes()[i].type;
+  node["type"].fail("unknown trajectory type '" + type + "' (expected " + expected + ")");
 }
 
 std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, const std::string& baseDir,
@@ -175,7 +143,7 @@ std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, con
       if (node.has("orientation_euler"))
         return std::make_shared<PoseTrajectory>(position, node["orientation_euler"].asVec3());
       const YamlNode spline = node["orientation_spline"];
-      spline.allowKeys({"points", "times", "durations", "velocities", "accelerations"});
+      spline.allowKeys(kSplineKeys, "");
       return std::make_shared<PoseTrajectory>(position, readSpline(spline, 3));
     } catch (const ConfigError& e) {
       if (!e.where().file.empty()) throw;
