@@ -1,10 +1,30 @@
 #include "cli_util.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 namespace trispace::cli {
+
+void addOutputDirectoryOption(CLI::App* cmd, std::string& output, const std::string& defaultDirectory) {
+  cmd->add_option("-o,--output", output, "Output directory (default: " + defaultDirectory + ")");
+}
+
+void addOverridesOption(CLI::App* cmd, std::vector<std::string>& overrides, const std::string& what) {
+  cmd->add_option("--set", overrides, "Override " + what + ": key.path=value (repeatable)");
+}
+
+void addQuietFlag(CLI::App* cmd, bool& quiet, const std::string& what) { cmd->add_flag("-q,--quiet", quiet, what); }
+
+void addJobsOption(CLI::App* cmd, int& jobs, const std::string& what) {
+  cmd->add_option("-j,--jobs", jobs, what + " (default: the number of cores)");
+}
+
+int jobsOrDefault(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 void addModelOptions(CLI::App* cmd, ModelOptions& options) {
   cmd->add_option("--model-format", options.format, "yaml, caspr or auto (a directory is CASPR)");

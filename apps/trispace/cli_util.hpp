@@ -2,6 +2,7 @@
 // Small helpers shared by the subcommands.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,19 @@ struct ModelOptions {
 // --model-format, --cable-set, --opspace-set and --effort-bound on a subcommand.
 void addModelOptions(CLI::App* cmd, ModelOptions& options);
 Model loadModelWith(const std::string& path, const ModelOptions& options);
+
+// The options the running subcommands (simulate, learn, study, run, workspace, virtual-robot)
+// share, each spelt and explained once.
+// -o/--output DIR; defaultDirectory is what the help says the command writes to without it.
+void addOutputDirectoryOption(CLI::App* cmd, std::string& output, const std::string& defaultDirectory);
+// --set key.path=value, repeatable; `what` is the field overridden ("a field of every experiment").
+void addOverridesOption(CLI::App* cmd, std::vector<std::string>& overrides, const std::string& what = "a field");
+// -q/--quiet; `what` is what it turns off ("No progress bars").
+void addQuietFlag(CLI::App* cmd, bool& quiet, const std::string& what = "No progress bar");
+// -j/--jobs N, 0 (the default) for one job per core (jobsOrDefault); `what` is what runs in
+// parallel ("Threads per process").
+void addJobsOption(CLI::App* cmd, int& jobs, const std::string& what = "Parallel evaluations");
+int jobsOrDefault(int jobs);
 
 // "0.1,0.2,-0.3" -> vector; the option name goes into the error message.
 Eigen::VectorXd parseVectorOption(const std::string& text, const std::string& option, int expectedSize);

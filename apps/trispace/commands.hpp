@@ -18,8 +18,6 @@ void registerWorkspace(CLI::App& app);
 // Runs tools/plot.py on a directory (see plot.cpp); returns its exit code.
 int runPlotScript(const std::string& directory, const std::string& output);
 
-// Parallel jobs when the user does not say: one per core.
-int defaultJobs();
 void registerExportMjcf(CLI::App& app);
 void registerConvert(CLI::App& app);
 void registerPlot(CLI::App& app);

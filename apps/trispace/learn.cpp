@@ -2,8 +2,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
+#include "cli_util.hpp"
 #include "cluster.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -23,20 +23,18 @@ struct LearnOptions {
 
 }  // namespace
 
-int defaultJobs() { return std::max(1u, std::thread::hardware_concurrency()); }
-
 void registerLearn(CLI::App& app) {
   auto opts = std::make_shared<LearnOptions>();
   auto* cmd = app.add_subcommand("learn", "Learn the reactive parameters theta over repetitions of the task");
   cmd->add_option("experiment", opts->experiment, "Experiment file (YAML), with a learning section")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>)");
-  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
-  cmd->add_option("-j,--jobs", opts->jobs, "Parallel evaluations (default: the number of cores)");
-  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  addOutputDirectoryOption(cmd, opts->output, "results/<experiment name>");
+  addOverridesOption(cmd, opts->overrides);
+  addJobsOption(cmd, opts->jobs);
+  addQuietFlag(cmd, opts->quiet);
   cmd->callback([opts] {
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);
     const std::string dir = opts->output.empty() ? "results/" + ex.name : opts->output;
-    const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
+    const int jobs = jobsOrDefault(opts->jobs);
     // Under mpirun every rank runs the same search and evaluates its share of each batch.
     const auto sharing = cluster::size() > 1 ? cluster::makeEvaluationSharing() : nullptr;
     ProgressBar bar("learn " + ex.name, !opts->quiet && cluster::root());

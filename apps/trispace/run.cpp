@@ -5,6 +5,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "run_trials.hpp"
@@ -65,7 +66,7 @@ void registerRun(CLI::App& app) {
   cmd->add_option("--robot", opts->robot, "sim (in this process) or ros (topics under --ns)")
       ->check(CLI::IsMember({"sim", "ros"}));
   cmd->add_option("--ns", opts->ns, "ROS namespace of the robot's topics (default /trispace)");
-  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>-run)");
+  addOutputDirectoryOption(cmd, opts->output, "results/<experiment name>-run");
   cmd->add_option("--duration", opts->duration, "Seconds to run (default: the experiment's)")
       ->check(CLI::PositiveNumber);
   auto* rt = cmd->add_flag("--realtime", opts->realtime, "Pace the loop to the wall clock (default for --robot ros)");
@@ -74,8 +75,8 @@ void registerRun(CLI::App& app) {
   cmd->add_flag("--no-realtime-priority", opts->noPriority, "Do not ask for SCHED_FIFO and locked memory");
   cmd->add_option("--max-feedback-age", opts->maxAge, "Watchdog limit in control periods (default: the experiment's, 2)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
-  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  addOverridesOption(cmd, opts->overrides);
+  addQuietFlag(cmd, opts->quiet);
   cmd->add_option("--trials", opts->trials.trials, "Run the trajectory N times (the robot returned to its start between)")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--learn", opts->trials.learn, "Learn theta over the trials with the experiment's search");

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 #include "trispace/io/experiment_io.hpp"
@@ -57,9 +58,9 @@ void registerSimulate(CLI::App& app) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run an experiment's trajectory on the simulated robot");
   cmd->add_option("experiment", opts->experiment, "Experiment file (YAML)")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<experiment name>)");
-  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
-  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  addOutputDirectoryOption(cmd, opts->output, "results/<experiment name>");
+  addOverridesOption(cmd, opts->overrides);
+  addQuietFlag(cmd, opts->quiet);
   cmd->add_option("--record-problems", opts->recordProblems,
                   "Also write every state the controller saw and every QP it solved to FILE (docs/performance.md)");
   cmd->add_option("--record-steps", opts->recordSteps, "Record only COUNT steps from step FIRST (default: all)")

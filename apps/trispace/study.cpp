@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli_util.hpp"
 #include "cluster.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
@@ -56,16 +57,16 @@ void registerStudy(CLI::App& app) {
   auto opts = std::make_shared<StudyOptions>();
   auto* cmd = app.add_subcommand("study", "Learn every experiment of a study and tabulate it like the paper's Table II");
   cmd->add_option("study", opts->study, "Study file (YAML), e.g. studies/table2.yaml")->required();
-  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/<study name>)");
-  cmd->add_option("--set", opts->overrides, "Override a field of every experiment: key.path=value (repeatable)");
-  cmd->add_option("-j,--jobs", opts->jobs, "Parallel evaluations (default: the number of cores)");
-  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bars");
+  addOutputDirectoryOption(cmd, opts->output, "results/<study name>");
+  addOverridesOption(cmd, opts->overrides, "a field of every experiment");
+  addJobsOption(cmd, opts->jobs);
+  addQuietFlag(cmd, opts->quiet, "No progress bars");
   cmd->add_flag("--no-plots", opts->noPlots, "Do not draw the figures of each row");
   cmd->callback([opts] {
     const auto start = std::chrono::steady_clock::now();
     const Study study = loadStudy(opts->study);
     const std::string dir = opts->output.empty() ? "results/" + study.name : opts->output;
-    const int jobs = opts->jobs > 0 ? opts->jobs : defaultJobs();
+    const int jobs = jobsOrDefault(opts->jobs);
     // Every row is read and checked before the first is learned, so a bad row (or one that needs
     // more memory than there is) stops the study before it writes anything.
     std::vector<StudyRowResult> results;

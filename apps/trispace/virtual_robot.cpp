@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "cli_util.hpp"
 #include "commands.hpp"
 #include "stop_signal.hpp"
 #include "trispace/io/experiment_io.hpp"
@@ -34,7 +35,7 @@ void registerVirtualRobot(CLI::App& app) {
   cmd->add_option("--duration", opts->duration, "Stop after this many seconds (default: until SIGINT or SIGTERM)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--stats", opts->stats, "Write tick, command and latency statistics (JSON) here at exit");
-  cmd->add_option("--set", opts->overrides, "Override a field: key.path=value (repeatable)");
+  addOverridesOption(cmd, opts->overrides);
   cmd->callback([opts] {
 #ifdef TRISPACE_WITH_ROS
     const Experiment ex = loadExperiment(opts->experiment, opts->overrides);

@@ -84,7 +84,7 @@ void run(const WorkspaceOptions& opts) {
   settings.conditions = parseConditions(opts.conditions);
   settings.interferenceThreshold = opts.threshold;
   for (const auto& w : opts.wrenches) settings.wrenches.push_back(parseWrench(*model, w));
-  const int jobs = opts.jobs > 0 ? opts.jobs : defaultJobs();
+  const int jobs = jobsOrDefault(opts.jobs);
   const std::string dir = opts.output.empty() ? "results/workspace-" + model->name : opts.output;
 
   const auto start = std::chrono::steady_clock::now();
@@ -171,9 +171,9 @@ void registerWorkspace(CLI::App& app) {
   cmd->add_option("--wrench", opts->wrenches,
                   "External wrench for the static condition: LINK:fx,fy,fz[,mx,my,mz][@px,py,pz] (repeatable)");
   cmd->add_option("--threshold", opts->threshold, "Interference: smallest allowed distance, m (default 0.01)");
-  cmd->add_option("-o,--output", opts->output, "Output directory (default: results/workspace-<model name>)");
-  cmd->add_option("-j,--jobs", opts->jobs, "Threads per process (default: the number of cores)");
-  cmd->add_flag("-q,--quiet", opts->quiet, "No progress bar");
+  addOutputDirectoryOption(cmd, opts->output, "results/workspace-<model name>");
+  addJobsOption(cmd, opts->jobs, "Threads per process");
+  addQuietFlag(cmd, opts->quiet);
   cmd->add_flag("--no-plots", opts->noPlots, "Do not draw the figures");
   addModelOptions(cmd, opts->model);
   cmd->callback([opts] { run(*opts); });
