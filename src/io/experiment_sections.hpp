@@ -1,6 +1,7 @@
 #pragma once
-// The readers of an experiment file's sections, one file each (trajectory_io.cpp, controller_io.cpp,
-// plant_io.cpp, robot_io.cpp, learning_io.cpp), and the small readers they share
+// The readers of an experiment file's sections, one file each (experiment_trajectory.cpp,
+// experiment_controller.cpp, experiment_plant.cpp for plant and sensing, experiment_robot.cpp for
+// robot and online, experiment_learning.cpp), and the small readers they share
 // (experiment_io.cpp). Private to the library.
 
 #include <cstdint>
