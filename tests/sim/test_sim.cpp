@@ -6,7 +6,7 @@
 #include "support/random_models.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/sim/estimation.hpp"
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 #include "trispace/trajectory/paper.hpp"
 
 namespace trispace {

@@ -14,7 +14,7 @@
 #include "trispace/learning/learning.hpp"
 #include "trispace/online/watchdog.hpp"
 #include "trispace/robots/sim/settings.hpp"
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 namespace trispace {
 

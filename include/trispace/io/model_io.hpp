@@ -1,6 +1,7 @@
 #pragma once
 // Reading and writing robot models. The YAML format is documented in docs/model-format.md; CASPR
 // XML models are read by io/caspr.hpp. Every reader throws ModelError naming file, line and key.
+// loadModel (either format) is in src/io/model_io.cpp, the YAML format in src/io/model_yaml.cpp.
 
 #include <string>
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "trispace/learning/settings.hpp"
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 namespace trispace {
 

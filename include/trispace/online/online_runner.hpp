@@ -14,7 +14,7 @@
 #include "trispace/online/realtime.hpp"
 #include "trispace/online/robot.hpp"
 #include "trispace/online/watchdog.hpp"
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 namespace trispace {
 

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <string>
 
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 namespace trispace {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "trispace/qp/qp.hpp"
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 namespace trispace {
 

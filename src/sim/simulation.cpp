@@ -1,4 +1,4 @@
-#include "trispace/sim/runner.hpp"
+#include "trispace/sim/simulation.hpp"
 
 #include <algorithm>
 #include <chrono>
