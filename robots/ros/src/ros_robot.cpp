@@ -81,6 +81,17 @@ std_msgs::ColorRGBA tensionColour(double f, double fMin, double fMax) {
   return c;
 }
 
+sensor_msgs::JointState jointState(const ros::Time& stamp, const std::vector<std::string>& names,
+                                   const VecX& position, const VecX& velocity, const VecX& effort) {
+  sensor_msgs::JointState m;
+  m.header.stamp = stamp;
+  m.name = names;
+  m.position.assign(position.data(), position.data() + position.size());
+  m.velocity.assign(velocity.data(), velocity.data() + velocity.size());
+  m.effort.assign(effort.data(), effort.data() + effort.size());
+  return m;
+}
+
 geometry_msgs::Point point(const Vec3& v) {
   geometry_msgs::Point p;
   p.x = v.x();
@@ -155,22 +166,10 @@ struct RosRobot::Impl {
 
   void publish(const Command& c) {
     const ros::Time stamp = c.feedbackSourceStamp > 0.0 ? ros::Time(c.feedbackSourceStamp) : ros::Time::now();
-    if (model.p > 0) {
-      sensor_msgs::JointState j;
-      j.header.stamp = stamp;
-      j.name = jointNames;
-      j.position.assign(c.activePositions.data(), c.activePositions.data() + model.p);
-      j.velocity.assign(c.activeRates.data(), c.activeRates.data() + model.p);
-      j.effort.assign(c.activeEfforts.data(), c.activeEfforts.data() + model.p);
-      jointCmdPub.publish(j);
-    }
-    sensor_msgs::JointState msg;  // after the joints: a robot may take the cable message as the pair's end
-    msg.header.stamp = stamp;
-    msg.name = cableNames;
-    msg.position.assign(c.lengths.data(), c.lengths.data() + model.m);
-    msg.velocity.assign(c.rates.data(), c.rates.data() + model.m);
-    msg.effort.assign(c.forces.data(), c.forces.data() + model.m);
-    cableCmdPub.publish(msg);
+    if (model.p > 0)
+      jointCmdPub.publish(jointState(stamp, jointNames, c.activePositions, c.activeRates, c.activeEfforts));
+    // After the joints: a robot may take the cable message as the pair's end.
+    cableCmdPub.publish(jointState(stamp, cableNames, c.lengths, c.rates, c.forces));
     const Seconds now = monotonicNow();
     if (settings.markerRate > 0.0 && (lastMarkers == kNoTime || now - lastMarkers >= 1.0 / settings.markerRate) &&
         c.qEstimate.size() == model.n && c.qEstimate.allFinite()) {

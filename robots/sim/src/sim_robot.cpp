@@ -214,16 +214,8 @@ void RobotPlant::measure(Feedback& out) noexcept {
 }
 
 void RobotPlant::sample(Feedback& out) noexcept {
-  if (robot_.feedbackLatency > 0.0) {
-    out.lengths = visible_.lengths;
-    out.active = visible_.active;
-    out.tensions = visible_.tensions;
-    out.hasTensions = visible_.hasTensions;
-    out.stamp = visible_.stamp;
-    out.activeStamp = visible_.activeStamp;
-    return;
-  }
-  measure(out);
+  if (robot_.feedbackLatency > 0.0) out = visible_;
+  else measure(out);
 }
 
 SimulatedRobot::SimulatedRobot(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
