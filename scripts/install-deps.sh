@@ -16,6 +16,7 @@ packages=(
   ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
   python3-rospy python3-sensor-msgs
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
+  strace
 )
 # node and npm build the 3D replay page (viewer/). Debian's npm conflicts with a nodejs from
 # elsewhere, so both are installed only when there is no npm at all.

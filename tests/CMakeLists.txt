@@ -52,6 +52,12 @@ else()
   message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
 endif()
 
+# The paced loop's thread under strace: no system call but its sleep (pytest).
+add_test(NAME online.loop_thread_syscalls
+  COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/online/test_loop_syscalls.py)
+set_tests_properties(online.loop_thread_syscalls PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
+  ENVIRONMENT "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
 # tools/generate_chain.py against the committed generated models, and scripts/plot_scaling.py
 # (pytest, with PyYAML and matplotlib).
 add_test(NAME tools.scaling_scripts

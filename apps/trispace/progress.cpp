@@ -1,5 +1,6 @@
 #include "progress.hpp"
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -25,6 +26,26 @@ void ProgressBar::update(double done, double total, const std::string& extra) {
   std::fprintf(stderr, "%s%s [%s] %3d%%  %.0f s left%s%s%s", tty_ ? "\r" : "", label_.c_str(), bar.c_str(), percent,
                left, extra.empty() ? "" : "  ", extra.c_str(), tty_ ? "   " : "\n");
   std::fflush(stderr);
+}
+
+ProgressThread::ProgressThread(ProgressBar& bar, const std::atomic<int>& done, int total)
+    : bar_(bar), done_(done), total_(total) {
+  thread_ = std::thread([this] {
+    // Not the real-time class the creating thread may have: drawing must never compete with the loop.
+    sched_param normal{};
+    pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+    while (!stop_.load()) {
+      bar_.update(done_.load(std::memory_order_relaxed), total_);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+}
+
+ProgressThread::~ProgressThread() {
+  stop_ = true;
+  thread_.join();
+  bar_.update(done_.load(), total_);
+  bar_.finish();
 }
 
 void ProgressBar::finish() {

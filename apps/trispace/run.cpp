@@ -123,6 +123,8 @@ void registerRun(CLI::App& app) {
       if (code != 0) throw CLI::RuntimeError(stopExitCode(code));
       return;
     }
+    std::atomic<int> periodsDone{0};
+    settings.periodsDone = &periodsDone;
     OnlineRunner runner(ex, robot, settings);
     CsvLogWriter log(dir + "/log.csv", ex, true);
     const int pairs = ex.controller.interference.common.enabled
@@ -131,11 +133,10 @@ void registerRun(CLI::App& app) {
 
     std::optional<StopOnSignals> stopOnSignals(std::in_place);
     ProgressBar bar("run " + ex.name + " (" + opts->robot + ")", !opts->quiet && runner.steps() >= 100);
-    const int every = std::max(1, runner.steps() / 100);
-    OnlineResult result = runner.run(ex.theta0, &recorder, [&](int done, int total) {
-      if (done % every == 0 || done == total) bar.update(done, total);
-    });
-    bar.finish();
+    OnlineResult result = [&] {
+      const ProgressThread progress(bar, periodsDone, runner.steps());
+      return runner.run(ex.theta0, &recorder);
+    }();
     leaveRealtime(ioPriority);
     stopOnSignals.reset();
     result.logDropped = recorder.dropped();

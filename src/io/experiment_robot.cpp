@@ -86,6 +86,14 @@ void readRobot(const YamlNode& node, Experiment& ex) {
       if (node.has(key) && !(std::string(key) == "load_cells" && ex.plant.mode == ActuationMode::Force))
         node[key].fail(std::string(key) + " acts through the cables' tensions: give cables.stiffness (elastic "
                        "cables between winch and attachment)");
+    // Length mode on ideal cables: the arm goes where the lengths put it, so its inertia changes
+    // nothing (only the attachment offsets move it); force mode drives the plant's own dynamics.
+    if (ex.plant.mode == ActuationMode::Length && node.has("mismatch"))
+      for (const char* key : {"mass_scale", "inertia_scale", "com_offset"})
+        if (node["mismatch"].has(key))
+          node["mismatch"][key].fail(std::string(key) + " has no effect on this robot: in length mode on ideal cables "
+                                     "the arm goes where the cable lengths put it, whatever its inertia; give "
+                                     "cables.stiffness (elastic cables), or use plant mode force");
   } else {
     if (ex.plant.mode != ActuationMode::Length)
       node["cables"].fail("elastic cables model length-controlled winches: use plant mode length");
@@ -94,7 +102,8 @@ void readRobot(const YamlNode& node, Experiment& ex) {
 }
 
 void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
-  node.allowKeys({"max_feedback_age_periods", "startup_timeout", "length_min", "length_max", "joint_margin"});
+  node.allowKeys({"max_feedback_age_periods", "startup_timeout", "length_min", "length_max", "joint_margin",
+                  "max_cable_speed", "clock_drift", "max_clock_jump", "frozen_sensor_time", "frozen_sensor_motion"});
   WatchdogSettings& w = ex.watchdog;
   if (node.has("max_feedback_age_periods")) w.maxAgePeriods = node["max_feedback_age_periods"].asPositive();
   if (node.has("startup_timeout")) w.startupTimeout = node["startup_timeout"].asPositive();
@@ -105,6 +114,11 @@ void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
                                                ? VecX::Constant(model.m, node["length_max"].asPositive())
                                                : node["length_max"].asVector(model.m);
   if (node.has("joint_margin")) w.jointMargin = node["joint_margin"].asNonNegative();
+  if (node.has("max_cable_speed")) w.maxCableSpeed = node["max_cable_speed"].asPositive();
+  if (node.has("clock_drift")) w.clockDrift = node["clock_drift"].asNonNegative();
+  if (node.has("max_clock_jump")) w.maxClockJump = node["max_clock_jump"].asPositive();
+  if (node.has("frozen_sensor_time")) w.frozenSensorTime = node["frozen_sensor_time"].asNonNegative();
+  if (node.has("frozen_sensor_motion")) w.frozenSensorMotion = node["frozen_sensor_motion"].asPositive();
 }
 
 }  // namespace trispace::io

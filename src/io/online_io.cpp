@@ -24,14 +24,15 @@ nlohmann::json onlineRunSummary(const Experiment& experiment, const VecX& theta,
   s["feedback"] = {{"samples", r.feedback.samples},
                    {"rejected", r.feedback.rejected},
                    {"stale_events", r.feedback.staleEvents},
-                   {"last_rejection", r.feedback.lastRejection.empty() ? nlohmann::json(nullptr)
-                                                                        : nlohmann::json(r.feedback.lastRejection)}};
+                   {"last_rejection", r.feedback.lastRejection == FeedbackVerdict::Valid
+                                          ? nlohmann::json(nullptr)
+                                          : nlohmann::json(feedbackVerdictName(r.feedback.lastRejection))}};
   s["safe_stop"] = {{"triggered", r.safeStop.triggered},
                     {"reason", r.safeStop.triggered ? nlohmann::json(r.safeStop.reason) : nlohmann::json(nullptr)},
                     {"time", r.safeStop.triggered ? toJson(r.safeStop.time) : nlohmann::json(nullptr)},
                     {"periods_after_last_feedback",
                      r.safeStop.triggered ? toJson(r.safeStop.periodsAfterLastFeedback) : nlohmann::json(nullptr)}};
-  s["memory"] = {{"rss_kb_at_10_percent", r.rssStartKb}, {"rss_kb_at_end", r.rssEndKb}};
+  s["memory"] = {{"rss_kb_at_start", r.rssStartKb}, {"rss_kb_at_end", r.rssEndKb}};
   s["log_rows_dropped"] = r.logDropped;
   return s;
 }

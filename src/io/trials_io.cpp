@@ -1,5 +1,6 @@
 #include "trispace/io/trials_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -131,6 +132,45 @@ std::vector<TrialRecord> readTrialsCsv(const std::string& path) {
   return out;
 }
 
+namespace {
+
+// The noise floor a learning gain is read against: P, P_E and P_C over the successful trials run
+// with theta0 (their mean, sample standard deviation, minimum and maximum).
+nlohmann::json theta0Spread(const std::vector<TrialRecord>& trials, const LearningResult& scores, size_t scored) {
+  std::vector<const TrialRecord*> same;
+  std::vector<double> P;
+  for (size_t k = 0; k < scored; ++k)
+    if (trials[k].success && trials[k].theta == scores.theta0) {
+      same.push_back(&trials[k]);
+      P.push_back(scores.evaluations[k].P);
+    }
+  auto spread = [&](auto value) {
+    const double n = static_cast<double>(same.size());
+    double mean = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (size_t i = 0; i < same.size(); ++i) {
+      const double v = value(i);
+      mean += v / n;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    double ss = 0.0;
+    for (size_t i = 0; i < same.size(); ++i) ss += (value(i) - mean) * (value(i) - mean);
+    return nlohmann::json{{"mean", toJson(mean)},
+                          {"std", same.size() > 1 ? toJson(std::sqrt(ss / (n - 1.0))) : nlohmann::json(nullptr)},
+                          {"min", toJson(lo)},
+                          {"max", toJson(hi)}};
+  };
+  nlohmann::json j;
+  j["count"] = same.size();
+  if (same.empty()) return j;
+  j["P"] = spread([&](size_t i) { return P[i]; });
+  j["P_E"] = spread([&](size_t i) { return same[i]->PE; });
+  j["P_C"] = spread([&](size_t i) { return same[i]->PC; });
+  return j;
+}
+
+}  // namespace
+
 nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRecord>& trials,
                                 const LearningResult& scores, bool finished, bool learning) {
   const LearningSettings& s = ex.learning;
@@ -160,6 +200,7 @@ nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRec
   j["P0"] = scored == 0 ? nlohmann::json(nullptr) : toJson(scores.evaluations[0].P);
   j["P_star"] = best >= 0 ? toJson(scores.evaluations[best].P) : nlohmann::json(nullptr);
   j["P_history"] = history;
+  j["theta0_trials"] = theta0Spread(trials, scores, scored);
   j["evaluations"] = trials.size();
   j["iterations"] = scores.iterationsRun;
   j["stop_reason"] = scores.stopReason;

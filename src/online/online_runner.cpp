@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace trispace {
 
@@ -38,21 +37,21 @@ class OnlineRunner::Loop {
 
   int steps() const { return steps_; }
 
-  OnlineResult run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress) {
+  OnlineResult run(const VecX& theta, RunRecorder* recorder) {
     start(recorder);
     int k = 0;  // the period: trajectory time k Ts
     for (; k < steps_ && failure_.empty(); ++k) {
       const Seconds wake = wait(k);
       if (stopRequested()) break;
       info_.feedbackValid = takeFeedback() ? 1 : 0;
-      if (!failure_.empty() || robotLost(wake)) break;
+      if (!failure_.empty() || robotLost(wake) || sensorFrozen(wake)) break;
       const StepOutput& out = step_.control(k * Ts_, theta, Ts_);
       sendCommand(out, wake);
       score(k, recorder);
-      if (progress) progress(periods_, steps_);
+      if (settings_.periodsDone) settings_.periodsDone->store(periods_, std::memory_order_relaxed);
     }
     if (!failure_.empty()) safeStop(k);
-    return finish(recorder, progress);
+    return finish(recorder);
   }
 
  private:
@@ -74,6 +73,8 @@ class OnlineRunner::Loop {
     // gap later. The velocity is differenced over half a period at least (docs/online.md).
     step_.estimator().setMinVelocityGap(0.5 * Ts_);
     commander_.reset(run.q0, run.qdot0);
+    watchdog_.reset();
+    command_.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());  // nothing sent yet
     jitter_.clear();
     feedbackAge_.clear();
     failure_.clear();
@@ -100,7 +101,8 @@ class OnlineRunner::Loop {
       advanceRobot(now(0.0));
     }
     t0_ = now(0.0);
-    if (!haveValid_) failure_ = "no valid feedback from the robot within the start-up timeout";
+    if (!haveValid_) failure_.set("no valid feedback from the robot within the start-up timeout");
+    result_.rssStartKb = residentMemoryKb();  // every buffer is there: the loop must not grow it
   }
 
   // Sleeps until period k's deadline; returns the wake-up time. Woken more than a period late (the
@@ -127,7 +129,7 @@ class OnlineRunner::Loop {
 
   bool stopRequested() {
     if (!settings_.stopSignal || !settings_.stopSignal->load()) return false;
-    failure_ = settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT";
+    failure_.set(settings_.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT");
     return true;
   }
 
@@ -137,10 +139,10 @@ class OnlineRunner::Loop {
     bool valid = false;
     while (robot_.next(feedback_)) {
       ++result_.feedback.samples;
-      const FeedbackVerdict verdict = watchdog_.check(feedback_);
+      const FeedbackVerdict verdict = watchdog_.admit(feedback_);
       if (verdict != FeedbackVerdict::Valid) {
         ++result_.feedback.rejected;
-        result_.feedback.lastRejection = feedbackVerdictName(verdict);
+        result_.feedback.lastRejection = verdict;
         continue;
       }
       candidate_ = feedback_;
@@ -152,7 +154,7 @@ class OnlineRunner::Loop {
     const double dt = haveValid_ && f.stamp > lastValidStamp_ ? f.stamp - lastValidStamp_ : Ts_;
     const bool converged = estimator.estimate(f.lengths, f.active, dt);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
-    if (!converged && failure_.empty()) failure_ = kEstimationFailure;
+    if (!converged && failure_.empty()) failure_.set(kEstimationFailure);
     lastValid_ = f;
     lastValidStamp_ = f.stamp;
     lastValidArrival_ = f.arrival;
@@ -161,20 +163,40 @@ class OnlineRunner::Loop {
     return true;
   }
 
-  // The robot is lost when it has been silent for longer than the limit of our own running time:
-  // a period we were not run for (woken late) does not count against the robot.
+  // The robot is lost when it has been silent for longer than the limit of our own running time,
+  // or when its newest sample is that old by its own stamp: a period we were not run for (woken
+  // late) does not count against the robot.
   bool robotLost(Seconds wake) {
     const double age = wake - lastValidArrival_;
     info_.feedbackAgeUs = age * 1e6;
     feedbackAge_.add(std::max(0.0, info_.feedbackAgeUs));
     const double maxAge = settings_.watchdog.maxAgePeriods * Ts_;
-    if (!(age - std::max(0.0, late_) > maxAge + 1e-9)) return false;
+    const double allowance = maxAge + std::max(0.0, late_) + 1e-9;
+    const double stampAge = watchdog_.stampAge(wake);
+    const bool silent = age > allowance, lagging = stampAge > allowance;
+    if (!silent && !lagging) return false;
     if (!stale_) ++result_.feedback.staleEvents;
     stale_ = true;
-    std::ostringstream why;
-    why << "no valid feedback for " << age * 1e3 << " ms (the limit is " << settings_.watchdog.maxAgePeriods
-        << " periods, " << maxAge * 1e3 << " ms)";
-    failure_ = why.str();
+    // %g: as a stream prints it.
+    if (silent)
+      failure_.format("no valid feedback for %g ms (the limit is %g periods, %g ms)", age * 1e3,
+                      settings_.watchdog.maxAgePeriods, maxAge * 1e3);
+    else
+      failure_.format("the robot's stamps lag: its newest sample is %g ms old by its own clock (the limit is %g ms)",
+                      stampAge * 1e3, maxAge * 1e3);
+    return true;
+  }
+
+  // A reading that has not changed while its command moved: a sensor stuck at its last values.
+  bool sensorFrozen(Seconds wake) {
+    const FrozenSensor frozen = watchdog_.frozenSensor(wake, command_.lengths, command_.activePositions);
+    if (frozen.index < 0) return false;
+    if (frozen.index < model_.m)
+      failure_.format("cable %s reads the same for %g s while its command moved %g mm: a frozen sensor",
+                      model_.cables[frozen.index].name.c_str(), frozen.seconds, frozen.moved * 1e3);
+    else
+      failure_.format("active joint %d reads the same for %g s while its command moved %g: a frozen sensor",
+                      frozen.index - model_.m, frozen.seconds, frozen.moved);
     return true;
   }
 
@@ -189,7 +211,7 @@ class OnlineRunner::Loop {
     c.activeEfforts = out.a.tail(model_.p);
     if (setup_.plant.mode == ActuationMode::Length) {
       if (!commander_.command(out.a, Ts_, estimator.q(), estimator.qdot()))
-        failure_ = "the length-mode prediction became non-finite";
+        failure_.set("the length-mode prediction became non-finite");
       c.lengths = commander_.lengths();
       c.rates = commander_.rates();
       c.activePositions = commander_.active();
@@ -207,8 +229,7 @@ class OnlineRunner::Loop {
     c.xDesired = step_.reference().x;
     if (!failure_.empty()) return;
     const SendStatus sent = robot_.send(c);
-    if (sent != SendStatus::Sent)
-      failure_ = std::string("the robot did not take the command (") + sendStatusName(sent) + ")";
+    if (sent != SendStatus::Sent) failure_.format("the robot did not take the command (%s)", sendStatusName(sent));
   }
 
   // What the log and the metrics see: the robot's true pose where it is simulated here, else the
@@ -221,10 +242,8 @@ class OnlineRunner::Loop {
       qTrue_ = step_.estimator().q();
       qdotTrue_ = step_.estimator().qdot();
     }
-    std::string stop = step_.score(k, k * Ts_, qTrue_, qdotTrue_, recorder, &info_);
+    failure_.setIfEmpty(step_.score(k, k * Ts_, qTrue_, qdotTrue_, recorder, &info_));
     periods_ = k + 1;
-    if (failure_.empty()) failure_ = std::move(stop);
-    if (periods_ >= std::max(1, steps_ / 10) && result_.rssStartKb == 0) result_.rssStartKb = residentMemoryKb();
     if (realtime_ && now(deadline_) > deadline_ + Ts_) {
       ++result_.loop.deadlineMisses;
       if (late_ < 0.5 * Ts_) ++result_.loop.overruns;  // our own work took the period, not a late wake
@@ -236,7 +255,7 @@ class OnlineRunner::Loop {
   void safeStop(int k) {
     SafeStopInfo& stop = result_.safeStop;
     stop.triggered = true;
-    stop.reason = failure_;
+    stop.reason = failure_.c_str();
     stop.time = k * Ts_;
     stop.periodsAfterLastFeedback = haveValid_ ? (now(t0_ + k * Ts_) - lastValidArrival_) / Ts_ : kNaN;
     Command& c = command_;
@@ -257,13 +276,13 @@ class OnlineRunner::Loop {
     stopTime_ = k * Ts_;
   }
 
-  OnlineResult finish(RunRecorder* recorder, const OnlineProgress& progress) {
+  OnlineResult finish(RunRecorder* recorder) {
     if (realtime_) leaveRealtime(rt_);
     if (recorder) recorder->end(periods_);
-    if (progress) progress(periods_, steps_);
+    if (settings_.periodsDone) settings_.periodsDone->store(periods_, std::memory_order_relaxed);
     RunResult& run = result_.run;
     run.success = failure_.empty();
-    run.failureReason = failure_;
+    run.failureReason = failure_.c_str();
     run.failureTime = run.success ? kNaN : stopTime_;
     run.metrics = step_.metrics();
     run.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
@@ -274,7 +293,6 @@ class OnlineRunner::Loop {
     loop.feedbackAgeP50Us = feedbackAge_.percentile(0.5);
     loop.feedbackAgeMaxUs = feedbackAge_.max();
     result_.rssEndKb = residentMemoryKb();
-    if (result_.rssStartKb == 0) result_.rssStartKb = result_.rssEndKb;
     return std::move(result_);
   }
 
@@ -295,7 +313,7 @@ class OnlineRunner::Loop {
 
   // One run's state.
   OnlineResult result_;
-  std::string failure_;  // the safe stop's reason; empty while running
+  Reason failure_;  // the safe stop's reason; empty while running
   bool realtime_ = false;
   RealtimeStatus rt_;
   Seconds origin_ = 0.0;
@@ -315,8 +333,6 @@ OnlineRunner::~OnlineRunner() = default;
 
 int OnlineRunner::steps() const { return loop_->steps(); }
 
-OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress) {
-  return loop_->run(theta, recorder, progress);
-}
+OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder) { return loop_->run(theta, recorder); }
 
 }  // namespace trispace

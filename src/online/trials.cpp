@@ -121,24 +121,43 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
   auto advanceRobot = [&](Seconds to) {
     if (online.simulation) online.simulation->advanceTo(to);
   };
-  Feedback fb(model);
+  Feedback fb(model), valid(model);
+  const Watchdog watchdog(model, online.watchdog);
+  // The newest of what arrived that the watchdog accepts: a NaN or impossible sample is no sign of life.
+  auto takeValid = [&] {
+    bool got = false;
+    while (robot.next(fb))
+      if (watchdog.check(fb) == FeedbackVerdict::Valid) {
+        valid = fb;
+        got = true;
+      }
+    return got;
+  };
   ForwardKinematicsSolver fk(model, setup.sensing.fk);
   Data data(model);
-  advanceRobot(now(0.0));
-  bool got = false;
-  while (!got) {
-    while (robot.next(fb)) got = true;  // the newest of what arrived
-    if (got) break;
-    if (!realtime || now(0.0) > online.watchdog.startupTimeout) return kNaN;
-    sleepUntil(monotonicNow() + 1e-3);
-  }
-  VecX qStart = q;  // warm start: the trials end near where they begin
-  if (!fk.solve(fb.lengths, fb.active, qStart).converged && !qStart.allFinite()) return kNaN;
-  const double maxAge = online.watchdog.maxAgePeriods * Ts;
-  Seconds lastArrival = now(0.0);
   Command c(model);
   c.period = Ts;
   c.forces = model.fMin;  // pretension for winches that take a force feed-forward
+  // The move is abandoned: the robot holds where it was last seen (or at the command), told more than once.
+  auto abandon = [&] {
+    c.hold = true;
+    c.lengths = valid.lengths;
+    c.activePositions = valid.active;
+    c.rates.setZero();
+    c.activeRates.setZero();
+    for (int i = 0; i < 3; ++i) robot.send(c);
+    return kNaN;
+  };
+  advanceRobot(now(0.0));
+  while (!takeValid()) {
+    if (!realtime || now(0.0) > online.watchdog.startupTimeout) return kNaN;  // nothing to hold at
+    sleepUntil(monotonicNow() + 1e-3);
+    advanceRobot(now(0.0));
+  }
+  VecX qStart = q;  // warm start: the trials end near where they begin
+  if (!fk.solve(valid.lengths, valid.active, qStart).converged || !qStart.allFinite()) return abandon();
+  const double maxAge = online.watchdog.maxAgePeriods * Ts;
+  Seconds lastArrival = now(0.0);
   VecX qc(model.n), qdc(model.n);
   const int steps = static_cast<int>(std::ceil((duration + settle) / Ts));
   for (int k = 0; k <= steps; ++k) {
@@ -146,11 +165,9 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
     if (realtime) sleepUntil(origin + t);
     const Seconds wake = now(t);
     advanceRobot(wake);
-    if (online.stopSignal && online.stopSignal->load()) return kNaN;
-    bool fresh = false;
-    while (robot.next(fb)) fresh = true;
-    if (fresh) lastArrival = wake;
-    if (wake - lastArrival > maxAge + 1e-9) return kNaN;  // the robot is gone: stop commanding it
+    if (online.stopSignal && online.stopSignal->load()) return abandon();
+    if (takeValid()) lastArrival = wake;
+    if (wake - lastArrival > maxAge + 1e-9) return abandon();  // the robot is gone: stop commanding it
     // The lengths are for the end of this period.
     double sigma = 1.0, dsigma = 0.0;
     if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma);
@@ -165,11 +182,11 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
       c.activeRates[j] = qdc[model.activeDofs[j]];
     }
     c.qEstimate = qc;
-    c.feedbackSourceStamp = fb.sourceStamp;
-    robot.send(c);
+    c.feedbackSourceStamp = valid.sourceStamp;
+    if (robot.send(c) != SendStatus::Sent) return abandon();
   }
   VecX qEnd = q;
-  fk.solve(fb.lengths, fb.active, qEnd);
+  if (!fk.solve(valid.lengths, valid.active, qEnd).converged) return kNaN;
   return (qEnd - q).norm();
 }
 
@@ -201,14 +218,12 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     rec.index = index;
     rec.iteration = iteration;
     rec.theta = theta;
-    // Every trial starts from the start: the first of a fresh session is there already.
-    rec.returnErrorNorm = kNaN;
-    if (index > 0 || ranOne) {
-      rec.returnErrorNorm = returnToStart(setup, robot, online, q0, settings.returnDuration, settings.settleDuration);
-      if (!std::isfinite(rec.returnErrorNorm))
-        throw SessionInterrupted("the robot's feedback was lost (or a stop was requested) during the move back "
-                                 "to the start");
-    }
+    // Every trial, the first included, starts with the same move to the start and settle, so that
+    // all of them begin alike (the first would otherwise start from where the robot settled).
+    rec.returnErrorNorm = returnToStart(setup, robot, online, q0, settings.returnDuration, settings.settleDuration);
+    if (!std::isfinite(rec.returnErrorNorm))
+      throw SessionInterrupted("the robot's feedback was lost (or a stop was requested) during the move back "
+                               "to the start");
     TrialMonitor monitor(callbacks.recorderFor ? callbacks.recorderFor(index) : nullptr);
     monitor.setCables(model.m);
     const OnlineResult r = runner.run(theta, &monitor);

@@ -1,5 +1,6 @@
 #include "trispace/online/watchdog.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -55,12 +56,22 @@ const char* feedbackVerdictName(FeedbackVerdict verdict) {
     case FeedbackVerdict::NonFinite: return "non-finite value";
     case FeedbackVerdict::LengthOutOfRange: return "cable length outside its possible range";
     case FeedbackVerdict::JointOutOfRange: return "active joint outside its range";
+    case FeedbackVerdict::StampNotAdvancing: return "stamp not after the last sample's";
+    case FeedbackVerdict::SequenceNotAdvancing: return "sequence number not after the last sample's";
+    case FeedbackVerdict::ImpossibleJump: return "cable length jumped faster than it can move";
+    case FeedbackVerdict::ClockJump: return "the robot's clock jumped ahead";
   }
   return "unknown";
 }
 
 Watchdog::Watchdog(const Model& model, const WatchdogSettings& settings)
-    : model_(model), settings_(settings), activeMin_(model.p), activeMax_(model.p) {
+    : model_(model),
+      settings_(settings),
+      activeMin_(model.p),
+      activeMax_(model.p),
+      last_(model),
+      changedAt_(model.m + model.p),
+      commandAtChange_(model.m + model.p) {
   lengthMin_ = settings.lengthMin.size() == model.m ? settings.lengthMin : VecX::Zero(model.m);
   lengthMax_ = settings.lengthMax.size() == model.m ? settings.lengthMax : cableLengthBound(model);
   for (int j = 0; j < model.p; ++j) {
@@ -70,6 +81,14 @@ Watchdog::Watchdog(const Model& model, const WatchdogSettings& settings)
     activeMin_[j] = model.qMin[d] - margin;
     activeMax_[j] = model.qMax[d] + margin;
   }
+  reset();
+}
+
+void Watchdog::reset() noexcept {
+  haveLast_ = false;
+  offset_ = 0.0;
+  changedAt_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  commandAtChange_.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
 FeedbackVerdict Watchdog::check(const Feedback& f) const noexcept {
@@ -80,6 +99,51 @@ FeedbackVerdict Watchdog::check(const Feedback& f) const noexcept {
   for (int j = 0; j < model_.p; ++j)
     if (!(f.active[j] >= activeMin_[j] && f.active[j] <= activeMax_[j])) return FeedbackVerdict::JointOutOfRange;
   return FeedbackVerdict::Valid;
+}
+
+FeedbackVerdict Watchdog::admit(const Feedback& f) noexcept {
+  const FeedbackVerdict content = check(f);
+  if (content != FeedbackVerdict::Valid) return content;
+  if (haveLast_) {
+    if (!(f.stamp > last_.stamp)) return FeedbackVerdict::StampNotAdvancing;
+    if (f.sequence != 0 && last_.sequence != 0 && f.sequence <= last_.sequence)
+      return FeedbackVerdict::SequenceNotAdvancing;
+    if ((f.stamp - last_.stamp) - (f.arrival - last_.arrival) > settings_.maxClockJump) return FeedbackVerdict::ClockJump;
+    const double reach = settings_.maxCableSpeed * (f.stamp - last_.stamp);
+    for (int c = 0; c < model_.m; ++c)
+      if (std::abs(f.lengths[c] - last_.lengths[c]) > reach) return FeedbackVerdict::ImpossibleJump;
+  }
+  const int m = model_.m;
+  for (int i = 0; i < m + model_.p; ++i) {
+    const bool changed = !haveLast_ || (i < m ? f.lengths[i] != last_.lengths[i] : f.active[i - m] != last_.active[i - m]);
+    if (!changed) continue;
+    changedAt_[i] = f.arrival;
+    commandAtChange_[i] = std::numeric_limits<double>::quiet_NaN();
+  }
+  // The smallest transport delay seen, which may grow only as fast as the clocks can drift apart.
+  const double delay = f.arrival - f.stamp;
+  offset_ = haveLast_ ? std::min(delay, offset_ + settings_.clockDrift * (f.arrival - last_.arrival)) : delay;
+  last_ = f;
+  haveLast_ = true;
+  return FeedbackVerdict::Valid;
+}
+
+double Watchdog::stampAge(Seconds now) const noexcept {
+  return haveLast_ ? now - (last_.stamp + offset_) : std::numeric_limits<double>::quiet_NaN();
+}
+
+FrozenSensor Watchdog::frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive) noexcept {
+  FrozenSensor frozen;
+  if (!haveLast_ || !(settings_.frozenSensorTime > 0.0)) return frozen;
+  const int m = model_.m;
+  for (int i = 0; i < m + model_.p; ++i) {
+    const double command = i < m ? commandedLengths[i] : commandedActive[i - m];
+    if (std::isnan(commandAtChange_[i])) commandAtChange_[i] = command;  // the command when it last changed
+    const double still = now - changedAt_[i], moved = std::abs(command - commandAtChange_[i]);
+    if (frozen.index < 0 && still > settings_.frozenSensorTime && moved > settings_.frozenSensorMotion)
+      frozen = {i, still, moved};
+  }
+  return frozen;
 }
 
 }  // namespace trispace

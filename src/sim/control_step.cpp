@@ -1,7 +1,6 @@
 #include "trispace/sim/control_step.hpp"
 
 #include <limits>
-#include <sstream>
 
 #include "trispace/dynamics/dynamics.hpp"
 
@@ -41,8 +40,8 @@ const StepOutput& ControlStep::control(double t, const VecX& theta, double Ts) n
   return out_;
 }
 
-std::string ControlStep::score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
-                               const OnlineStepInfo* online) {
+const Reason& ControlStep::score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
+                                 const OnlineStepInfo* online) {
   linkPoses(model_, data_, q);
   operationalPose(model_, data_);
   operationalError(model_, data_, ref_.x, e_);
@@ -61,22 +60,19 @@ std::string ControlStep::score(int k, double t, const VecX& q, const VecX& qdot,
     recorder->record(rec_);
   }
   consecutiveFailures_ = out_.status == StepStatus::Ok ? 0 : consecutiveFailures_ + 1;
-  return runFailure(failure_, q, qdot, e_, consecutiveFailures_, out_.status);
+  runFailure(failure_, q, qdot, e_, consecutiveFailures_, out_.status, stop_);
+  return stop_;
 }
 
-std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
-                       int consecutiveQpFailures, StepStatus status) {
-  if (!q.allFinite() || !qdot.allFinite()) return "the state became non-finite";
+void runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                int consecutiveQpFailures, StepStatus status, Reason& why) noexcept {
+  why.clear();
+  if (!q.allFinite() || !qdot.allFinite()) return why.set("the state became non-finite");
   const double errorNorm = e.norm();
-  if (!(errorNorm <= settings.maxError)) {
-    std::ostringstream s;
-    s << "tracking error " << errorNorm << " passed the bound " << settings.maxError;
-    return s.str();
-  }
+  if (!(errorNorm <= settings.maxError))  // %g: as a stream prints it
+    return why.format("tracking error %g passed the bound %g", errorNorm, settings.maxError);
   if (consecutiveQpFailures >= settings.maxQpFailures)
-    return "the QP failed for " + std::to_string(consecutiveQpFailures) + " consecutive steps (" +
-           stepStatusName(status) + ")";
-  return {};
+    why.format("the QP failed for %d consecutive steps (%s)", consecutiveQpFailures, stepStatusName(status));
 }
 
 }  // namespace trispace

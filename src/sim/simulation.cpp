@@ -39,7 +39,7 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* re
   sensor_.reset(seed);
   int done = 0;
   const int progressEvery = std::max(1, steps_ / 100);
-  std::string failure;
+  Reason failure;
   for (int k = 0; k < steps_; ++k) {
     const double t = k * Ts;
     // Sensing and estimation (the first step starts from the known initial state).
@@ -48,17 +48,16 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* re
         estimator.setExact(plant_.q(), plant_.qdot());
       } else {
         sensor_.measure(plant_.q(), lengths_, active_);
-        if (!estimator.estimate(lengths_, active_, Ts)) failure = kEstimationFailure;
+        if (!estimator.estimate(lengths_, active_, Ts)) failure.set(kEstimationFailure);
       }
     }
     const StepOutput& out = step_.control(t, theta, Ts);
-    std::string stop = step_.score(k, t, plant_.q(), plant_.qdot(), recorder);
+    failure.setIfEmpty(step_.score(k, t, plant_.q(), plant_.qdot(), recorder));
     done = k + 1;
-    if (failure.empty()) failure = std::move(stop);
     if (failure.empty() && k + 1 < steps_ && !plant_.step(out.a, Ts, estimator.q(), estimator.qdot())) {
-      failure = plant_.settings().mode == ActuationMode::Length
-                    ? "plant: the commanded cable lengths could not be reached, or the state became non-finite"
-                    : "plant: the state became non-finite";
+      failure.set(plant_.settings().mode == ActuationMode::Length
+                      ? "plant: the commanded cable lengths could not be reached, or the state became non-finite"
+                      : "plant: the state became non-finite");
     }
     if (!failure.empty()) {
       result.failureTime = t;
@@ -70,7 +69,7 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* re
   if (recorder) recorder->end(done);
 
   result.success = failure.empty();
-  result.failureReason = failure;
+  result.failureReason = failure.c_str();
   if (result.success) result.failureTime = std::numeric_limits<double>::quiet_NaN();
   result.metrics = step_.metrics();
   result.wallTimeS = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();

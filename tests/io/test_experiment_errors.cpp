@@ -309,6 +309,19 @@ TEST(ExperimentFile, PerturbationInLengthModeIsAnError) {
   EXPECT_NE(message.find("mass_scale has no effect in length mode"), std::string::npos) << message;
 }
 
+TEST(ExperimentFile, RobotInertiaMismatchOnIdealCablesInLengthModeIsAnError) {
+  // The same for the robot behind the seam: on ideal cables in length mode it goes where the
+  // lengths put it. With elastic cables, or in force mode, the keys are read.
+  for (const char* key : {"mass_scale=1.2", "inertia_scale=0.8", "com_offset=[0, 0.005, 0]"}) {
+    const std::string message = parseError(kGood, {"plant.mode=length", std::string("robot.mismatch.") + key});
+    EXPECT_NE(message.find("has no effect on this robot"), std::string::npos) << key << ": " << message;
+    EXPECT_NE(message.find("robot.mismatch."), std::string::npos) << key << ": " << message;
+  }
+  EXPECT_NO_THROW(parseExperiment(kGood, kSource, baseDir(),
+                                  {"plant.mode=length", "robot.cables.stiffness=2e4", "robot.mismatch.mass_scale=1.2"}));
+  EXPECT_NO_THROW(parseExperiment(kGood, kSource, baseDir(), {"plant.mode=force", "robot.mismatch.mass_scale=1.2"}));
+}
+
 TEST(ExperimentFile, PredictionStartIsRead) {
   EXPECT_EQ(parseExperiment(kGood, kSource, baseDir(), {"plant.predict_from=command"}).plant.predictFrom,
             PredictionStart::Command);

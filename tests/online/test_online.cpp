@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <iostream>
 #include <random>
 #include <thread>
 
@@ -53,6 +55,26 @@ class FaultyRobot : public Robot {
     if (silentAfter_ >= 0 && inner_sequence_ >= silentAfter_) return false;  // nothing new arrives
     if (!inner_.next(out)) return false;
     inner_sequence_ = static_cast<long long>(out.sequence);
+    if (faultFrom_ > 0 && inner_sequence_ >= faultFrom_) {
+      const long long k = inner_sequence_ - faultFrom_;
+      switch (fault_) {
+        case Fault::StampsFrozen: out.stamp = frozen_.stamp; break;
+        case Fault::StampsBackwards: out.stamp = frozen_.stamp - 1e-3 * static_cast<double>(k + 1); break;
+        case Fault::ValuesFrozen:
+          out.lengths = frozen_.lengths;
+          out.active = frozen_.active;
+          break;
+        case Fault::LengthJump:
+          if (k == 0) out.lengths[0] += 0.08;  // 8 m/s for one sample, within the length's range
+          break;
+        case Fault::ClockJump: out.stamp += 1.0; break;
+        case Fault::SequenceRepeats: out.sequence = frozen_.sequence; break;
+        case Fault::NanBurst: out.lengths.setConstant(std::numeric_limits<double>::quiet_NaN()); break;
+        case Fault::None: break;
+      }
+    } else {
+      frozen_ = out;  // the last sample before the fault
+    }
     last_ = out;  // what the robot measured, before the corruption below
     if (corruptEvery_ > 0 && out.sequence % corruptEvery_ == 0) {
       ++corrupted_;
@@ -72,7 +94,11 @@ class FaultyRobot : public Robot {
     return inner_.send(c);
   }
 
+  enum class Fault { None, StampsFrozen, StampsBackwards, ValuesFrozen, LengthJump, ClockJump, SequenceRepeats, NanBurst };
   SimulatedRobot& inner_;
+  Fault fault_ = Fault::None;
+  long long faultFrom_ = 0;  // the first sample with the fault (sequence numbers count from 1)
+  Feedback frozen_{inner_.plant().truth()};
   Feedback last_;
   long long inner_sequence_ = 0, silentAfter_ = -1, disconnectAfter_ = -1;
   unsigned long long corruptEvery_ = 0;
@@ -174,6 +200,86 @@ TEST(OnlineRunner, ARobotThatCannotTakeACommandIsASafeStop) {
   EXPECT_TRUE(robot.lastHold_);
 }
 
+// A fault from the robot's 101st sample (t = 1 s, the star moving): the run must end in a safe
+// stop that says why, within `periods` of the fault, with the hold sent and the log whole.
+void expectSafeStop(FaultyRobot::Fault fault, const std::string& reason, double periods,
+                    const std::vector<std::string>& overrides = {}) {
+  const Experiment ex = experiment("bmarm_star_row3", overrides);
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.fault_ = fault;
+  robot.faultFrom_ = 101;
+  OnlineRunner runner(ex, robot, asFastAsPossible(&inner));
+  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  const OnlineResult r = runner.run(ex.theta0, &log);
+  ASSERT_TRUE(r.safeStop.triggered) << reason;
+  EXPECT_NE(r.safeStop.reason.find(reason), std::string::npos) << r.safeStop.reason;
+  const double after = (r.safeStop.time - 1.0) / 0.01;  // periods from the fault's first sample
+  EXPECT_GE(after, 0.0) << r.safeStop.reason;
+  EXPECT_LE(after, periods + 1e-9) << r.safeStop.reason;
+  EXPECT_TRUE(robot.lastHold_);
+  EXPECT_EQ(log.rows, r.run.metrics.steps);
+  EXPECT_TRUE(log.a.topRows(log.rows).allFinite());
+  std::cout << "  fault detected " << after << " periods after it began: " << r.safeStop.reason << "\n";
+}
+
+// The limit is 2 periods without a valid sample: the stop comes in the third.
+TEST(OnlineFaults, StampsThatStopAdvancingAreRejectedAndTheRobotIsLost) {
+  expectSafeStop(FaultyRobot::Fault::StampsFrozen, "no valid feedback", 3);
+}
+TEST(OnlineFaults, StampsThatRunBackwardsAreRejectedAndTheRobotIsLost) {
+  expectSafeStop(FaultyRobot::Fault::StampsBackwards, "no valid feedback", 3);
+}
+TEST(OnlineFaults, ARepeatedSequenceNumberIsRejected) {
+  expectSafeStop(FaultyRobot::Fault::SequenceRepeats, "no valid feedback", 3);
+}
+TEST(OnlineFaults, ABurstOfNanIsRejectedAndTheRobotIsLost) {
+  expectSafeStop(FaultyRobot::Fault::NanBurst, "no valid feedback", 3);
+}
+TEST(OnlineFaults, AClockThatJumpsAheadIsRejected) {
+  expectSafeStop(FaultyRobot::Fault::ClockJump, "no valid feedback", 3);
+}
+// Frozen values with advancing stamps while the commands move (the commander predicting from its
+// own last command, as the hardware mode may: the cables follow the reference whatever the sensors
+// say): the default 0.2 s, detected by the period after it has passed. (Predicting from the
+// estimate instead, each command starts from the frozen pose, so the robot stops with its
+// sensor; the tracking bound then ends the run.)
+TEST(OnlineFaults, ASensorStuckAtItsLastValuesIsAFrozenSensor) {
+  // A wide error bound: the simulated robot's true error (which a real robot does not have) would
+  // otherwise end the run first.
+  expectSafeStop(FaultyRobot::Fault::ValuesFrozen, "a frozen sensor", 21 + 2,
+                 {"plant.predict_from=command", "failure.max_error=1"});
+}
+TEST(OnlineFaults, AFrozenSensorCheckCanBeTurnedOff) {
+  const Experiment ex = experiment("bmarm_star_row3", {"plant.predict_from=command", "failure.max_error=1"});
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.fault_ = FaultyRobot::Fault::ValuesFrozen;
+  robot.faultFrom_ = 101;
+  OnlineSettings settings = asFastAsPossible(&inner);
+  settings.watchdog.frozenSensorTime = 0.0;
+  OnlineRunner runner(ex, robot, settings);
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  // Without the check the controller is driven blind until something else gives way (here the
+  // simulated robot, whose cables cannot reach the commands any more, stops sending).
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_EQ(r.safeStop.reason.find("frozen"), std::string::npos) << r.safeStop.reason;
+  EXPECT_GT(r.safeStop.time, 1.0 + 0.21 + 0.01) << r.safeStop.reason;
+}
+// One sample 8 cm off (an encoder glitch) is rejected, and the run goes on.
+TEST(OnlineFaults, AnImpossibleJumpIsRejectedAndTheRunGoesOn) {
+  const Experiment ex = experiment("bmarm_star_row3");
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.fault_ = FaultyRobot::Fault::LengthJump;
+  robot.faultFrom_ = 101;
+  OnlineRunner runner(ex, robot, asFastAsPossible(&inner));
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  EXPECT_TRUE(r.run.success) << r.run.failureReason;
+  EXPECT_EQ(r.feedback.rejected, 1);
+  EXPECT_EQ(r.feedback.lastRejection, FeedbackVerdict::ImpossibleJump);
+}
+
 TEST(OnlineRunner, AStopRequestEndsTheRunCleanly) {
   const Experiment ex = experiment("bmarm_star_row3");
   SimRobot robot(ex);
@@ -181,9 +287,14 @@ TEST(OnlineRunner, AStopRequestEndsTheRunCleanly) {
   OnlineSettings settings = asFastAsPossible(&robot);
   settings.stopSignal = &stop;
   OnlineRunner runner(ex, robot, settings);
-  const OnlineResult r = runner.run(ex.theta0, nullptr, [&](int done, int) {
-    if (done == 123) stop = 2;  // SIGINT
-  });
+  struct StopAt : RunRecorder {  // a signal arriving after period 122
+    explicit StopAt(std::atomic<int>& s) : stop(s) {}
+    void record(const StepRecord& step) override {
+      if (step.k == 122) stop = 2;  // SIGINT
+    }
+    std::atomic<int>& stop;
+  } stopAt(stop);
+  const OnlineResult r = runner.run(ex.theta0, &stopAt);
   ASSERT_TRUE(r.safeStop.triggered);
   EXPECT_EQ(r.safeStop.reason, "stopped by SIGINT");
   EXPECT_EQ(r.run.metrics.steps, 123);
@@ -214,26 +325,74 @@ TEST(OnlineRunner, TheLoopAllocatesNothing) {
   OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
   RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
   (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
-  // The whole run, start to end, with a recorder that only counts.
+  // The whole run, start to end, with a recorder that only counts, and the progress counter on.
+  std::atomic<int> periodsDone{0};
+  OnlineSettings settings = asFastAsPossible(&robot);
+  settings.periodsDone = &periodsDone;
+  OnlineRunner counted(ex, robot, settings);
   struct Counter : RunRecorder {
-    void record(const StepRecord&) override { ++rows; }
+    void record(const StepRecord& step) override {
+      ++rows;
+      if (step.k == 10) at10 = scope->count();
+      if (step.k == 190) at190 = scope->count();
+    }
+    const test::AllocationScope* scope = nullptr;
     int rows = 0;
+    size_t at10 = 0, at190 = 0;
   } counter;
   robot.start(ex);
-  size_t allocations = 0;
-  int steps = 0;
   {
     test::AllocationScope scope;
-    const OnlineResult r = runner.run(ex.theta0, &counter, [&](int done, int) {
-      if (done == 10) allocations = scope.count();
-      if (done == 190) allocations = scope.count() - allocations;
-      steps = done;
-    });
+    counter.scope = &scope;
+    const OnlineResult r = counted.run(ex.theta0, &counter);
     EXPECT_TRUE(r.run.success) << r.run.failureReason;
   }
-  EXPECT_EQ(steps, 200);
+  EXPECT_EQ(periodsDone.load(), 200);
   EXPECT_EQ(counter.rows, 200);
-  EXPECT_EQ(allocations, 0u) << "allocations in 180 periods of the loop";
+  EXPECT_EQ(counter.at190 - counter.at10, 0u) << "allocations in 180 periods of the loop";
+}
+
+// Paced to the wall clock as `run --realtime` is, with the log written by its thread and a progress
+// thread polling the loop's counter: the loop's own thread allocates nothing after its first
+// periods (the counter is the thread's own, so the writer's and the progress thread's do not count).
+TEST(OnlineRunner, ThePacedLoopsThreadAllocatesNothingWithProgressOn) {
+  const Experiment ex = experiment("bmarm_star_row3", {"duration=1"});
+  SimRobot robot(ex);
+  std::atomic<int> periodsDone{0};
+  OnlineSettings settings = asFastAsPossible(&robot);
+  settings.realtime = true;
+  settings.lockMemory = settings.realtimeScheduling = false;
+  settings.periodsDone = &periodsDone;
+  OnlineRunner runner(ex, robot, settings);
+  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
+  AsyncRecorder async(log, *ex.model, 0);
+  struct Counter : RunRecorder {
+    explicit Counter(RunRecorder& inner) : inner(inner) {}
+    void begin(int planned) override { inner.begin(planned); }
+    void record(const StepRecord& step) override {
+      if (step.k == 10) at10 = test::threadAllocationCount();
+      last = test::threadAllocationCount();
+      inner.record(step);
+    }
+    void end(int steps) override { inner.end(steps); }
+    RunRecorder& inner;
+    std::size_t at10 = 0, last = 0;
+  } counter(async);
+  std::atomic<bool> done{false};
+  int polled = 0;
+  std::thread progress([&] {
+    while (!done) {
+      polled = std::max(polled, periodsDone.load(std::memory_order_relaxed));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  const OnlineResult r = runner.run(ex.theta0, &counter);
+  done = true;
+  progress.join();
+  EXPECT_TRUE(r.run.success) << r.run.failureReason;
+  EXPECT_EQ(periodsDone.load(), 100);
+  EXPECT_GT(polled, 0) << "the progress thread saw the counter move";
+  EXPECT_EQ(counter.last - counter.at10, 0u) << "allocations on the loop's thread in periods 10 to 99";
 }
 
 TEST(Watchdog, TheCableLengthBoundHoldsOverTheJointRange) {
@@ -415,7 +574,7 @@ TEST(OnlineCli, MemoryStaysFlatOverALongRun) {
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto summary = nlohmann::json::parse(test::readFile(dir + "/summary.json"));
   EXPECT_EQ(summary["steps"], 30000);
-  const long start = summary["memory"]["rss_kb_at_10_percent"], end = summary["memory"]["rss_kb_at_end"];
+  const long start = summary["memory"]["rss_kb_at_start"], end = summary["memory"]["rss_kb_at_end"];
   EXPECT_GT(start, 0);
   EXPECT_LT(end - start, 1024) << "resident memory grew from " << start << " kB to " << end << " kB";
   // And the log on disk is whole.

@@ -7,6 +7,8 @@
 namespace trispace::test {
 
 std::size_t allocationCount();
+// The allocations made by the calling thread alone.
+std::size_t threadAllocationCount();
 
 // Counts the allocations made while it is alive.
 class AllocationScope {

@@ -26,11 +26,16 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*mallocHook)(cons
 namespace trispace::test {
 namespace {
 std::atomic<std::size_t> g_allocations{0};
-void countAllocation(const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+thread_local std::size_t t_allocations = 0;  // trivial: static TLS, no allocation of its own
+void countAllocation(const volatile void*, std::size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
+}
 void ignoreFree(const volatile void*) {}
 [[maybe_unused]] const int g_hooksInstalled = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
 }  // namespace
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t threadAllocationCount() { return t_allocations; }
 }  // namespace trispace::test
 
 #else
@@ -47,24 +52,31 @@ namespace trispace::test {
 namespace {
 std::atomic<std::size_t> g_allocations{0};
 }
+// Trivial: static TLS of the executable, which needs no allocation of its own.
+thread_local std::size_t t_allocations = 0;
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t threadAllocationCount() { return t_allocations; }
 }  // namespace trispace::test
 
 extern "C" {
 void* malloc(std::size_t size) {
   trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++trispace::test::t_allocations;
   return __libc_malloc(size);
 }
 void* calloc(std::size_t n, std::size_t size) {
   trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++trispace::test::t_allocations;
   return __libc_calloc(n, size);
 }
 void* realloc(void* p, std::size_t size) {
   trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++trispace::test::t_allocations;
   return __libc_realloc(p, size);
 }
 void* memalign(std::size_t alignment, std::size_t size) {
   trispace::test::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++trispace::test::t_allocations;
   return __libc_memalign(alignment, size);
 }
 void* aligned_alloc(std::size_t alignment, std::size_t size) { return memalign(alignment, size); }

@@ -8,7 +8,6 @@
 // bound, QP failures, estimation), or a stop is requested (SIGINT, SIGTERM).
 
 #include <atomic>
-#include <functional>
 #include <string>
 
 #include "trispace/online/realtime.hpp"
@@ -30,6 +29,8 @@ struct OnlineSettings {
   // The robot's simulation, when it runs in this process (robots/sim): the loop advances its time
   // and logs its true pose. Null for a real robot: the log then has the estimate.
   InProcessSimulation* simulation = nullptr;
+  // Progress for another thread to show: the loop stores the periods run (relaxed), nothing else.
+  std::atomic<int>* periodsDone = nullptr;
 };
 
 struct LoopStats {
@@ -47,7 +48,7 @@ struct FeedbackStats {
   long long samples = 0;   // new samples seen
   long long rejected = 0;  // refused by the watchdog
   int staleEvents = 0;     // times the newest valid sample became older than the limit
-  std::string lastRejection;
+  FeedbackVerdict lastRejection = FeedbackVerdict::Valid;  // Valid: none rejected
 };
 
 struct SafeStopInfo {
@@ -63,12 +64,9 @@ struct OnlineResult {
   FeedbackStats feedback;
   SafeStopInfo safeStop;
   bool errorFromGroundTruth = false;  // the pose logged is the robot's true one (simulated robot)
-  long rssStartKb = 0, rssEndKb = 0;  // resident memory after 10 % of the steps and at the end
+  long rssStartKb = 0, rssEndKb = 0;  // resident memory when the loop starts and at the end
   long long logDropped = 0;
 };
-
-// Called every period from the control loop (keep it cheap).
-using OnlineProgress = std::function<void(int step, int total)>;
 
 class OnlineRunner {
  public:
@@ -78,7 +76,7 @@ class OnlineRunner {
   ~OnlineRunner();
   // One trajectory with parameters theta. The recorder receives every step from the loop thread;
   // give it an AsyncRecorder so that writing never delays a period.
-  OnlineResult run(const VecX& theta, RunRecorder* recorder, const OnlineProgress& progress = {});
+  OnlineResult run(const VecX& theta, RunRecorder* recorder);
   int steps() const;
 
  private:

@@ -1,6 +1,6 @@
 #pragma once
 // Trials online (paper Section IX-B): the experiment's trajectory run again and again on a robot,
-// the robot brought back to its start between trials by a smooth joint-space move sent through
+// the robot brought to its start before every trial by a smooth joint-space move sent through
 // the Robot seam (so it works the same over ROS), each trial scored by the performance function
 // of Section VI, and, when learning, theta updated between trials by the experiment's search
 // (optimiseTheta; each theta it asks for is one online trial, one after the other). The online
@@ -73,16 +73,18 @@ Evaluation trialEvaluation(const TrialRecord& trial);
 LearningResult scoreTrials(const std::vector<TrialRecord>& trials, const LearningSettings& learning,
                            const VecX& theta0);
 
-// Runs the session on `robot`, which is at the experiment's start when it begins (or, resuming,
-// wherever the last session left it: it is brought back first). Throws ConfigError when a
-// resumed record does not match the experiment (a different theta asked for).
+// Runs the session on `robot`, wherever it is (every trial begins with the move to the start).
+// Throws ConfigError when a resumed record does not match the experiment (a different theta
+// asked for).
 TrialSessionResult runTrialSession(const RunSetup& setup, const LearningSettings& learning, Robot& robot,
                                    const OnlineSettings& online, const TrialSettings& settings,
                                    const std::vector<TrialRecord>& previous, const TrialCallbacks& callbacks = {});
 
 // Moves the robot from where its feedback says it is to q over `duration` (a minimum-jerk
 // joint-space path, as cable-length commands at the control rate), then holds for `settle`.
-// Returns the estimate's distance to q at the end; NaN when the feedback was lost.
+// Returns the estimate's distance to q at the end; NaN when the move was abandoned (the feedback
+// lost, the start's forward kinematics not converged, a command not taken, a stop requested),
+// after sending a hold three times.
 double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
                      double duration, double settle);
 

@@ -1,8 +1,12 @@
 #pragma once
 // What the online runner accepts from a robot (docs/online.md, "Watchdog and safe stop"): a
 // sample is rejected when any value is non-finite or physically impossible (a cable length
-// outside [0, the longest the cable can be], an active joint far outside its range); the robot
-// is lost when no valid sample has arrived for maxAgePeriods control periods.
+// outside [0, the longest the cable can be], an active joint far outside its range, a length
+// that jumped faster than a cable moves), or when it does not come after the last one (its stamp
+// or sequence number does not advance). The robot is lost when no valid sample has arrived for
+// maxAgePeriods control periods, or when the newest one is that old by its own stamp (the
+// robot's clock offset measured as the run goes, its drift bounded); a sensor is frozen when its
+// reading stays bit-identical while its command moves.
 
 #include "trispace/online/robot.hpp"
 
@@ -14,19 +18,55 @@ struct WatchdogSettings {
   double startupTimeout = 5.0;    // s: how long to wait for the first valid sample
   VecX lengthMin, lengthMax;      // m per cable (empty: 0 and the longest the cable can be)
   double jointMargin = 0.1;       // active joints: accepted within their range widened by this fraction
+  double maxCableSpeed = 5.0;     // m/s: a length that moves faster between two samples is a glitch
+  double clockDrift = 1e-3;       // s/s: how fast the robot's clock may drift from ours
+  double maxClockJump = 0.05;     // s: stamps that run ahead of the arrivals by more: the robot's clock jumped
+  double frozenSensorTime = 0.2;  // s: a reading unchanged this long while its command moves is frozen (0: off)
+  double frozenSensorMotion = 1e-3;  // m (rad for active joints): how far the command must move meanwhile
 };
 
 // An upper bound of each cable's length over every pose within the joint limits (infinite when
 // a prismatic joint on its path is unlimited): the triangle inequality along the link chain.
 VecX cableLengthBound(const Model& model);
 
-enum class FeedbackVerdict { Valid, NonFinite, LengthOutOfRange, JointOutOfRange };
+enum class FeedbackVerdict {
+  Valid,
+  NonFinite,
+  LengthOutOfRange,
+  JointOutOfRange,
+  StampNotAdvancing,     // the stamp is not after the last admitted sample's
+  SequenceNotAdvancing,  // the sequence number is not after the last admitted sample's
+  ImpossibleJump,        // a cable length moved faster than maxCableSpeed since the last sample
+  ClockJump,             // the stamp ran ahead of the arrival by more than maxClockJump
+};
 const char* feedbackVerdictName(FeedbackVerdict verdict);
+
+// A reading that stopped changing while its command moved (frozenSensor).
+struct FrozenSensor {
+  int index = -1;        // cable i, or active joint j as m + j; -1: none
+  double seconds = 0.0;  // how long it has read the same
+  double moved = 0.0;    // how far its command moved meanwhile (m or rad)
+};
 
 class Watchdog {
  public:
   Watchdog(const Model& model, const WatchdogSettings& settings);
+  // A new run: no sample admitted yet.
+  void reset() noexcept;
+  // The sample's content alone: finite, lengths and joints in range.
   FeedbackVerdict check(const Feedback& feedback) const noexcept;
+  // A sample for this run: check(), then that it comes after the last admitted one (stamp,
+  // sequence number when the robot numbers them, no clock jump) and that no length jumped. A valid sample
+  // becomes the last admitted one.
+  FeedbackVerdict admit(const Feedback& feedback) noexcept;
+  // How old the newest admitted sample is at `now` by its own stamp: now - (stamp + offset), the
+  // offset the smallest arrival - stamp seen, allowed to grow at the drift bound (a robot clock
+  // slower than ours); NaN before the first sample.
+  double stampAge(Seconds now) const noexcept;
+  // The first reading unchanged (bit for bit) for frozenSensorTime while its command (the lengths
+  // and active positions last sent) moved more than frozenSensorMotion; index -1 when none.
+  FrozenSensor frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive) noexcept;
+
   const VecX& lengthMin() const { return lengthMin_; }
   const VecX& lengthMax() const { return lengthMax_; }
   const WatchdogSettings& settings() const { return settings_; }
@@ -35,6 +75,12 @@ class Watchdog {
   const Model& model_;
   WatchdogSettings settings_;
   VecX lengthMin_, lengthMax_, activeMin_, activeMax_;
+  // The run's state: the last admitted sample, the clock offset, and per reading (m cables, then
+  // p joints) when it last changed and the command then (NaN: to be taken at the next look).
+  bool haveLast_ = false;
+  Feedback last_;
+  double offset_ = 0.0;
+  VecX changedAt_, commandAtChange_;
 };
 
 }  // namespace trispace

@@ -6,8 +6,7 @@
 // tells it, else the estimate): the tracking error, the run's metrics, the count of consecutive
 // failed steps, and the StepRecord for a recorder. Allocation-free after construction.
 
-#include <string>
-
+#include "trispace/base/reason.hpp"
 #include "trispace/control/controller.hpp"
 #include "trispace/model/data.hpp"
 #include "trispace/sim/estimation.hpp"
@@ -16,10 +15,10 @@
 
 namespace trispace {
 
-// Why a run must stop at this step, or empty: a non-finite state, the tracking error past its
-// bound, or too many consecutive QP failures.
-std::string runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
-                       int consecutiveQpFailures, StepStatus status);
+// Why a run must stop at this step (left empty when it need not): a non-finite state, the
+// tracking error past its bound, or too many consecutive QP failures. Allocation-free.
+void runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
+                int consecutiveQpFailures, StepStatus status, Reason& why) noexcept;
 
 // The reason a run stops when the state estimate failed.
 inline constexpr const char* kEstimationFailure =
@@ -40,9 +39,10 @@ class ControlStep {
   // The reference at trajectory time t and the controller at the estimate, period Ts.
   const StepOutput& control(double t, const VecX& theta, double Ts) noexcept;
   // Scores step k (time t) at the pose (q, qdot): the error, the metrics, the record handed to
-  // `recorder` (with the online columns when given). Returns why the run must stop, or empty.
-  std::string score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
-                    const OnlineStepInfo* online = nullptr);
+  // `recorder` (with the online columns when given). Returns why the run must stop (empty: it
+  // need not), valid until the next score().
+  const Reason& score(int k, double t, const VecX& q, const VecX& qdot, RunRecorder* recorder,
+                      const OnlineStepInfo* online = nullptr);
   RunMetrics metrics() const { return metrics_.finish(); }
 
   const ReactiveController& controller() const { return controller_; }
@@ -65,6 +65,7 @@ class ControlStep {
   MetricsAccumulator metrics_;
   StepRecord rec_;
   int consecutiveFailures_ = 0;
+  Reason stop_;
 };
 
 }  // namespace trispace
