@@ -44,8 +44,9 @@ class OnlineRunner::Loop {
       const Seconds wake = wait(k);
       if (stopRequested()) break;
       info_.feedbackValid = takeFeedback() ? 1 : 0;
-      if (!failure_.empty() || robotLost(wake) || sensorFrozen(wake)) break;
+      if (!failure_.empty() || robotLost(wake)) break;
       const StepOutput& out = step_.control(k * Ts_, theta, Ts_);
+      if (sensorFrozen(wake)) break;  // after control: against this period's reference
       sendCommand(out, wake);
       score(k, recorder);
       if (settings_.periodsDone) settings_.periodsDone->store(periods_, std::memory_order_relaxed);
@@ -189,9 +190,13 @@ class OnlineRunner::Loop {
 
   // A reading that has not changed while its command moved: a sensor stuck at its last values.
   bool sensorFrozen(Seconds wake) {
-    const FrozenSensor frozen = watchdog_.frozenSensor(wake, command_.lengths, command_.activePositions);
-    if (frozen.index < 0) return false;
-    if (frozen.index < model_.m)
+    const FrozenSensor frozen =
+        watchdog_.frozenSensor(wake, command_.lengths, command_.activePositions, step_.reference().x);
+    if (frozen.index == -1) return false;
+    if (frozen.index == FrozenSensor::kEveryReading)
+      failure_.format("every sensor reads the same for %g s while the reference moved %g (m or rad): a frozen sensor",
+                      frozen.seconds, frozen.moved);
+    else if (frozen.index < model_.m)
       failure_.format("cable %s reads the same for %g s while its command moved %g mm: a frozen sensor",
                       model_.cables[frozen.index].name.c_str(), frozen.seconds, frozen.moved * 1e3);
     else

@@ -71,7 +71,8 @@ Watchdog::Watchdog(const Model& model, const WatchdogSettings& settings)
       activeMax_(model.p),
       last_(model),
       changedAt_(model.m + model.p),
-      commandAtChange_(model.m + model.p) {
+      commandAtChange_(model.m + model.p),
+      referenceAtChange_(model.r) {
   lengthMin_ = settings.lengthMin.size() == model.m ? settings.lengthMin : VecX::Zero(model.m);
   lengthMax_ = settings.lengthMax.size() == model.m ? settings.lengthMax : cableLengthBound(model);
   for (int j = 0; j < model.p; ++j) {
@@ -89,6 +90,7 @@ void Watchdog::reset() noexcept {
   offset_ = 0.0;
   changedAt_.setConstant(std::numeric_limits<double>::quiet_NaN());
   commandAtChange_.setConstant(std::numeric_limits<double>::quiet_NaN());
+  referenceAtChange_.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
 FeedbackVerdict Watchdog::check(const Feedback& f) const noexcept {
@@ -119,6 +121,8 @@ FeedbackVerdict Watchdog::admit(const Feedback& f) noexcept {
     if (!changed) continue;
     changedAt_[i] = f.arrival;
     commandAtChange_[i] = std::numeric_limits<double>::quiet_NaN();
+    anyChangedAt_ = f.arrival;
+    referenceAtChange_.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   // The smallest transport delay seen, which may grow only as fast as the clocks can drift apart.
   const double delay = f.arrival - f.stamp;
@@ -132,9 +136,14 @@ double Watchdog::stampAge(Seconds now) const noexcept {
   return haveLast_ ? now - (last_.stamp + offset_) : std::numeric_limits<double>::quiet_NaN();
 }
 
-FrozenSensor Watchdog::frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive) noexcept {
+FrozenSensor Watchdog::frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive,
+                                    const VecX& reference) noexcept {
   FrozenSensor frozen;
   if (!haveLast_ || !(settings_.frozenSensorTime > 0.0)) return frozen;
+  if (referenceAtChange_.hasNaN()) referenceAtChange_ = reference;
+  const double still = now - anyChangedAt_, moved = (reference - referenceAtChange_).cwiseAbs().maxCoeff();
+  if (still > settings_.frozenSensorTime && moved > settings_.frozenSensorMotion)
+    return {FrozenSensor::kEveryReading, still, moved};
   const int m = model_.m;
   for (int i = 0; i < m + model_.p; ++i) {
     const double command = i < m ? commandedLengths[i] : commandedActive[i - m];

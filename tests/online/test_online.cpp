@@ -239,11 +239,14 @@ TEST(OnlineFaults, ABurstOfNanIsRejectedAndTheRobotIsLost) {
 TEST(OnlineFaults, AClockThatJumpsAheadIsRejected) {
   expectSafeStop(FaultyRobot::Fault::ClockJump, "no valid feedback", 3);
 }
-// Frozen values with advancing stamps while the commands move (the commander predicting from its
-// own last command, as the hardware mode may: the cables follow the reference whatever the sensors
-// say): the default 0.2 s, detected by the period after it has passed. (Predicting from the
-// estimate instead, each command starts from the frozen pose, so the robot stops with its
-// sensor; the tracking bound then ends the run.)
+// Frozen values with advancing stamps, the default 0.2 s, detected by the period after it has
+// passed. Predicting from the estimate (the default), each command starts from the frozen pose,
+// so the commands hardly move; but the reference does, and no reading changes.
+TEST(OnlineFaults, EverySensorStuckWhileTheReferenceMovesIsAFrozenSensor) {
+  expectSafeStop(FaultyRobot::Fault::ValuesFrozen, "every sensor reads the same", 21 + 2);
+}
+// Predicting from its own last command (the cables follow the reference whatever the sensors say):
+// the commands move too.
 TEST(OnlineFaults, ASensorStuckAtItsLastValuesIsAFrozenSensor) {
   // A wide error bound: the simulated robot's true error (which a real robot does not have) would
   // otherwise end the run first.

@@ -41,11 +41,13 @@ enum class FeedbackVerdict {
 };
 const char* feedbackVerdictName(FeedbackVerdict verdict);
 
-// A reading that stopped changing while its command moved (frozenSensor).
+// A reading that stopped changing while its command moved, or every reading while the reference
+// moved (frozenSensor).
 struct FrozenSensor {
-  int index = -1;        // cable i, or active joint j as m + j; -1: none
+  int index = -1;        // cable i, or active joint j as m + j; kEveryReading; -1: none
   double seconds = 0.0;  // how long it has read the same
-  double moved = 0.0;    // how far its command moved meanwhile (m or rad)
+  double moved = 0.0;    // how far its command (or, for every reading, the reference) moved meanwhile
+  static constexpr int kEveryReading = -2;
 };
 
 class Watchdog {
@@ -64,8 +66,11 @@ class Watchdog {
   // slower than ours); NaN before the first sample.
   double stampAge(Seconds now) const noexcept;
   // The first reading unchanged (bit for bit) for frozenSensorTime while its command (the lengths
-  // and active positions last sent) moved more than frozenSensorMotion; index -1 when none.
-  FrozenSensor frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive) noexcept;
+  // and active positions last sent) moved more than frozenSensorMotion; or every reading unchanged
+  // that long while the reference (x_d) moved more than frozenSensorMotion (predicting from the
+  // estimate, the commands stay near a frozen pose, but the task goes on); index -1 when none.
+  FrozenSensor frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive,
+                            const VecX& reference) noexcept;
 
   const VecX& lengthMin() const { return lengthMin_; }
   const VecX& lengthMax() const { return lengthMax_; }
@@ -81,6 +86,8 @@ class Watchdog {
   Feedback last_;
   double offset_ = 0.0;
   VecX changedAt_, commandAtChange_;
+  Seconds anyChangedAt_ = 0.0;  // the last sample in which any reading changed...
+  VecX referenceAtChange_;      // ...and the reference then (empty or NaN: to be taken)
 };
 
 }  // namespace trispace
