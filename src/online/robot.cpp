@@ -21,6 +21,7 @@ const char* sendStatusName(SendStatus status) {
   switch (status) {
     case SendStatus::Sent: return "sent";
     case SendStatus::Disconnected: return "disconnected";
+    case SendStatus::NoReceiver: return "nobody takes the commands";
   }
   return "unknown";
 }

@@ -58,6 +58,7 @@ struct Command {
 enum class SendStatus {
   Sent,          // handed to the robot (or its transport)
   Disconnected,  // the robot cannot take commands now (its transport is down)
+  NoReceiver,    // the transport is up but nobody takes the commands (no subscriber)
 };
 const char* sendStatusName(SendStatus status);
 
