@@ -192,13 +192,19 @@ def test_killing_the_robot_triggers_the_safe_stop(ros_env, tmp_path):
     assert "safe stop" in err
     summary = json.load(open(tmp_path / "ros" / "summary.json"))
     stop_info = summary["safe_stop"]
-    assert stop_info["triggered"] and "no valid feedback" in stop_info["reason"]
-    # Stopped after the limit, and at the first period the loop ran after it (a late wake-up of
-    # the loop itself adds its lateness).
+    # Two ways to see a killed robot: its subscription to the commands closes (the adapter then
+    # reports NoReceiver, usually within a few periods), or its feedback stops for the limit.
+    assert stop_info["triggered"], stop_info
     limit = int(LIMIT)
     late = summary["loop"]["jitter_max_us"] / 1e4
-    assert limit < stop_info["periods_after_last_feedback"] <= limit + 1.5 + late, summary["loop"]
-    assert summary["feedback"]["stale_events"] == 1
+    if "nobody takes the commands" in stop_info["reason"]:
+        assert stop_info["periods_after_last_feedback"] <= limit + 1.5 + late, stop_info
+    else:
+        assert "no valid feedback" in stop_info["reason"], stop_info
+        # Stopped after the limit, and at the first period the loop ran after it (a late wake-up
+        # of the loop itself adds its lateness).
+        assert limit < stop_info["periods_after_last_feedback"] <= limit + 1.5 + late, summary["loop"]
+        assert summary["feedback"]["stale_events"] == 1
     # The log is whole up to the stop: every row complete, the last one at the stop.
     rows = read_log(tmp_path / "ros" / "log.csv")
     assert len(rows) == summary["steps"] > 100

@@ -2,6 +2,7 @@
 
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -115,10 +116,13 @@ struct RosRobot::Impl {
   RosRobotSettings settings;
   std::unique_ptr<ros::NodeHandle> nh;
   ros::Subscriber cableSub, jointSub;
-  ros::Publisher cableCmdPub, jointCmdPub, markerPub, tfPub;
+  ros::Publisher cableCmdPub, jointCmdPub, markerPub, tfPub, safeStopPub;
   std::unique_ptr<ros::AsyncSpinner> spinner;
   std::vector<std::string> cableNames, jointNames;
-  std::atomic<double> origin{0.0};
+  // The runner's clock origin (CLOCK_MONOTONIC s). Read and written only on the loop thread
+  // (setClockOrigin, next): the ring keeps raw monotonic times, converted when read, so a sample
+  // never carries the origin of a run it did not belong to.
+  Seconds origin = 0.0;
 
   // Spinner thread -> control loop (every sample, in order), and control loop -> publisher
   // thread (the newest command): wait-free both ways.
@@ -131,13 +135,20 @@ struct RosRobot::Impl {
   sem_t commandPosted;
   std::atomic<bool> stopping{false};
   std::thread publisher;
+  bool holdPublished = false;  // the last value of NS/safe_stop (publisher thread)
+
+  // Kept by the monitor thread, read by send() without a lock or a system call: how many take
+  // NS/cable_commands (ros::Publisher::getNumSubscribers locks), and whether the master answers.
+  std::atomic<int> receivers{0};
+  std::atomic<bool> masterLost{false};
+  std::thread monitor;
 
   Data data;
   std::deque<Vec3> desiredPath, actualPath;
   Seconds lastMarkers = kNoTime;
 
   void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
-    const Seconds arrival = monotonicNow() - origin.load();
+    const Seconds arrival = monotonicNow();  // raw: converted to the runner's clock in next()
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
     Feedback& sample = *slot;
@@ -154,6 +165,7 @@ struct RosRobot::Impl {
     sample.arrival = arrival;
     sample.sourceStamp = stamp;
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
+                                                   // (no stamp: the raw arrival, converted in next())
     sample.sequence = ++sequence;
     feedback.commit();
   }
@@ -161,10 +173,12 @@ struct RosRobot::Impl {
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
     activeLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
     rosByName(jointNames, msg->name, msg->position, activeLatest);
-    activeStamp = monotonicNow() - origin.load();
+    activeStamp = monotonicNow();  // raw, as the cable sample's arrival
   }
 
   void publish(const Command& c) {
+    // The stop first, latched: a robot that (re)connects learns at once whether to hold.
+    if (c.hold != holdPublished) publishSafeStop(c.hold);
     const ros::Time stamp = c.feedbackSourceStamp > 0.0 ? ros::Time(c.feedbackSourceStamp) : ros::Time::now();
     if (model.p > 0)
       jointCmdPub.publish(jointState(stamp, jointNames, c.activePositions, c.activeRates, c.activeEfforts));
@@ -270,6 +284,28 @@ struct RosRobot::Impl {
     tfPub.publish(tf);
   }
 
+  void publishSafeStop(bool hold) {
+    std_msgs::Bool m;
+    m.data = hold;
+    safeStopPub.publish(m);
+    holdPublished = hold;
+  }
+
+  // What send() must know but cannot ask on the loop thread: the number of subscribers to the
+  // commands (every 5 ms) and whether the master is there (every 50 ms; lost after two failed
+  // checks in a row, so one slow answer is not a lost master).
+  void monitorLoop() {
+    int failures = 0;
+    for (long long k = 0; !stopping.load(); ++k) {
+      receivers.store(static_cast<int>(cableCmdPub.getNumSubscribers()));
+      if (k % 10 == 0) {
+        failures = ros::master::check() ? 0 : failures + 1;
+        if (failures >= 2) masterLost.store(true);
+      }
+      sleepUntil(monotonicNow() + 5e-3);
+    }
+  }
+
   void publishLoop() {
     for (;;) {
       while (sem_wait(&commandPosted) != 0 && errno == EINTR) {
@@ -297,11 +333,20 @@ RosRobot::RosRobot(const Model& model, const std::string& ns, const RosRobotSett
         ros::VoidConstPtr(), hints);
   s.cableCmdPub = s.nh->advertise<sensor_msgs::JointState>("cable_commands", 10);
   if (model.p > 0) s.jointCmdPub = s.nh->advertise<sensor_msgs::JointState>("joint_commands", 10);
+  // Latched: the last state (held or not) reaches a robot whenever it subscribes.
+  s.safeStopPub = s.nh->advertise<std_msgs::Bool>("safe_stop", 1, true);
+  s.publishSafeStop(false);
   s.markerPub = s.nh->advertise<visualization_msgs::MarkerArray>("markers", 2);
   s.tfPub = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf", 10);
   s.spinner = std::make_unique<ros::AsyncSpinner>(1);
   s.spinner->start();
   s.publisher = std::thread([this] { impl_->publishLoop(); });
+  // Give the robot's subscription to the commands time to connect (it starts when the master
+  // tells the robot we advertise): until then send() would report NoReceiver.
+  const Seconds waitUntil = monotonicNow() + 2.0;
+  while (s.cableCmdPub.getNumSubscribers() == 0 && monotonicNow() < waitUntil) sleepUntil(monotonicNow() + 0.01);
+  s.receivers.store(static_cast<int>(s.cableCmdPub.getNumSubscribers()));
+  s.monitor = std::thread([this] { impl_->monitorLoop(); });
 }
 
 RosRobot::~RosRobot() {
@@ -309,6 +354,7 @@ RosRobot::~RosRobot() {
   s.stopping = true;
   sem_post(&s.commandPosted);
   if (s.publisher.joinable()) s.publisher.join();  // the last command (a hold) is published first
+  if (s.monitor.joinable()) s.monitor.join();
   ros::Duration(0.05).sleep();                     // let the transport send it before we leave
   s.spinner->stop();
   s.nh->shutdown();
@@ -320,18 +366,30 @@ bool RosRobot::next(Feedback& out) noexcept {
   if (!sample) return false;
   out = *sample;
   s.feedback.release();
+  out.arrival -= s.origin;
+  if (!(out.sourceStamp > 0.0)) out.stamp -= s.origin;
+  out.activeStamp -= s.origin;  // kNoTime stays kNoTime
   return true;
 }
 
 SendStatus RosRobot::send(const Command& c) noexcept {
   Impl& s = *impl_;
-  if (!ros::ok()) return SendStatus::Disconnected;
+  // Published whatever the status: the runner stops on anything but Sent, and its hold must
+  // still go out (the connections to the robot outlive the master; a robot that subscribes late
+  // gets the latched safe_stop).
   s.commands.writeSlot() = c;
   s.commands.publish();
   sem_post(&s.commandPosted);
+  if (!ros::ok() || s.masterLost.load(std::memory_order_relaxed)) return SendStatus::Disconnected;
+  if (s.receivers.load(std::memory_order_relaxed) == 0) return SendStatus::NoReceiver;
   return SendStatus::Sent;
 }
 
-void RosRobot::setClockOrigin(Seconds monotonicOrigin) noexcept { impl_->origin.store(monotonicOrigin); }
+// A new run or trial: samples still queued are from before it, and none may pass for a new one.
+void RosRobot::setClockOrigin(Seconds monotonicOrigin) noexcept {
+  Impl& s = *impl_;
+  s.origin = monotonicOrigin;
+  while (s.feedback.peek()) s.feedback.release();
+}
 
 }  // namespace trispace

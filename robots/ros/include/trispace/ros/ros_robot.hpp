@@ -5,12 +5,14 @@
 //   NS/joint_states   sensor_msgs/JointState  in:  the active joints of an HCDR (rad or m)
 //   NS/cable_commands sensor_msgs/JointState  out: position = lengths, velocity = rates, effort = a*
 //   NS/joint_commands sensor_msgs/JointState  out: the active joints (position, velocity, effort)
+//   NS/safe_stop      std_msgs/Bool (latched) out: true from the safe stop's hold on, false otherwise
 //   NS/markers        visualization_msgs/MarkerArray out: links, cables coloured by tension, paths
 //   /tf               tf2_msgs/TFMessage      out: the links' frames under NS/base
 // Callbacks run on a spinner thread and publishing on a thread of its own; next() and send() in
 // the control loop only copy through a wait-free ring (every sample, online/spsc_ring.hpp) and
 // triple buffer (the newest command) and post a semaphore: no allocation, no lock a
-// lower-priority thread could hold.
+// lower-priority thread could hold. A monitor thread keeps in atomics what send() reports: whether
+// anyone subscribes to the commands (NoReceiver) and whether the master still answers.
 
 #include <memory>
 #include <string>
