@@ -18,7 +18,8 @@ namespace {
 struct VirtualRobotCliOptions {
   std::string experiment, ns = "/trispace", stats;
   std::vector<std::string> overrides;
-  double rate = 0.0, duration = 0.0;
+  double rate = 0.0, duration = 0.0, commandTimeout = 0.25, faultAfter = 1.0;
+  std::string fault;
 };
 
 }  // namespace
@@ -35,6 +36,14 @@ void registerVirtualRobot(CLI::App& app) {
   cmd->add_option("--duration", opts->duration, "Stop after this many seconds (default: until SIGINT or SIGTERM)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--stats", opts->stats, "Write tick, command and latency statistics (JSON) here at exit");
+  cmd->add_option("--command-timeout", opts->commandTimeout,
+                  "Brake where it is after this many seconds without a command (default 0.25; 0: never)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--fault", opts->fault,
+                  "Inject a fault to test the controller's watchdog: values-frozen, stamps-frozen, stamps-backwards, "
+                  "nan, missing-cable, unknown-names, jump, clock-jump, no-subscriber, queued (docs/ros.md)");
+  cmd->add_option("--fault-after", opts->faultAfter, "Seconds after the first command the fault begins (default 1)")
+      ->check(CLI::NonNegativeNumber);
   addOverridesOption(cmd, opts->overrides);
   cmd->callback([opts] {
 #ifdef TRISPACE_WITH_ROS
@@ -44,6 +53,9 @@ void registerVirtualRobot(CLI::App& app) {
     o.rate = opts->rate;
     o.duration = opts->duration;
     o.statsPath = opts->stats;
+    o.commandTimeout = opts->commandTimeout;
+    o.fault = opts->fault;
+    o.faultAfter = opts->faultAfter;
     const StopOnSignals stopOnSignals;
     std::cout << "trispace virtual-robot: " << ex.model->name << " under " << o.ns << " at "
               << (o.rate > 0 ? o.rate : ex.robot.rate) << " Hz" << std::endl;

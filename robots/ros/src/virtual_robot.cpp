@@ -2,7 +2,9 @@
 
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
 
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 
@@ -15,9 +17,31 @@
 
 namespace trispace {
 
+namespace {
+
+enum class Fault { None, ValuesFrozen, StampsFrozen, StampsBackwards, NaN, MissingCable, UnknownNames, Jump,
+                   ClockJump, NoSubscriber, Queued };
+
+}  // namespace
+
+// In the order of Fault, after None.
+const std::vector<std::string>& virtualRobotFaults() {
+  static const std::vector<std::string> names = {"values-frozen", "stamps-frozen", "stamps-backwards", "nan",
+                                                 "missing-cable", "unknown-names", "jump",          "clock-jump",
+                                                 "no-subscriber", "queued"};
+  return names;
+}
+
 VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOptions& options,
                                   const std::atomic<int>& stop) {
   const Model& model = *ex.model;
+  Fault fault = Fault::None;
+  if (!options.fault.empty()) {
+    const auto& names = virtualRobotFaults();
+    const auto it = std::find(names.begin(), names.end(), options.fault);
+    if (it == names.end()) throw ConfigError("virtual-robot --fault " + options.fault + ": unknown fault");
+    fault = static_cast<Fault>(1 + (it - names.begin()));
+  }
   RobotSettings robotSettings = ex.robot;
   if (options.rate > 0.0) robotSettings.rate = options.rate;
   RobotPlant plant(model, ex.plant, ex.sensing, robotSettings);
@@ -38,6 +62,9 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   VecX activePositions = VecX::Zero(model.p), activeEfforts = VecX::Zero(model.p);
   for (int j = 0; j < model.p; ++j) activePositions[j] = plant.q()[model.activeDofs[j]];
   LatencyHistogram latency, jitter;  // latency: the spinner thread's, read after it stops
+  // The controller's safe stop (latched NS/safe_stop): brake, and refuse motion until it is lifted.
+  std::atomic<bool> safeStop{false};
+  std::atomic<double> lastCommandAt{-1.0}, firstCommandAt{-1.0};  // CLOCK_MONOTONIC s
 
   auto onJoints = [&](const sensor_msgs::JointState::ConstPtr& msg) {
     rosByName(jointNames, msg->name, msg->position, activePositions);
@@ -45,6 +72,10 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   };
   auto onCables = [&](const sensor_msgs::JointState::ConstPtr& msg) {
     const ros::Time arrival = ros::Time::now();
+    const Seconds arrivalMono = monotonicNow();
+    lastCommandAt.store(arrivalMono);
+    if (firstCommandAt.load() < 0.0) firstCommandAt.store(arrivalMono);
+    if (safeStop.load()) return;  // held: a command does not move a stopped robot
     Command& incoming = commandBuffer.writeSlot();
     // A command that does not give every cable a length is refused (the last one stays in force).
     incoming.lengths.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -69,6 +100,8 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   ros::Subscriber jointSub;
   if (model.p > 0)
     jointSub = nh.subscribe<sensor_msgs::JointState>("joint_commands", 10, onJoints, ros::VoidConstPtr(), hints);
+  ros::Subscriber safeStopSub = nh.subscribe<std_msgs::Bool>(
+      "safe_stop", 1, [&](const std_msgs::Bool::ConstPtr& msg) { safeStop.store(msg->data); });
   ros::Publisher cablePub = nh.advertise<sensor_msgs::JointState>("cable_states", 10);
   ros::Publisher jointPub;
   if (model.p > 0) jointPub = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
@@ -81,6 +114,26 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   cableMsg.position.resize(model.m);
   jointMsg.name = jointNames;
   jointMsg.position.resize(model.p);
+  // A brake: hold the lengths the winches are at now (and the joints where they are), no motion.
+  Command brake(model);
+  auto applyBrake = [&] {
+    brake.hold = true;
+    brake.lengths = plant.cableLengths();
+    for (int j = 0; j < model.p; ++j) brake.activePositions[j] = plant.q()[model.activeDofs[j]];
+    brake.rates.setZero();
+    brake.forces.setZero();
+    brake.activeRates.setZero();
+    brake.activeEfforts.setZero();
+    brake.targetTime = std::numeric_limits<double>::quiet_NaN();
+    brake.period = plant.tickPeriod();
+    plant.command(brake, plant.time());
+  };
+  bool braked = false, wasStopped = false;
+  // The injected fault's state.
+  bool faultOn = false;
+  ros::Time faultStamp;
+  std::vector<double> frozenCables, frozenJoints;
+  sensor_msgs::JointState faultMsg;
   VirtualRobotStats stats;
   stats.realtimeScheduling = rt.realtimeScheduling;
   const double dt = plant.tickPeriod();
@@ -98,11 +151,23 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
       stats.stopReason = "duration reached";
       break;
     }
-    if (commandBuffer.update()) {
+    const bool stopped = safeStop.load();
+    if (stopped && !wasStopped) ++stats.safeStops;
+    wasStopped = stopped;
+    if (commandBuffer.update() && !stopped) {
       // The target time from the ROS clock to the plant's.
       Command& c = commandBuffer.readSlot();
       if (std::isfinite(c.targetTime)) c.targetTime = plant.time() + (c.targetTime - ros::Time::now().toSec());
       plant.command(c, plant.time());
+      braked = false;
+    }
+    const Seconds lastCommand = lastCommandAt.load();
+    const bool silent = options.commandTimeout > 0.0 && lastCommand >= 0.0 && wake - lastCommand > options.commandTimeout;
+    if ((stopped || silent) && !braked) {
+      applyBrake();
+      braked = true;
+      ++stats.holds;
+      if (!stopped) ++stats.commandTimeouts;
     }
     if (k > 0 && !plant.tick()) {
       stats.stopReason = "the plant failed (commanded lengths unreachable or a non-finite state)";
@@ -120,10 +185,70 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
     if (model.p > 0) {
       jointMsg.header.stamp = now;
       for (int j = 0; j < model.p; ++j) jointMsg.position[j] = sample.active[j];
-      jointPub.publish(jointMsg);  // before the cables: the controller pairs them on the cable message
     }
-    cablePub.publish(cableMsg);
-    ++stats.published;
+    // The fault, from faultAfter s after the first command on ("queued": when the run connects).
+    const Seconds first = firstCommandAt.load();
+    if (fault != Fault::None && !faultOn &&
+        (fault == Fault::Queued ? cablePub.getNumSubscribers() > 0
+                                : first >= 0.0 && wake - first >= options.faultAfter)) {
+      faultOn = true;
+      faultStamp = now;
+      stats.faultBeganS = first >= 0.0 ? wake - first : 0.0;
+      frozenCables = cableMsg.position;
+      frozenJoints = jointMsg.position;
+      if (fault == Fault::NoSubscriber) {
+        cableSub.shutdown();
+        jointSub.shutdown();
+      }
+      if (fault == Fault::Queued) {
+        // Samples from a second before, sent as the run connects, then silence: a driver's queue.
+        for (int i = 0; i < 100; ++i) {
+          cableMsg.header.stamp = now - ros::Duration(1.0 - 1e-3 * i);
+          cablePub.publish(cableMsg);
+        }
+      }
+    }
+    const sensor_msgs::JointState* out = &cableMsg;
+    if (faultOn) {
+      const double since = (now - faultStamp).toSec();
+      switch (fault) {
+        case Fault::ValuesFrozen:
+          cableMsg.position = frozenCables;
+          jointMsg.position = frozenJoints;
+          break;
+        case Fault::StampsFrozen: cableMsg.header.stamp = jointMsg.header.stamp = faultStamp; break;
+        case Fault::StampsBackwards:
+          cableMsg.header.stamp = jointMsg.header.stamp = faultStamp - ros::Duration(since);
+          break;
+        case Fault::NaN:
+          for (double& l : cableMsg.position) l = std::numeric_limits<double>::quiet_NaN();
+          break;
+        case Fault::MissingCable:
+        case Fault::UnknownNames:
+          faultMsg = cableMsg;
+          if (fault == Fault::MissingCable) {
+            faultMsg.name.pop_back();
+            faultMsg.position.pop_back();
+            if (!faultMsg.effort.empty()) faultMsg.effort.pop_back();
+          } else {
+            for (size_t i = 0; i < faultMsg.name.size(); ++i) faultMsg.name[i] = "wire" + std::to_string(i + 1);
+          }
+          out = &faultMsg;
+          break;
+        case Fault::Jump: cableMsg.position[0] += 0.05 + 50.0 * since; break;  // 5 cm per 1 ms sample
+        case Fault::ClockJump:
+          cableMsg.header.stamp = jointMsg.header.stamp = now + ros::Duration(2.0);
+          break;
+        case Fault::NoSubscriber:
+        case Fault::None: break;
+        case Fault::Queued: out = nullptr; break;
+      }
+    }
+    if (model.p > 0 && out) jointPub.publish(jointMsg);  // before the cables: the controller pairs them
+    if (out) {
+      cablePub.publish(*out);
+      ++stats.published;
+    }
     if (monotonicNow() > deadline + dt) ++stats.deadlineMisses;
   }
   leaveRealtime(rt);
@@ -148,6 +273,11 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
                           {"max", toJson(stats.tickJitterMaxUs)}}},
                         {"deadline_misses", stats.deadlineMisses},
                         {"realtime_scheduling", stats.realtimeScheduling},
+                        {"holds", stats.holds},
+                        {"safe_stops", stats.safeStops},
+                        {"command_timeouts", stats.commandTimeouts},
+                        {"fault", options.fault},
+                        {"fault_began_s", stats.faultBeganS},
                         {"stop_reason", stats.stopReason}};
     std::ofstream out(options.statsPath);
     out << j.dump(2) << "\n";
