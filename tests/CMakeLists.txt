@@ -48,6 +48,11 @@ if(TRISPACE_ROS_FOUND AND TRISPACE_ROSCORE)
     COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_online.py)
   set_tests_properties(ros.online PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
     ENVIRONMENT "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Faults injected through ROS (issue 24): one run per fault, about 5 s each.
+  add_test(NAME ros.faults
+    COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_faults.py)
+  set_tests_properties(ros.faults PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
+    ENVIRONMENT "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 else()
   message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
 endif()

@@ -292,13 +292,13 @@ struct RosRobot::Impl {
   }
 
   // What send() must know but cannot ask on the loop thread: the number of subscribers to the
-  // commands (every 5 ms) and whether the master is there (every 50 ms; lost after two failed
+  // commands (every 5 ms) and whether the master is there (every 20 ms; lost after two failed
   // checks in a row, so one slow answer is not a lost master).
   void monitorLoop() {
     int failures = 0;
     for (long long k = 0; !stopping.load(); ++k) {
       receivers.store(static_cast<int>(cableCmdPub.getNumSubscribers()));
-      if (k % 10 == 0) {
+      if (k % 4 == 0) {
         failures = ros::master::check() ? 0 : failures + 1;
         if (failures >= 2) masterLost.store(true);
       }

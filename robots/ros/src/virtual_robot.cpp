@@ -95,11 +95,15 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
     // The command's stamp is that of the feedback it was computed from: feedback -> command.
     if (!msg->header.stamp.isZero()) latency.add((arrival - msg->header.stamp).toSec() * 1e6);
   };
-  ros::Subscriber cableSub =
-      nh.subscribe<sensor_msgs::JointState>("cable_commands", 10, onCables, ros::VoidConstPtr(), hints);
-  ros::Subscriber jointSub;
-  if (model.p > 0)
-    jointSub = nh.subscribe<sensor_msgs::JointState>("joint_commands", 10, onJoints, ros::VoidConstPtr(), hints);
+  ros::Subscriber cableSub, jointSub;
+  auto subscribeCommands = [&] {
+    cableSub = nh.subscribe<sensor_msgs::JointState>("cable_commands", 10, onCables, ros::VoidConstPtr(), hints);
+    if (model.p > 0)
+      jointSub = nh.subscribe<sensor_msgs::JointState>("joint_commands", 10, onJoints, ros::VoidConstPtr(), hints);
+  };
+  // "queued": only after its queue is sent, so that the queue reaches the controller before its
+  // run starts (trispace run waits for a subscriber to its commands before it starts the run).
+  if (fault != Fault::Queued) subscribeCommands();
   ros::Subscriber safeStopSub = nh.subscribe<std_msgs::Bool>(
       "safe_stop", 1, [&](const std_msgs::Bool::ConstPtr& msg) { safeStop.store(msg->data); });
   ros::Publisher cablePub = nh.advertise<sensor_msgs::JointState>("cable_states", 10);
@@ -206,6 +210,8 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
           cableMsg.header.stamp = now - ros::Duration(1.0 - 1e-3 * i);
           cablePub.publish(cableMsg);
         }
+        sleepUntil(monotonicNow() + 0.3);
+        subscribeCommands();
       }
     }
     const sensor_msgs::JointState* out = &cableMsg;
