@@ -2,8 +2,8 @@
 
 Each fault: a roscore of its own, the virtual robot (faults in its feedback or transport come from
 `virtual-robot --fault KIND`, from 1 s after its first command; a robot killed or frozen, and the
-master dying, from signals sent here), an observer node that records when the controller's first
-command and its latched `safe_stop` arrive (CLOCK_MONOTONIC, as the other processes), and the run.
+master dying, from signals sent here), an observer node that records when the controller's latched
+`safe_stop` arrives (CLOCK_MONOTONIC, as the signals' times), and the run.
 For each: exit code 4, a safe stop with the expected reason, the log whole (one row per step), the
 hold sent (`safe_stop` true reached the observer, and the virtual robot braked when it was alive to
 hear it), and the detection time printed: the safe stop's time minus the fault's, in control
@@ -35,19 +35,11 @@ FAULT_AFTER = 1.0  # s after the first command
 FROZEN_TIME = 0.2  # online.frozen_sensor_time's default
 
 OBSERVER = """
-import sys, time, rospy
+import time, rospy
 from std_msgs.msg import Bool
-from sensor_msgs.msg import JointState
 rospy.init_node("fault_observer", anonymous=True, disable_signals=True)
-first = []
-def on_command(m):
-    if not first:
-        first.append(time.monotonic())
-        print("command", first[0], flush=True)
 def on_stop(m):
     print("safe_stop", int(m.data), time.monotonic(), flush=True)
-if sys.argv[1] == "1":
-    rospy.Subscriber("/trispace/cable_commands", JointState, on_command, queue_size=1)
 rospy.Subscriber("/trispace/safe_stop", Bool, on_stop, queue_size=10)
 print("ready", flush=True)
 while True:
@@ -57,45 +49,38 @@ while True:
 RESULTS = {}
 
 
-def start_observer(env, commands=True):
-    proc = subprocess.Popen(["/usr/bin/python3", "-c", OBSERVER, "1" if commands else "0"], env=env,
+# It does not subscribe to the commands: `run` starts once someone does, and that must be the robot.
+def start_observer(env):
+    proc = subprocess.Popen(["/usr/bin/python3", "-c", OBSERVER], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
     assert proc.stdout.readline().strip() == "ready"
     return proc
 
 
 def observed(proc):
-    """(first command's monotonic time or None, monotonic time of the first safe_stop true or None)."""
+    """The monotonic time the first safe_stop true reached the observer, or None."""
     time.sleep(0.3)
     proc.kill()
     out, _ = proc.communicate()
-    first = stop_at = None
     for line in out.splitlines():
         words = line.split()
-        if words[0] == "command":
-            first = float(words[1])
-        elif words[0] == "safe_stop" and words[1] == "1" and stop_at is None:
-            stop_at = float(words[2])
-    return first, stop_at
+        if words[0] == "safe_stop" and words[1] == "1":
+            return float(words[2])
+    return None
 
 
-def fault_case(env, tmp_path, fault=None, inject=None, run_args=(), observe_commands=True):
+def fault_case(env, tmp_path, fault=None, inject=None, run_args=()):
     """Runs the experiment against the virtual robot with `fault` (virtual-robot --fault) or
-    `inject(robot)` (a signal sent here after FAULT_AFTER s of run; returns the monotonic time of
-    the fault). Returns what the checks need."""
+    `inject(robot)` (a signal sent here 2 s after the run is started, about 1 s into its
+    trajectory; returns the monotonic time of the fault). Returns what the checks need."""
     extra = ["--fault", fault, "--fault-after", str(FAULT_AFTER)] if fault else []
     robot, stats_path = start_virtual_robot(env, *extra)
-    observer = start_observer(env, observe_commands)
+    observer = start_observer(env)
     fault_mono = None
     try:
         run = run_online(env, str(tmp_path / "ros"), "--realtime", *run_args)
         if inject:
-            # FAULT_AFTER s after the run's first command (the observer prints it).
-            line = observer.stdout.readline().split()
-            while line and line[0] != "command":  # the latched safe_stop false comes first
-                line = observer.stdout.readline().split()
-            assert line, "the observer saw no command"
-            time.sleep(max(0.0, float(line[1]) + FAULT_AFTER - time.monotonic()))
+            time.sleep(2.0)
             fault_mono = inject(robot)
         out, err = run.communicate(timeout=60)
     finally:
@@ -103,17 +88,17 @@ def fault_case(env, tmp_path, fault=None, inject=None, run_args=(), observe_comm
             os.kill(robot.pid, signal.SIGCONT)  # a frozen robot: let it hear the stop, then stop it
             time.sleep(0.5)
         stop(robot)
-        first_command, stop_seen = observed(observer)
-    if inject and first_command is None:
-        first_command = float(line[1])
+        stop_seen = observed(observer)
     stats = json.load(open(stats_path)) if os.path.exists(stats_path) else None
     summary = json.load(open(tmp_path / "ros" / "summary.json"))
     rows = read_log(tmp_path / "ros" / "log.csv")
-    return run.returncode, out + err, summary, rows, stats, fault_mono, first_command, stop_seen
+    return run.returncode, out + err, summary, rows, stats, fault_mono, stop_seen
 
 
-def check(name, result, reason, bound_periods, robot_alive=True):
-    code, output, summary, rows, stats, fault_mono, first_command, stop_seen = result
+def check(name, result, reason, bound_periods, robot_alive=True, silence=False):
+    """`silence`: the fault is the robot going quiet (killed, frozen), so it began with the last
+    valid sample (`periods_after_last_feedback` is the detection time)."""
+    code, output, summary, rows, stats, fault_mono, stop_seen = result
     stop_info = summary["safe_stop"]
     assert code == 4, output
     assert stop_info["triggered"], stop_info
@@ -125,15 +110,17 @@ def check(name, result, reason, bound_periods, robot_alive=True):
     assert stop_seen is not None, "no safe_stop reached the observer"
     if robot_alive:
         assert stats is not None and stats["safe_stops"] >= 1 and stats["holds"] >= 1, stats
-    # When the fault began: on the runner's clock (trajectory time, which the periods the loop lost
-    # to a freeze do not advance: loop.skipped_periods) and on the wall clock.
-    if fault_mono is None and stats is not None and stats["fault_began_s"] >= 0:
-        fault_t = stats["fault_began_s"]
-        fault_mono = first_command + fault_t if first_command is not None else None
-    else:
-        fault_t = fault_mono - first_command if fault_mono is not None else None
+    # The detection time on the runner's clock: from the virtual robot's fault (its time after its
+    # first command, which is the run's period 0: the run starts only once the robot subscribes)
+    # to the safe stop's trajectory time, which the periods the loop lost to a freeze do not
+    # advance (loop.skipped_periods); for a robot gone silent, from its last valid sample. On the
+    # wall clock: from a fault sent from here to the safe_stop reaching the observer.
+    runner = None
+    if silence:
+        runner = stop_info["periods_after_last_feedback"]
+    elif fault_mono is None and stats is not None and stats["fault_began_s"] > 0:
+        runner = (stop_info["time"] - stats["fault_began_s"]) / PERIOD
     late = (summary["loop"]["jitter_max_us"] or 0.0) / (PERIOD * 1e6)
-    runner = (stop_info["time"] - fault_t) / PERIOD if fault_t is not None else None
     wall = (stop_seen - fault_mono) / PERIOD if fault_mono is not None else None
     RESULTS[name] = (runner, wall, stop_info["periods_after_last_feedback"], late, stop_info["reason"])
     fmt = lambda v: "n/a" if v is None else f"{v:.1f}"
@@ -142,8 +129,9 @@ def check(name, result, reason, bound_periods, robot_alive=True):
           f" the last valid sample; the loop's worst lateness {late:.1f} periods, skipped"
           f" {summary['loop'].get('skipped_periods')}; reason: {stop_info['reason']};"
           f" rejected {summary['feedback']['rejected']} (last: {summary['feedback']['last_rejection']})")
-    if bound_periods is not None and runner is not None:
-        assert runner <= bound_periods + late, (runner, bound_periods, late)
+    measured = runner if runner is not None else wall
+    if bound_periods is not None:
+        assert measured is not None and measured <= bound_periods + late, (runner, wall, bound_periods, late)
 
 
 limit = int(LIMIT)
@@ -157,7 +145,7 @@ def test_robot_killed(ros_env, tmp_path):
     result = fault_case(ros_env, tmp_path, inject=kill)
     # Its subscription closes (NoReceiver, fast) or its feedback stops (the limit).
     check("robot killed (SIGKILL)", result, lambda r: no_valid(r) or "nobody takes the commands" in r,
-          limit + 2, robot_alive=False)
+          limit + 2, robot_alive=False, silence=True)
 
 
 def test_robot_frozen(ros_env, tmp_path):
@@ -165,7 +153,7 @@ def test_robot_frozen(ros_env, tmp_path):
         os.kill(robot.pid, signal.SIGSTOP)
         return time.monotonic()
     result = fault_case(ros_env, tmp_path, inject=freeze)
-    check("robot frozen (SIGSTOP)", result, no_valid, limit + 2)
+    check("robot frozen (SIGSTOP)", result, no_valid, limit + 2, silence=True)
     summary = result[2]
     assert summary["safe_stop"]["periods_after_last_feedback"] > limit
 
@@ -197,8 +185,7 @@ def test_samples_queued_before_the_run(ros_env, tmp_path):
     # The robot sends 100 samples stamped a second old as the run connects, then nothing: they
     # are dropped at the run's start (none may pass for fresh), so the start-up timeout (5 s; the
     # experiment has no online section for --set to change) stops it.
-    # (No observer of the commands: the run waits for the robot's subscription, not the observer's.)
-    result = fault_case(ros_env, tmp_path, fault="queued", observe_commands=False)
+    result = fault_case(ros_env, tmp_path, fault="queued")
     check("samples queued before the run", result, lambda r: r.startswith("no valid feedback"), None)
     summary = result[2]
     # All 100 were queued before the run began (the robot subscribed to the commands only after
@@ -207,7 +194,7 @@ def test_samples_queued_before_the_run(ros_env, tmp_path):
 
 
 def test_nobody_subscribed_to_the_commands(ros_env, tmp_path):
-    result = fault_case(ros_env, tmp_path, fault="no-subscriber", observe_commands=False)
+    result = fault_case(ros_env, tmp_path, fault="no-subscriber")
     check("nobody subscribed to the commands", result, lambda r: "nobody takes the commands" in r, 2)
 
 
@@ -218,7 +205,8 @@ def test_master_dies(ros_env, tmp_path):
         os.kill(int(master.split()[0]), signal.SIGKILL)
         return time.monotonic()
     result = fault_case(ros_env, tmp_path, inject=kill_master)
-    # Checked every 20 ms, lost after two failed checks: up to 4 periods, plus 2.
+    # Checked every 20 ms, lost after two failed checks: up to 4 periods, plus 2 (on the wall
+    # clock, to the observer: the runner cannot see when the master died).
     check("ROS master dies", result, lambda r: "disconnected" in r, 6)
 
 
