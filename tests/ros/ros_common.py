@@ -79,8 +79,8 @@ def stop(proc, sig=signal.SIGINT):
             proc.wait()
 
 
-def run_online(env, out, *extra, **popen):
-    return subprocess.Popen([CLI, "run", STAR, "--robot", "ros", "-o", out, "-q", "--max-feedback-age", LIMIT,
+def run_online(env, out, *extra, limit=LIMIT, **popen):
+    return subprocess.Popen([CLI, "run", STAR, "--robot", "ros", "-o", out, "-q", "--max-feedback-age", limit,
                              *extra], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
 

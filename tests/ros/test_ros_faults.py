@@ -69,7 +69,7 @@ def observed(proc):
     return None
 
 
-def fault_case(env, tmp_path, fault=None, inject=None, run_args=()):
+def fault_case(env, tmp_path, fault=None, inject=None, run_args=(), limit=LIMIT):
     """Runs the experiment against the virtual robot with `fault` (virtual-robot --fault) or
     `inject(robot)` (a signal sent here 2 s after the run is started, about 1 s into its
     trajectory; returns the monotonic time of the fault). Returns what the checks need."""
@@ -78,7 +78,7 @@ def fault_case(env, tmp_path, fault=None, inject=None, run_args=()):
     observer = start_observer(env)
     fault_mono = None
     try:
-        run = run_online(env, str(tmp_path / "ros"), "--realtime", *run_args)
+        run = run_online(env, str(tmp_path / "ros"), "--realtime", *run_args, limit=limit)
         if inject:
             time.sleep(2.0)
             fault_mono = inject(robot)
@@ -169,6 +169,21 @@ def test_rejected_feedback(ros_env, tmp_path, fault):
     # length_max as well, and the others have no verdict of their own: NaN).
     if fault.startswith("stamps-"):
         assert summary["feedback"]["last_rejection"] == "stamp not after the last sample's", summary["feedback"]
+
+
+def test_nan_at_the_default_limit(ros_env, tmp_path):
+    # The watchdog's default, 2 periods, as on hardware. A freeze of this VM longer than that
+    # before the fault stops the run too early (reason "no valid feedback", before the fault's
+    # time): that run says nothing of the fault and is repeated, up to three times.
+    for attempt in range(3):
+        result = fault_case(ros_env, tmp_path / str(attempt), fault="nan", limit="2")
+        summary, stats = result[2], result[4]
+        if summary["safe_stop"]["time"] >= stats["fault_began_s"]:
+            break
+        print(f"\nattempt {attempt}: stopped by the VM before the fault: {summary['safe_stop']}")
+    else:
+        pytest.fail("the VM froze the robot before the fault in three runs")
+    check("nan, default limit (2 periods)", result, no_valid, 2 + 2)
 
 
 def test_values_frozen_with_stamps_advancing(ros_env, tmp_path):
