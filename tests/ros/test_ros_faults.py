@@ -16,9 +16,12 @@ sample) is allowed the limit plus 2 periods plus the loop's own worst wake-up la
 values: `online.frozen_sensor_time`, 0.2 s, plus 2) plus the same lateness. The lateness term is the
 VM's, not ours: it is printed with each result.
 
-Until the core's watchdog checks stamps, sequence numbers, jumps, frozen sensors and the stamps'
-lag (the lead's branch), stamps-frozen, stamps-backwards, jump, values-frozen and clock-jump fail
-here: the run goes on with that feedback, or stops later for another reason.
+Until the core's watchdog checks stamps, jumps, frozen sensors and the stamps' lag (issue 24's
+core, on another branch), stamps-frozen, stamps-backwards, jump, values-frozen and clock-jump fail:
+the run goes on with that feedback, or stops later for another reason. Against that core's work
+in progress (2026-12-20) all but values-frozen passed: in length mode a frozen estimate keeps the
+commands within about 0.5 qdd* Ts^2 (1-2 mm) of the frozen pose, so a check on the commands'
+motion barely sees it, and the run ends 3.4 s later on the tracking error.
 """
 import json
 import os
@@ -192,8 +195,13 @@ def test_values_frozen_with_stamps_advancing(ros_env, tmp_path):
 
 
 def test_robot_clock_jumps(ros_env, tmp_path):
+    # Seen either as samples rejected (their stamps advance 2 s more than their arrivals: no valid
+    # feedback for the limit) or as stamps lagging the clock offset measured at the start; both
+    # take the limit here (250 ms), whichever the loop sees first.
     result = fault_case(ros_env, tmp_path, fault="clock-jump")
-    check("robot's clock jumps 2 s ahead", result, lambda r: "stamps" in r, limit + 2)
+    check("robot's clock jumps 2 s ahead", result, lambda r: "stamps" in r or no_valid(r), limit + 2)
+    feedback = result[2]["feedback"]
+    assert "stamps" in result[2]["safe_stop"]["reason"] or "clock" in (feedback["last_rejection"] or ""), feedback
 
 
 def test_samples_queued_before_the_run(ros_env, tmp_path):
