@@ -26,7 +26,7 @@
 
 #include "trispace/control/manipulability.hpp"
 #include "trispace/model/data.hpp"
-#include "trispace/workspace/linear_program.hpp"
+#include "trispace/qp/linear_program.hpp"
 
 namespace trispace {
 

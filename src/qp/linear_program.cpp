@@ -1,4 +1,4 @@
-#include "trispace/workspace/linear_program.hpp"
+#include "trispace/qp/linear_program.hpp"
 
 namespace trispace {
 
