@@ -43,13 +43,6 @@ VecX orDefault(const VecX& v, int size, double value, const char* name) {
   return v;
 }
 
-// A feasible starting actuation: the smallest cable forces, zero efforts where the bounds allow.
-VecX restingActuation(const Model& model) {
-  VecX a(model.m + model.p);
-  for (int i = 0; i < a.size(); ++i) a[i] = std::min(model.aMax[i], std::max(model.aMin[i], 0.0));
-  return a;
-}
-
 // Rows of operational space s: [first, first + position rows) are positions, then 3 orientation
 // rows unless it is a position space.
 int positionRows(const OperationalSpace& op) {
@@ -58,6 +51,24 @@ int positionRows(const OperationalSpace& op) {
 }
 
 }  // namespace
+
+VecX restingActuation(const Model& model) {
+  VecX a(model.m + model.p);
+  for (int i = 0; i < a.size(); ++i) a[i] = std::min(model.aMax[i], std::max(model.aMin[i], 0.0));
+  return a;
+}
+
+ControllerSettings withSharedDefaults(const Model& model, const ControllerSettings& settings) {
+  if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
+  if (!(settings.pinvEpsilon > 0.0) || !(settings.pinvDamping > 0.0))
+    throw ConfigError("controller.pinv: epsilon and damping must be positive");
+  ControllerSettings s = settings;
+  s.kp = orDefault(settings.kp, model.r, 200.0, "kp");
+  s.kd = orDefault(settings.kd, model.r, 28.0, "kd");
+  s.wq = orDefault(settings.wq, model.n, 1.0, "wq");
+  s.wa = orDefault(settings.wa, model.m + model.p, 1.0, "wa");
+  return s;
+}
 
 Vec3 rotationLog(const Mat3& r) {
   Eigen::Quaterniond q(r);
@@ -84,7 +95,7 @@ void operationalError(const Model& model, const Data& data, const VecX& xDesired
 
 ReactiveController::ReactiveController(const Model& model, const ControllerSettings& settings)
     : model_(model),
-      settings_(settings),
+      settings_(withSharedDefaults(model, settings)),
       data_(model),
       manipulability_(model, true),
       problem_(model.n + model.m + model.p, model.n, 3),
@@ -103,24 +114,11 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
       dy_(VecX::Zero(model.n)),
       qddT_(VecX::Zero(model.n)),
       qddA_(VecX::Zero(model.n)),
-      tmpR_(VecX::Zero(model.r)),
       tmpN_(VecX::Zero(model.n)),
-      Jw_(MatX::Zero(model.r, model.n)),
-      JWJ_(MatX::Zero(model.r, model.r)),
-      jwjLlt_(model.r),
-      jwjWork_(model.r, model.r),
-      jwjVectors_(model.r, model.r),
-      jwjValues_(model.r) {
-  if (model.r == 0) throw ConfigError("controller: the model has no operational space to track");
-  if (!(settings.pinvEpsilon > 0.0) || !(settings.pinvDamping > 0.0))
-    throw ConfigError("controller.pinv: epsilon and damping must be positive");
+      pinv_(model.r, model.n, settings.pinvEpsilon, settings.pinvDamping) {
   if (!(settings.nullSpaceKp >= 0.0) || !(settings.nullSpaceKd >= 0.0) || !std::isfinite(settings.nullSpaceKp) ||
       !std::isfinite(settings.nullSpaceKd))
     throw ConfigError("controller.null_space: kp and kd must be finite and >= 0");
-  settings_.kp = orDefault(settings.kp, model.r, 200.0, "kp");
-  settings_.kd = orDefault(settings.kd, model.r, 28.0, "kd");
-  settings_.wq = orDefault(settings.wq, model.n, 1.0, "wq");
-  settings_.wa = orDefault(settings.wa, model.m + model.p, 1.0, "wa");
   wqInv_ = settings_.wq.cwiseInverse();
 
   if (settings.manipulability.common.enabled) {
@@ -178,20 +176,17 @@ void ReactiveController::reset() {
   lastFeasible_ = restingActuation(model_);
 }
 
-void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta, StepOutput& out) noexcept {
-  const Model& model = model_;
-  Data& d = data_;
-  out.x = d.x;
-  // Errors and the PD law b = xdd_d - Jdot qdot + Kd edot + Kp e (eq 18), row by row; orientation
-  // rows work with rotation vectors and angular velocities (docs/controller.md).
-  operationalError(model, d, ref.x, out.e);
+void operationalPdLaw(const Model& model, const Data& d, const Reference& ref, const VecX& kp, const VecX& kd,
+                      Eigen::Ref<VecX> e, Eigen::Ref<VecX> edot, Eigen::Ref<VecX> b) {
+  // Row by row; orientation rows work with rotation vectors and angular velocities.
+  operationalError(model, d, ref.x, e);
   for (size_t s = 0; s < model.opSpaces.size(); ++s) {
     const OperationalSpace& op = model.opSpaces[s];
     const int start = model.opRowStart[s];
     const int pos = positionRows(op);
     for (int i = start; i < start + pos; ++i) {
-      out.edot[i] = ref.xd[i] - d.Jtask.row(i).dot(d.qdot);
-      b_[i] = ref.xdd[i] - d.Jtaskdot_qdot[i];
+      edot[i] = ref.xd[i] - d.Jtask.row(i).dot(d.qdot);
+      b[i] = ref.xdd[i] - d.Jtaskdot_qdot[i];
     }
     if (op.kind != OpSpaceKind::Position) {
       const int o = start + pos;
@@ -199,44 +194,73 @@ void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta,
       const Mat3 E = eulerXYZRateMatrix(eta);
       const Vec3 wd = E * etaDot;
       const Vec3 wdDot = E * etaDdot + eulerXYZRateMatrixDot(eta, etaDot) * etaDot;
-      out.edot.segment<3>(o) = wd - d.Jtask.middleRows<3>(o) * d.qdot;
-      b_.segment<3>(o) = wdDot - d.Jtaskdot_qdot.segment<3>(o);
+      edot.segment<3>(o) = wd - d.Jtask.middleRows<3>(o) * d.qdot;
+      b.segment<3>(o) = wdDot - d.Jtaskdot_qdot.segment<3>(o);
     }
   }
-  b_ += settings_.kd.cwiseProduct(out.edot) + settings_.kp.cwiseProduct(out.e);
+  b += kd.cwiseProduct(edot) + kp.cwiseProduct(e);
+}
 
-  // Weighted, damped pseudo-inverse: y = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 b (eqs 20, 22).
-  Jw_ = d.Jtask * wqInv_.asDiagonal();
-  JWJ_.noalias() = Jw_.lazyProduct(d.Jtask.transpose());
+DampedPseudoInverse::DampedPseudoInverse(int r, int n, double epsilon, double damping)
+    : epsilon_(epsilon),
+      damping_(damping),
+      Jw_(MatX::Zero(r, n)),
+      JWJ_(MatX::Zero(r, r)),
+      work_(r, r),
+      vectors_(r, r),
+      values_(r),
+      tmp_(VecX::Zero(r)),
+      llt_(r) {}
+
+void DampedPseudoInverse::factor(const MatX& J, const VecX& wInv) noexcept {
+  Jw_ = J * wInv.asDiagonal();
+  JWJ_.noalias() = Jw_.lazyProduct(J.transpose());
   // sigma_min < epsilon exactly when J W^-1 J^T - epsilon^2 I is not positive definite: one small
   // Cholesky decides, and the eigen-decomposition is needed only near a singularity.
-  const double eps2 = settings_.pinvEpsilon * settings_.pinvEpsilon;
-  jwjWork_ = JWJ_;
-  jwjWork_.diagonal().array() -= eps2;
-  jwjLlt_.compute(jwjWork_);
-  if (jwjLlt_.info() != Eigen::Success) {
-    jwjWork_ = JWJ_;
-    symmetricEigen(jwjWork_, jwjValues_, jwjVectors_);
-    const double sigmaMin = std::sqrt(std::max(0.0, jwjValues_[0]));
-    if (sigmaMin < settings_.pinvEpsilon) {
-      const double ratio = sigmaMin / settings_.pinvEpsilon;
-      JWJ_.diagonal().array() += settings_.pinvDamping * settings_.pinvDamping * (1.0 - ratio * ratio);
+  const double eps2 = epsilon_ * epsilon_;
+  work_ = JWJ_;
+  work_.diagonal().array() -= eps2;
+  llt_.compute(work_);
+  if (llt_.info() != Eigen::Success) {
+    work_ = JWJ_;
+    symmetricEigen(work_, values_, vectors_);
+    const double sigmaMin = std::sqrt(std::max(0.0, values_[0]));
+    if (sigmaMin < epsilon_) {
+      const double ratio = sigmaMin / epsilon_;
+      JWJ_.diagonal().array() += damping_ * damping_ * (1.0 - ratio * ratio);
     }
   }
-  jwjLlt_.compute(JWJ_);
-  tmpR_ = b_;
-  jwjLlt_.solveInPlace(tmpR_);
-  y_.noalias() = Jw_.transpose() * tmpR_;
+  llt_.compute(JWJ_);
+}
+
+void DampedPseudoInverse::apply(const VecX& b, VecX& y) noexcept {
+  tmp_ = b;
+  llt_.solveInPlace(tmp_);
+  y.noalias() = Jw_.transpose() * tmp_;
+}
+
+void DampedPseudoInverse::subtractRangePart(const MatX& J, const VecX& v, VecX& out) noexcept {
+  tmp_.noalias() = J * v;
+  llt_.solveInPlace(tmp_);
+  out.noalias() -= Jw_.transpose() * tmp_;
+}
+
+void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta, StepOutput& out) noexcept {
+  const Model& model = model_;
+  Data& d = data_;
+  out.x = d.x;
+  // The PD law b (eq 18), then y = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1 b (eqs 20, 22).
+  operationalPdLaw(model, d, ref, settings_.kp, settings_.kd, out.e, out.edot, b_);
+  pinv_.factor(d.Jtask, wqInv_);
+  pinv_.apply(b_, y_);
   // qdd_T = y + (I - J_W+ J) D y (eq 23), and the null-space stabilisation when it is on.
   dy_ = theta.head(model.n).cwiseProduct(y_);
   if (settings_.nullSpaceKp != 0.0 || settings_.nullSpaceKd != 0.0) {
     dy_.noalias() -= settings_.nullSpaceKd * d.qdot;
     dy_.noalias() -= settings_.nullSpaceKp * (d.q - model.qInitial);
   }
-  tmpR_.noalias() = d.Jtask * dy_;
-  jwjLlt_.solveInPlace(tmpR_);
   qddT_ = y_ + dy_;
-  qddT_.noalias() -= Jw_.transpose() * tmpR_;
+  pinv_.subtractRangePart(d.Jtask, dy_, qddT_);
 }
 
 void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept {
@@ -373,7 +397,7 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   out.minDistance = interference_ ? interference_->state().h : std::numeric_limits<double>::quiet_NaN();
   // A term the QP would receive as NaN or inf is not a QP failure: say what failed, and keep the
   // last feasible actuation.
-  if (jwjLlt_.info() != Eigen::Success || !qddT_.allFinite() || !qddA_.allFinite() || !data_.C.allFinite() ||
+  if (!pinv_.ok() || !qddT_.allFinite() || !qddA_.allFinite() || !data_.C.allFinite() ||
       !data_.G.allFinite() || !data_.B.allFinite() ||
       !problem_.Ain.topRows(problem_.nin).allFinite() || !problem_.bin.head(problem_.nin).allFinite()) {
     warm_ = reducedWarm_ = false;

@@ -11,13 +11,14 @@ ControlStep::ControlStep(const RunSetup& setup)
     : model_(*setup.model),
       trajectory_(*setup.trajectory),
       failure_(setup.run.failure),
-      controller_(model_, setup.controller),
+      controller_(makeController(model_, setup.controller)),
+      reactive_(dynamic_cast<const ReactiveController*>(controller_.get())),
       estimator_(model_, setup.sensing),
       data_(model_),
       ref_(model_.r),
       out_(model_),
       e_(VecX::Zero(model_.r)),
-      metrics_(model_, controller_.interference() != nullptr) {
+      metrics_(model_, controller_->interference() != nullptr) {
   rec_.xd = &ref_.x;
   rec_.x = &data_.x;
   rec_.e = &e_;
@@ -25,11 +26,11 @@ ControlStep::ControlStep(const RunSetup& setup)
   rec_.qdotEst = &estimator_.qdot();
   rec_.qdd = &out_.qdd;
   rec_.a = &out_.a;
-  rec_.pairDistances = controller_.interference() ? &controller_.interference()->pairDistances() : nullptr;
+  rec_.pairDistances = controller_->interference() ? &controller_->interference()->pairDistances() : nullptr;
 }
 
 void ControlStep::reset(const VecX& q0, const VecX& qdot0) {
-  controller_.reset();
+  controller_->reset();
   estimator_.reset(q0, qdot0);
   metrics_.reset();
   consecutiveFailures_ = 0;
@@ -37,7 +38,7 @@ void ControlStep::reset(const VecX& q0, const VecX& qdot0) {
 
 const StepOutput& ControlStep::control(double t, const VecX& theta, double Ts) noexcept {
   trajectory_.evaluate(t, ref_.x, ref_.xd, ref_.xdd);
-  controller_.step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
+  controller_->step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
   return out_;
 }
 

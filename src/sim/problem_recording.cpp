@@ -146,14 +146,23 @@ void RecordedProblem::copyTo(qp::Problem& p) const {
 
 ProblemRecorder::ProblemRecorder(const Simulation& sim, const VecX& theta, std::ostream& out, std::string name,
                                  int firstStep, int count)
-    : sim_(sim), theta_(theta), out_(out), name_(std::move(name)), first_(firstStep), count_(count),
+    : sim_(sim),
+      controller_(sim.reactiveController()),
+      theta_(theta),
+      out_(out),
+      name_(std::move(name)),
+      first_(firstStep),
+      count_(count),
       ref_(sim.model().r) {}
 
 void ProblemRecorder::begin(int plannedSteps) {
   (void)plannedSteps;
+  if (!controller_)
+    throw ConfigError("problem recording: the run's controller is not the tri-space one (control.type), so there "
+                      "is no QP to record");
   const Model& model = sim_.model();
-  const qp::Problem& p = sim_.controller().qpProblem();
-  const qp::Settings& s = sim_.controller().settings().qp;
+  const qp::Problem& p = controller_->qpProblem();
+  const qp::Settings& s = controller_->settings().qp;
   nv_ = p.H.rows();
   neq_ = p.Aeq.rows();
   out_.write(kMagic, sizeof kMagic);
@@ -176,7 +185,7 @@ void ProblemRecorder::begin(int plannedSteps) {
 }
 
 void ProblemRecorder::record(const StepRecord& s) {
-  const qp::Problem& p = sim_.controller().qpProblem();
+  const qp::Problem& p = controller_->qpProblem();
   const bool solved = isQpStatus(s.status);
   // A recording holds one formulation, the header's sizes: a step on which the controller fell
   // back from the reduced QP to the full one (docs/controller.md) is recorded without its QP.

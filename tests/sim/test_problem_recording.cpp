@@ -38,7 +38,7 @@ struct Capture : RunRecorder {
                     s.status == StepStatus::QpMaxIterations || s.status == StepStatus::QpFailed;
     if (qp) {
       step.problem = static_cast<int>(problems.size());
-      problems.push_back(sim.controller().qpProblem());
+      problems.push_back(sim.reactiveController()->qpProblem());
     }
     steps.push_back(step);
   }

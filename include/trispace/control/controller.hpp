@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "trispace/control/avoidance.hpp"
+#include "trispace/control/tension_distribution.hpp"
 #include "trispace/qp/qp.hpp"
 
 namespace trispace {
@@ -28,11 +29,60 @@ Vec3 orientationError(const Vec3& eulerDesired, const Mat3& actual);
 // position rows subtract, orientation rows take orientationError. Allocation-free.
 void operationalError(const Model& model, const Data& data, const VecX& xDesired, Eigen::Ref<VecX> e);
 
+struct Reference;
+// The PD law of eq (18) at the state held in `data` (after updateModel or its kinematic parts):
+// e and edot (orientation rows: rotation vector and angular-velocity error) and
+// b = xdd_d - Jdot qdot + Kd edot + Kp e, with Euler-rate references mapped to angular ones
+// (docs/controller.md). Allocation-free.
+void operationalPdLaw(const Model& model, const Data& data, const Reference& ref, const VecX& kp, const VecX& kd,
+                      Eigen::Ref<VecX> e, Eigen::Ref<VecX> edot, Eigen::Ref<VecX> b);
+
+// The damped weighted pseudo-inverse of eqs (20), (22), J_W+ = W^-1 J^T (J W^-1 J^T + lambda^2 I)^-1,
+// with lambda^2 = damping^2 (1 - (sigma_min / epsilon)^2) when the smallest singular value of
+// J W^-1/2 falls below epsilon, else 0. Sized once (r rows, n columns); allocation-free.
+class DampedPseudoInverse {
+ public:
+  DampedPseudoInverse(int r, int n, double epsilon, double damping);
+  // Factorises at J with W^-1 = diag(wInv).
+  void factor(const MatX& J, const VecX& wInv) noexcept;
+  bool ok() const { return llt_.info() == Eigen::Success; }
+  // y = J_W+ b.
+  void apply(const VecX& b, VecX& y) noexcept;
+  // out -= J_W+ J v: what makes out = y + v the null-space step y + (I - J_W+ J) v.
+  void subtractRangePart(const MatX& J, const VecX& v, VecX& out) noexcept;
+
+ private:
+  double epsilon_, damping_;
+  MatX Jw_, JWJ_, work_, vectors_;
+  VecX values_, tmp_;
+  Eigen::LLT<MatX> llt_;
+};
+
 // Which QP a step solves (docs/controller.md, "The QP over the actuation"): the one over [qdd; a]
 // as eq (25) writes it, the one over a alone with qdd = M^-1 (B a - C - G) eliminated, or
 // whichever the sizes say is cheaper. Both have the same unique minimiser; a reduced QP the solver
 // refuses or cannot finish falls back to the full one whatever the choice.
 enum class QpFormulation { Automatic, Full, Reduced };
+
+// Which controller a run uses (`control.type`): the tri-space one, or a baseline the paper
+// compares against (docs/baselines.md): computed-torque control in joint space or in operational
+// space, each followed by a tension distribution over a = [f; tau].
+enum class ControllerType { TriSpace, ComputedTorqueJoint, ComputedTorqueOperational };
+const char* controllerTypeName(ControllerType type);  // "tri_space", "computed_torque_joint", ...
+bool parseControllerType(const std::string& name, ControllerType& type);
+
+// The computed-torque baselines' own settings; they share kp, kd (the operational PD) and the
+// damped pseudo-inverse (pinvEpsilon, pinvDamping, wq) with the tri-space controller.
+struct ComputedTorqueSettings {
+  DistributionMethod distribution = DistributionMethod::MinTwoNorm;
+  // Joint space: the joint PD qdd_d = qdd_ref + Kd (qdot_ref - qdot) + Kp (q_ref - q) (n each;
+  // empty: 200 and 28 on every joint, the operational defaults).
+  VecX jointKp, jointKd;
+  // The null-space term of the inverse kinematics (joint space) and of the resolved acceleration
+  // (operational space): -kd qdot - kp (q - q_initial) projected into the task's null space.
+  double nullSpaceKp = 10.0;  // 1/s^2
+  double nullSpaceKd = 6.0;   // 1/s
+};
 
 struct ControllerSettings {
   VecX kp, kd;  // r: diagonal PD gains (empty: 200 and 28 on every row, the paper's BMArm gains)
@@ -54,6 +104,8 @@ struct ControllerSettings {
   // L^T L over the cable-driven dofs is a third of a step for a large robot (the 8S neck, n = 24).
   bool monitorManipulability = true;
   QpFormulation qpFormulation = QpFormulation::Automatic;
+  ControllerType type = ControllerType::TriSpace;
+  ComputedTorqueSettings computedTorque;  // the baselines only
   ManipulabilitySettings manipulability;
   InterferenceSettings interference;
   JointLimitSettings jointLimits;
@@ -101,7 +153,31 @@ struct StepOutput {
   double stepTimeUs = 0.0;               // wall time of step()
 };
 
-class ReactiveController {
+// What every loop needs of a controller (sim/control_step.hpp holds one): a step that never
+// throws and allocates nothing, with an actuation always inside the bounds and never NaN.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // One step: q, qdot (estimated), the reference at t_k, the parameters theta and the period Ts.
+  virtual StepStatus step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta, double Ts,
+                          StepOutput& out) noexcept = 0;
+  // Forget warm starts, internal states and the last feasible actuation (a new run).
+  virtual void reset() = 0;
+  virtual const Model& model() const = 0;
+  // The interference term when the controller evaluates one (its distances go to the log).
+  virtual const InterferenceTerm* interference() const { return nullptr; }
+};
+
+// What every controller shares, resolved: kp, kd (r; empty: 200 and 28), wq (n) and wa (m + p)
+// (empty: ones), checked with the pseudo-inverse's settings. Throws ConfigError.
+ControllerSettings withSharedDefaults(const Model& model, const ControllerSettings& settings);
+// A feasible starting actuation: the smallest cable forces, zero efforts where the bounds allow.
+VecX restingActuation(const Model& model);
+
+// The controller `settings.type` names. The Model must outlive it. Throws ConfigError.
+std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings);
+
+class ReactiveController final : public Controller {
  public:
   // The Model must outlive the controller. Throws ConfigError for inconsistent settings.
   ReactiveController(const Model& model, const ControllerSettings& settings);
@@ -109,16 +185,16 @@ class ReactiveController {
   // theta = [d_1..d_n, ln alpha, ln beta] (eq 24); ln beta = -inf switches avoidance off.
   // One step: q, qdot (estimated), the reference at t_k and the control period Ts.
   StepStatus step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta, double Ts,
-                  StepOutput& out) noexcept;
+                  StepOutput& out) noexcept override;
 
   // Forget the warm start and the last feasible actuation (a new run).
-  void reset();
+  void reset() override;
 
-  const Model& model() const { return model_; }
+  const Model& model() const override { return model_; }
   const Data& data() const { return data_; }
   const ControllerSettings& settings() const { return settings_; }
   const std::vector<std::unique_ptr<AvoidanceTerm>>& avoidance() const { return terms_; }
-  const InterferenceTerm* interference() const { return interference_; }
+  const InterferenceTerm* interference() const override { return interference_; }
   // Intermediate quantities of the last step, for diagnostics and tests: the PD law b (eq 18),
   // the tracking target qdd_T (eq 23) and the avoiding acceleration qdd_A (eq 36).
   const VecX& pdLaw() const { return b_; }
@@ -169,11 +245,8 @@ class ReactiveController {
   VecX lastFeasible_;
 
   // Scratch (sized once).
-  VecX wqInv_, b_, y_, dy_, qddT_, qddA_, tmpR_, tmpN_;
-  MatX Jw_, JWJ_;
-  Eigen::LLT<MatX> jwjLlt_;
-  MatX jwjWork_, jwjVectors_;
-  VecX jwjValues_;
+  VecX wqInv_, b_, y_, dy_, qddT_, qddA_, tmpN_;
+  DampedPseudoInverse pinv_;
 };
 
 }  // namespace trispace

@@ -1,11 +1,12 @@
 #pragma once
 // One control step, as every loop runs it (docs/architecture.md): the offline runner against the
 // plant, and the online runner against a robot. The loop hands over a state estimate (through
-// estimator()); the step evaluates the reference, runs the reactive controller, then scores the
+// estimator()); the step evaluates the reference, runs the controller (the tri-space one or a baseline), then scores the
 // step at the pose the loop knows (the plant's true pose offline; online the robot's where it
 // tells it, else the estimate): the tracking error, the run's metrics, the count of consecutive
 // failed steps, and the StepRecord for a recorder. Allocation-free after construction.
 
+#include <memory>
 #include <string>
 
 #include "trispace/control/controller.hpp"
@@ -45,7 +46,10 @@ class ControlStep {
                     const OnlineStepInfo* online = nullptr);
   RunMetrics metrics() const { return metrics_.finish(); }
 
-  const ReactiveController& controller() const { return controller_; }
+  // The controller setup.controller.type names; the tri-space one, when it is that, for what only
+  // it has (its QP, for problem recordings), else null.
+  const Controller& controller() const { return *controller_; }
+  const ReactiveController* reactiveController() const { return reactive_; }
   const StepOutput& output() const { return out_; }
   const Reference& reference() const { return ref_; }
   // The pose and the error of the last score().
@@ -56,7 +60,8 @@ class ControlStep {
   const Model& model_;
   const Trajectory& trajectory_;
   FailureSettings failure_;
-  ReactiveController controller_;
+  std::unique_ptr<Controller> controller_;
+  const ReactiveController* reactive_;
   StateEstimator estimator_;
   Data data_;
   Reference ref_;

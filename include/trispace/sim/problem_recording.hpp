@@ -70,6 +70,8 @@ struct ProblemRecording {
 // the same theta. Not for the real-time path: it allocates and writes as it goes.
 class ProblemRecorder : public RunRecorder {
  public:
+  // begin() throws ConfigError when the simulation's controller is not the tri-space one (a
+  // baseline solves no QP of this form).
   ProblemRecorder(const Simulation& sim, const VecX& theta, std::ostream& out, std::string name = {},
                   int firstStep = 0, int count = -1);
   void begin(int plannedSteps) override;
@@ -81,6 +83,7 @@ class ProblemRecorder : public RunRecorder {
 
  private:
   const Simulation& sim_;
+  const ReactiveController* controller_;  // null for a baseline
   VecX theta_;
   std::ostream& out_;
   std::string name_;

@@ -45,7 +45,8 @@ class Simulation {
 
   const Model& model() const { return *setup_.model; }
   const Trajectory& trajectory() const { return *setup_.trajectory; }
-  const ReactiveController& controller() const { return step_.controller(); }
+  const Controller& controller() const { return step_.controller(); }
+  const ReactiveController* reactiveController() const { return step_.reactiveController(); }
   const RunSettings& settings() const { return setup_.run; }
   int steps() const { return steps_; }
 

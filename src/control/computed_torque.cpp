@@ -1,0 +1,192 @@
+#include "trispace/control/computed_torque.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "trispace/dynamics/dynamics.hpp"
+
+namespace trispace {
+
+namespace {
+
+VecX jointGain(const VecX& v, int n, double value, const char* name) {
+  if (v.size() == 0) return VecX::Constant(n, value);
+  if (v.size() != n || !v.allFinite() || (v.array() <= 0.0).any())
+    throw ConfigError(std::string("controller.computed_torque.") + name + ": expected " + std::to_string(n) +
+                      " positive finite values");
+  return v;
+}
+
+StepStatus stepStatusOf(DistributionStatus s) {
+  switch (s) {
+    case DistributionStatus::Optimal: return StepStatus::Ok;
+    case DistributionStatus::Infeasible:
+    case DistributionStatus::OutOfBounds: return StepStatus::QpInfeasible;
+    case DistributionStatus::MaxIterations: return StepStatus::QpMaxIterations;
+    case DistributionStatus::RankDeficient: return StepStatus::NumericalFailure;
+    case DistributionStatus::InvalidInput: return StepStatus::QpFailed;
+  }
+  return StepStatus::QpFailed;
+}
+
+}  // namespace
+
+ComputedTorqueController::ComputedTorqueController(const Model& model, const ControllerSettings& settings)
+    : model_(model),
+      settings_(withSharedDefaults(model, settings)),
+      joint_(settings.type == ControllerType::ComputedTorqueJoint),
+      data_(model),
+      ikData_(model),
+      pinv_(model.r, model.n, settings.pinvEpsilon, settings.pinvDamping),
+      manipulability_(model, true),
+      distribution_(makeTensionDistribution(settings.computedTorque.distribution, model)),
+      qRef_(VecX::Zero(model.n)),
+      qdRef_(VecX::Zero(model.n)),
+      qddRef_(VecX::Zero(model.n)),
+      qddD_(VecX::Zero(model.n)),
+      wrench_(VecX::Zero(model.n)),
+      b_(VecX::Zero(model.r)),
+      eIk_(VecX::Zero(model.r)),
+      edotIk_(VecX::Zero(model.r)),
+      y_(VecX::Zero(model.r)),
+      v_(VecX::Zero(model.n)),
+      a_(VecX::Zero(model.m + model.p)),
+      lastFeasible_(restingActuation(model)) {
+  if (settings.type != ControllerType::ComputedTorqueJoint && settings.type != ControllerType::ComputedTorqueOperational)
+    throw ConfigError("controller: ComputedTorqueController needs a computed-torque control.type");
+  ComputedTorqueSettings& ct = settings_.computedTorque;
+  if (!(ct.nullSpaceKp >= 0.0) || !(ct.nullSpaceKd >= 0.0) || !std::isfinite(ct.nullSpaceKp) ||
+      !std::isfinite(ct.nullSpaceKd))
+    throw ConfigError("controller.computed_torque.null_space: kp and kd must be finite and >= 0");
+  ct.jointKp = jointGain(ct.jointKp, model.n, 200.0, "joint_kp");
+  ct.jointKd = jointGain(ct.jointKd, model.n, 28.0, "joint_kd");
+  wqInv_ = settings_.wq.cwiseInverse();
+}
+
+void ComputedTorqueController::reset() {
+  started_ = false;
+  distribution_->reset();
+  manipulability_.resetWarmStart();
+  lastFeasible_ = restingActuation(model_);
+  lastDistribution_ = DistributionStatus::Optimal;
+}
+
+void ComputedTorqueController::nullSpaceStep(const Data& d, VecX& qdd) noexcept {
+  // qdd += (I - J+ J) v, v = -kd qdot - kp (q - q_initial), with J+ factorised at d.
+  const ComputedTorqueSettings& ct = settings_.computedTorque;
+  v_.noalias() = -ct.nullSpaceKd * d.qdot;
+  v_.noalias() -= ct.nullSpaceKp * (d.q - model_.qInitial);
+  qdd += v_;
+  pinv_.subtractRangePart(d.Jtask, v_, qdd);
+}
+
+void ComputedTorqueController::fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept {
+  out.status = status;
+  out.a = lastFeasible_.cwiseMax(model_.aMin).cwiseMin(model_.aMax);
+  if (modelValid) {
+    forwardDynamics(model_, data_, out.a, out.qdd);
+    if (!out.qdd.allFinite()) out.qdd.setZero();
+  } else {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.qdd.setZero();
+    out.e.setConstant(nan);
+    out.edot.setConstant(nan);
+    out.x.setConstant(nan);
+    out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
+  }
+}
+
+StepStatus ComputedTorqueController::step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta,
+                                          double Ts, StepOutput& out) noexcept {
+  (void)theta;  // the baselines have no learnable parameters
+  const auto start = std::chrono::steady_clock::now();
+  const Model& model = model_;
+  const int n = model.n, na = model.m + model.p;
+  out.hardRows = 0;
+  out.hardRowMask = 0;
+  out.qpIterations = 0;
+  out.activeBounds = 0;
+  auto finish = [&](StepStatus status) {
+    out.status = status;
+    out.stepTimeUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    return status;
+  };
+  if (out.qdd.size() != n || out.a.size() != na || out.e.size() != model.r || out.edot.size() != model.r ||
+      out.x.size() != model.r)
+    return finish(StepStatus::InvalidInput);
+  const bool finite = q.size() == n && qdot.size() == n && ref.x.size() == model.r && ref.xd.size() == model.r &&
+                      ref.xdd.size() == model.r && q.allFinite() && qdot.allFinite() && ref.x.allFinite() &&
+                      ref.xd.allFinite() && ref.xdd.allFinite() && std::isfinite(Ts) && Ts > 0.0;
+  if (!finite) {
+    fallback(StepStatus::InvalidInput, false, out);
+    return finish(StepStatus::InvalidInput);
+  }
+  updateModel(model, data_, q, qdot);
+  if (!data_.M.allFinite() || !data_.x.allFinite() || data_.Mllt.info() != Eigen::Success) {
+    fallback(StepStatus::InvalidInput, false, out);
+    return finish(StepStatus::InvalidInput);
+  }
+  out.x = data_.x;
+  operationalPdLaw(model, data_, ref, settings_.kp, settings_.kd, out.e, out.edot, b_);
+
+  if (joint_) {
+    // Second-order inverse kinematics at the reference state, then the joint PD around it.
+    if (!started_) {
+      qRef_ = q;
+      qdRef_ = qdot;
+      started_ = true;
+    }
+    linkPoses(model, ikData_, qRef_);
+    linkVelocities(model, ikData_, qdRef_);
+    operationalPose(model, ikData_);
+    operationalJacobian(model, ikData_);
+    operationalBias(model, ikData_);
+    operationalPdLaw(model, ikData_, ref, settings_.kp, settings_.kd, eIk_, edotIk_, y_);
+    pinv_.factor(ikData_.Jtask, wqInv_);
+    pinv_.apply(y_, qddRef_);
+    nullSpaceStep(ikData_, qddRef_);
+    const ComputedTorqueSettings& ct = settings_.computedTorque;
+    qddD_ = qddRef_;
+    qddD_ += ct.jointKd.cwiseProduct(qdRef_ - qdot);
+    qddD_ += ct.jointKp.cwiseProduct(qRef_ - q);
+    // The reference moves on over one period (semi-implicit Euler).
+    qdRef_ += Ts * qddRef_;
+    qRef_ += Ts * qdRef_;
+  } else {
+    // Resolved acceleration: J qdd_d = b at the estimate, the null space stabilised.
+    pinv_.factor(data_.Jtask, wqInv_);
+    pinv_.apply(b_, qddD_);
+    nullSpaceStep(data_, qddD_);
+  }
+  // The generalized force the actuation must produce: B a = M qdd_d + C + G.
+  wrench_.noalias() = data_.M * qddD_;
+  wrench_ += data_.C;
+  wrench_ += data_.G;
+  out.manipulability = settings_.monitorManipulability ? manipulability_.evaluate(model, data_, false)
+                                                       : std::numeric_limits<double>::quiet_NaN();
+  out.minDistance = std::numeric_limits<double>::quiet_NaN();
+  if (!pinv_.ok() || !qddD_.allFinite() || !wrench_.allFinite() || !data_.B.allFinite() ||
+      (joint_ && (!qRef_.allFinite() || !qdRef_.allFinite()))) {
+    if (joint_) started_ = false;  // start the reference again from the next estimate
+    fallback(StepStatus::NumericalFailure, true, out);
+    return finish(StepStatus::NumericalFailure);
+  }
+  lastDistribution_ = distribution_->solve(data_.B, wrench_, a_);
+  if (lastDistribution_ == DistributionStatus::Optimal) {
+    out.a = a_;
+    lastFeasible_ = a_;
+    forwardDynamics(model, data_, out.a, out.qdd);
+    out.status = StepStatus::Ok;
+    for (int i = 0; i < na; ++i)
+      if (out.a[i] <= model.aMin[i] || out.a[i] >= model.aMax[i]) ++out.activeBounds;
+  } else {
+    fallback(stepStatusOf(lastDistribution_), true, out);
+  }
+  out.gt = (out.qdd - qddD_).squaredNorm();
+  out.gf = out.a.dot(settings_.wa.cwiseProduct(out.a));
+  out.ga = 0.0;
+  return finish(out.status);
+}
+
+}  // namespace trispace
