@@ -1,5 +1,5 @@
-// The `control:` section of an experiment file: the reactive controller's gains, avoidance terms
-// and QP settings.
+// The `control:` section of an experiment file: which controller (`type`), the reactive
+// controller's gains, avoidance terms and QP settings, and the computed-torque baselines'.
 #include "experiment_sections.hpp"
 
 #include <algorithm>
@@ -79,8 +79,35 @@ void readInterference(const YamlNode& node, const Model& model, InterferenceSett
 
 void readController(const YamlNode& node, const Model& model, Experiment& ex) {
   node.allowKeys({"frequency", "kp", "kd", "alpha", "beta", "d", "wq", "wa", "pinv", "null_space",
-                  "monitor_manipulability", "manipulability", "interference", "joint_limits", "qp"});
+                  "monitor_manipulability", "manipulability", "interference", "joint_limits", "qp", "type",
+                  "computed_torque"});
   ControllerSettings& c = ex.controller;
+  if (node.has("type")) {
+    const std::string t = node["type"].asString();
+    if (!parseControllerType(t, c.type))
+      node["type"].fail("unknown controller type '" + t +
+                        "' (expected tri_space, computed_torque_joint or computed_torque_operational)");
+  }
+  if (node.has("computed_torque")) {
+    const YamlNode ct = node["computed_torque"];
+    ct.allowKeys({"distribution", "joint_kp", "joint_kd", "null_space"});
+    ComputedTorqueSettings& s = c.computedTorque;
+    if (ct.has("distribution")) {
+      const std::string d = ct["distribution"].asString();
+      if (!parseDistributionMethod(d, s.distribution))
+        ct["distribution"].fail("unknown tension distribution '" + d +
+                                "' (expected min_2_norm, min_1_norm, min_inf_norm, closed_form, "
+                                "improved_closed_form or puncture)");
+    }
+    if (ct.has("joint_kp")) s.jointKp = readPerRow(ct["joint_kp"], model.n);
+    if (ct.has("joint_kd")) s.jointKd = readPerRow(ct["joint_kd"], model.n);
+    if (ct.has("null_space")) {
+      const YamlNode ns = ct["null_space"];
+      ns.allowKeys({"kp", "kd"});
+      if (ns.has("kp")) s.nullSpaceKp = ns["kp"].asNonNegative();
+      if (ns.has("kd")) s.nullSpaceKd = ns["kd"].asNonNegative();
+    }
+  }
   if (node.has("frequency")) ex.run.frequency = node["frequency"].asPositive();
   if (node.has("kp")) c.kp = readPerRow(node["kp"], model.r);
   if (node.has("kd")) c.kd = readPerRow(node["kd"], model.r);

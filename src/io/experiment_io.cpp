@@ -217,7 +217,7 @@ ControlSection parseControlSection(const std::string& text, const std::string& s
     if (!root.isMap()) root.fail("expected a mapping of control settings (kp, kd, alpha, beta, ...)");
     readController(root, model, ex);
     try {
-      (void)ReactiveController(model, ex.controller);  // settings only the assembled controller can check
+      (void)makeController(model, ex.controller);  // settings only the assembled controller can check
     } catch (const ConfigError& e) {
       root.fail(e.message());
     }
