@@ -82,19 +82,7 @@ void ComputedTorqueController::nullSpaceStep(const Data& d, VecX& qdd) noexcept 
 }
 
 void ComputedTorqueController::fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept {
-  out.status = status;
-  out.a = lastFeasible_.cwiseMax(model_.aMin).cwiseMin(model_.aMax);
-  if (modelValid) {
-    forwardDynamics(model_, data_, out.a, out.qdd);
-    if (!out.qdd.allFinite()) out.qdd.setZero();
-  } else {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    out.qdd.setZero();
-    out.e.setConstant(nan);
-    out.edot.setConstant(nan);
-    out.x.setConstant(nan);
-    out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
-  }
+  fallbackActuation(model_, data_, lastFeasible_, status, modelValid, out);
 }
 
 StepStatus ComputedTorqueController::step(const VecX& q, const VecX& qdot, const Reference& ref, const VecX& theta,
@@ -102,28 +90,14 @@ StepStatus ComputedTorqueController::step(const VecX& q, const VecX& qdot, const
   (void)theta;  // the baselines have no learnable parameters
   const auto start = std::chrono::steady_clock::now();
   const Model& model = model_;
-  const int n = model.n, na = model.m + model.p;
-  out.hardRows = 0;
-  out.hardRowMask = 0;
-  out.qpIterations = 0;
-  out.activeBounds = 0;
-  auto finish = [&](StepStatus status) {
-    out.status = status;
-    out.stepTimeUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    return status;
-  };
-  if (out.qdd.size() != n || out.a.size() != na || out.e.size() != model.r || out.edot.size() != model.r ||
-      out.x.size() != model.r)
-    return finish(StepStatus::InvalidInput);
-  const bool finite = q.size() == n && qdot.size() == n && ref.x.size() == model.r && ref.xd.size() == model.r &&
-                      ref.xdd.size() == model.r && q.allFinite() && qdot.allFinite() && ref.x.allFinite() &&
-                      ref.xd.allFinite() && ref.xdd.allFinite() && std::isfinite(Ts) && Ts > 0.0;
-  if (!finite) {
+  const int na = model.m + model.p;
+  auto finish = [&](StepStatus status) { return finishStep(start, status, out); };
+  if (!beginStep(model, out)) return finish(StepStatus::InvalidInput);
+  if (!validStepInputs(model, q, qdot, ref, Ts)) {
     fallback(StepStatus::InvalidInput, false, out);
     return finish(StepStatus::InvalidInput);
   }
-  updateModel(model, data_, q, qdot);
-  if (!data_.M.allFinite() || !data_.x.allFinite() || data_.Mllt.info() != Eigen::Success) {
+  if (!updateModelChecked(model, data_, q, qdot)) {
     fallback(StepStatus::InvalidInput, false, out);
     return finish(StepStatus::InvalidInput);
   }

@@ -201,6 +201,53 @@ void operationalPdLaw(const Model& model, const Data& d, const Reference& ref, c
   b += kd.cwiseProduct(edot) + kp.cwiseProduct(e);
 }
 
+bool beginStep(const Model& model, StepOutput& out) noexcept {
+  out.hardRows = 0;
+  out.hardRowMask = 0;
+  out.qpIterations = 0;
+  out.activeBounds = 0;
+  // An output sized for another model cannot even receive the fallback.
+  return out.qdd.size() == model.n && out.a.size() == model.m + model.p && out.e.size() == model.r &&
+         out.edot.size() == model.r && out.x.size() == model.r;
+}
+
+StepStatus finishStep(std::chrono::steady_clock::time_point start, StepStatus status, StepOutput& out) noexcept {
+  out.status = status;
+  out.stepTimeUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return status;
+}
+
+bool validStepInputs(const Model& model, const VecX& q, const VecX& qdot, const Reference& ref, double Ts) noexcept {
+  const int n = model.n;
+  const bool sizesOk = q.size() == n && qdot.size() == n && ref.x.size() == model.r && ref.xd.size() == model.r &&
+                       ref.xdd.size() == model.r;
+  return sizesOk && q.allFinite() && qdot.allFinite() && ref.x.allFinite() && ref.xd.allFinite() &&
+         ref.xdd.allFinite() && std::isfinite(Ts) && Ts > 0.0;
+}
+
+bool updateModelChecked(const Model& model, Data& data, const VecX& q, const VecX& qdot) noexcept {
+  updateModel(model, data, q, qdot);
+  return data.M.allFinite() && data.x.allFinite() && data.Mllt.info() == Eigen::Success;
+}
+
+void fallbackActuation(const Model& model, Data& data, const VecX& lastFeasible, StepStatus status, bool modelValid,
+                       StepOutput& out) noexcept {
+  out.status = status;
+  out.a = lastFeasible.cwiseMax(model.aMin).cwiseMin(model.aMax);
+  if (modelValid) {
+    forwardDynamics(model, data, out.a, out.qdd);
+    if (!out.qdd.allFinite()) out.qdd.setZero();
+  } else {
+    // Nothing of this step could be computed: no stale diagnostics either.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.qdd.setZero();
+    out.e.setConstant(nan);
+    out.edot.setConstant(nan);
+    out.x.setConstant(nan);
+    out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
+  }
+}
+
 DampedPseudoInverse::DampedPseudoInverse(int r, int n, double epsilon, double damping)
     : epsilon_(epsilon),
       damping_(damping),
@@ -264,20 +311,7 @@ void ReactiveController::trackingTarget(const Reference& ref, const VecX& theta,
 }
 
 void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput& out) noexcept {
-  out.status = status;
-  out.a = lastFeasible_.cwiseMax(model_.aMin).cwiseMin(model_.aMax);
-  if (modelValid) {
-    forwardDynamics(model_, data_, out.a, out.qdd);
-    if (!out.qdd.allFinite()) out.qdd.setZero();
-  } else {
-    // Nothing of this step could be computed: no stale diagnostics either.
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    out.qdd.setZero();
-    out.e.setConstant(nan);
-    out.edot.setConstant(nan);
-    out.x.setConstant(nan);
-    out.manipulability = out.minDistance = out.gt = out.gf = out.ga = nan;
-  }
+  fallbackActuation(model_, data_, lastFeasible_, status, modelValid, out);
 }
 
 qp::Status ReactiveController::solveReduced(double alpha, double beta, int n) noexcept {
@@ -335,25 +369,11 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
   const auto start = std::chrono::steady_clock::now();
   const Model& model = model_;
   const int n = model.n, na = model.m + model.p;
-  out.hardRows = 0;
-  out.hardRowMask = 0;
-  out.qpIterations = 0;
-  out.activeBounds = 0;
-  auto finish = [&](StepStatus status) {
-    out.status = status;
-    out.stepTimeUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    return status;
-  };
+  auto finish = [&](StepStatus status) { return finishStep(start, status, out); };
 
-  // An output sized for another model cannot even receive the fallback.
-  if (out.qdd.size() != n || out.a.size() != na || out.e.size() != model.r || out.edot.size() != model.r ||
-      out.x.size() != model.r)
-    return finish(StepStatus::InvalidInput);
-  const bool sizesOk = q.size() == n && qdot.size() == n && theta.size() == n + 2 && ref.x.size() == model.r &&
-                       ref.xd.size() == model.r && ref.xdd.size() == model.r;
-  const bool finite = sizesOk && q.allFinite() && qdot.allFinite() && ref.x.allFinite() && ref.xd.allFinite() &&
-                      ref.xdd.allFinite() && theta.head(n + 1).allFinite() && !std::isnan(theta[n + 1]) &&
-                      theta[n + 1] < 700.0 && std::isfinite(Ts) && Ts > 0.0;
+  if (!beginStep(model, out)) return finish(StepStatus::InvalidInput);
+  const bool finite = validStepInputs(model, q, qdot, ref, Ts) && theta.size() == n + 2 &&
+                      theta.head(n + 1).allFinite() && !std::isnan(theta[n + 1]) && theta[n + 1] < 700.0;
   // alpha must keep H within the QP's conditioning: alpha / (1 + beta) in [1e-12, 1e12].
   const double alpha = finite ? std::exp(theta[n]) : 0.0;
   const double beta = finite ? std::exp(theta[n + 1]) : 0.0;  // 0 when ln beta = -inf
@@ -362,8 +382,7 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
     return finish(StepStatus::InvalidInput);
   }
 
-  updateModel(model, data_, q, qdot);
-  if (!data_.M.allFinite() || !data_.x.allFinite() || data_.Mllt.info() != Eigen::Success) {
+  if (!updateModelChecked(model, data_, q, qdot)) {
     fallback(StepStatus::InvalidInput, false, out);
     return finish(StepStatus::InvalidInput);
   }

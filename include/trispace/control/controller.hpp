@@ -174,6 +174,21 @@ ControllerSettings withSharedDefaults(const Model& model, const ControllerSettin
 // A feasible starting actuation: the smallest cable forces, zero efforts where the bounds allow.
 VecX restingActuation(const Model& model);
 
+// What every controller's step shares (the tri-space one and the baselines):
+// Clears the step's counters in `out`; false when `out` is sized for another model (the step then
+// returns InvalidInput and writes nothing else).
+bool beginStep(const Model& model, StepOutput& out) noexcept;
+// The step's status and its wall time since `start`, into `out`; returns the status.
+StepStatus finishStep(std::chrono::steady_clock::time_point start, StepStatus status, StepOutput& out) noexcept;
+// State and reference of the model's sizes and finite, and Ts finite and positive.
+bool validStepInputs(const Model& model, const VecX& q, const VecX& qdot, const Reference& ref, double Ts) noexcept;
+// updateModel at (q, qdot); false when M or x came out non-finite or M's Cholesky factor failed.
+bool updateModelChecked(const Model& model, Data& data, const VecX& q, const VecX& qdot) noexcept;
+// A step's answer when it has no actuation of its own: the last feasible one (within the bounds)
+// with qdd from the forward dynamics when the model update is valid, else NaN diagnostics.
+void fallbackActuation(const Model& model, Data& data, const VecX& lastFeasible, StepStatus status, bool modelValid,
+                       StepOutput& out) noexcept;
+
 // The controller `settings.type` names. The Model must outlive it. Throws ConfigError.
 std::unique_ptr<Controller> makeController(const Model& model, const ControllerSettings& settings);
 
