@@ -375,3 +375,27 @@ TEST(ExperimentCli, SimulateOnABadFileExitsWithCode2AndPrintsTheMessage) {
 
 }  // namespace
 }  // namespace trispace
+
+namespace trispace {
+namespace {
+
+// control.type and control.computed_torque (docs/experiment-format.md): read into the settings,
+// default the tri-space controller, and unknown names say what is expected.
+TEST(ExperimentOverrides, ControllerTypeAndBaselineSettings) {
+  EXPECT_EQ(parseExperiment(kGood, kSource, baseDir()).controller.type, ControllerType::TriSpace);
+  const Experiment ex =
+      parseExperiment(kGood, kSource, baseDir(),
+                      {"control.type=computed_torque_joint",
+                       "control.computed_torque={distribution: puncture, joint_kp: 100, null_space: {kd: 3}}"});
+  EXPECT_EQ(ex.controller.type, ControllerType::ComputedTorqueJoint);
+  EXPECT_EQ(ex.controller.computedTorque.distribution, DistributionMethod::Puncture);
+  EXPECT_EQ(ex.controller.computedTorque.jointKp, VecX::Constant(4, 100.0));
+  EXPECT_EQ(ex.controller.computedTorque.nullSpaceKd, 3.0);
+  EXPECT_EQ(ex.controller.computedTorque.nullSpaceKp, 10.0);
+  expectOverrideError("control.type=pid", "unknown controller type 'pid' (expected tri_space, computed_torque_joint");
+  expectOverrideError("control.computed_torque={distribution: min_3_norm}", "unknown tension distribution 'min_3_norm'");
+  expectOverrideError("control.computed_torque={joint_kp: [1, 2]}", "expected a list of 4 numbers");
+}
+
+}  // namespace
+}  // namespace trispace
