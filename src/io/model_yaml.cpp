@@ -62,7 +62,7 @@ Joint readJoint(const YamlNode& node) {
   if (jointHasAxis(j.type)) {
     j.axis = readDirection(node["axis"]);
   } else if (node.has("axis")) {
-    node["axis"].fail(std::string("only an R_AXIS joint has an axis (this one is ") + jointTypeName(j.type) + ")");
+    node["axis"].fail(std::string("only an R_AXIS or P_AXIS joint has an axis (this one is ") + jointTypeName(j.type) + ")");
   }
   j.location = node.has("location") ? node["location"].asVec3() : Vec3::Zero();
   j.qInitial = node.has("q_initial") ? node["q_initial"].asVector(nd) : VecX::Zero(nd);
@@ -74,12 +74,10 @@ Joint readJoint(const YamlNode& node) {
     if (j.qMin[i] > j.qMax[i])
       node["q_min"].fail("q_min[" + std::to_string(i) + "] = " + std::to_string(j.qMin[i]) + " is above q_max[" +
                          std::to_string(i) + "] = " + std::to_string(j.qMax[i]));
-    // A model that starts outside its own limits is a typo (a sign, a degree for a radian).
-    if (j.qInitial[i] < j.qMin[i] || j.qInitial[i] > j.qMax[i])
-      (node.has("q_initial") ? node["q_initial"] : node)
-          .fail("q_initial[" + std::to_string(i) + "] = " + std::to_string(j.qInitial[i]) + " lies outside [q_min, q_max] = [" +
-                std::to_string(j.qMin[i]) + ", " + std::to_string(j.qMax[i]) + "]");
   }
+  // A model that starts outside its own limits is a typo (a sign, a degree for a radian).
+  if (const std::string outside = qInitialOutsideLimits(j); !outside.empty())
+    (node.has("q_initial") ? node["q_initial"] : node).fail(outside);
   j.actuated = node.has("actuated") && node["actuated"].asBool();
   if (j.actuated) {
     j.effortMin = node["effort_min"].asVector(nd);

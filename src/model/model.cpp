@@ -44,6 +44,7 @@ const std::vector<JointTypeInfo>& jointTable() {
       // R = Rz(c) Ry(b) Rx(a): in the moving frame, c is applied first and a last.
       {JointType::S_FIXED_XYZ, "S_FIXED_XYZ", {rot(2, 2), rot(1, 1), rot(0, 0)}},
       {JointType::R_AXIS, "R_AXIS", {{true, -1, 0, Vec3::UnitX()}}},
+      {JointType::P_AXIS, "P_AXIS", {{false, -1, 0, Vec3::UnitX()}}},
   };
   return table;
 }
@@ -70,7 +71,15 @@ bool inertiaIsPositiveSemiDefinite(const Mat3& inertia) {
 
 int jointDofs(JointType type) { return static_cast<int>(info(type).dofs.size()); }
 std::vector<DofPrimitive> dofPrimitives(JointType type) { return info(type).dofs; }
-bool jointHasAxis(JointType type) { return type == JointType::R_AXIS; }
+bool jointHasAxis(JointType type) { return type == JointType::R_AXIS || type == JointType::P_AXIS; }
+
+std::string qInitialOutsideLimits(const Joint& joint) {
+  for (Eigen::Index i = 0; i < joint.qInitial.size(); ++i)
+    if (joint.qInitial[i] < joint.qMin[i] || joint.qInitial[i] > joint.qMax[i])
+      return "q_initial[" + std::to_string(i) + "] = " + std::to_string(joint.qInitial[i]) +
+             " lies outside [q_min, q_max] = [" + std::to_string(joint.qMin[i]) + ", " + std::to_string(joint.qMax[i]) + "]";
+  return "";
+}
 const char* jointTypeName(JointType type) { return info(type).name; }
 
 bool parseJointType(const std::string& name, JointType& type) {

@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"InertiaNotPositiveDefinite", "inertia: {xx: 0.001, yy: 0.0001, zz: 0.001}",
                 "inertia: {xx: 0.001, yy: 0.0001, zz: -0.001}", "links[1].inertia", "positive semi-definite"},
         BadCase{"AxisOnAFixedAxisJoint", "type: R_X", "type: R_X\n      axis: [0, 0, 1]", "links[1].joint.axis",
-                "only an R_AXIS joint has an axis", 1},
+                "only an R_AXIS or P_AXIS joint has an axis", 1},
         BadCase{"RotationAxisMissing", "type: R_X", "type: R_AXIS", "links[1].joint", "missing required key 'axis'"},
         BadCase{"RotationAxisZero", "type: R_X", "type: R_AXIS\n      axis: [0, 0, 0]", "links[1].joint.axis",
                 "must not be zero", 1},

@@ -23,6 +23,7 @@ using MatX = Eigen::MatrixXd;
 // of-freedom motions applied one after the other in the moving frame (see dofPrimitives):
 //   R_X/R_Y/R_Z        rotation about the local axis
 //   R_AXIS             rotation about the joint's own `axis` (a unit vector, parent frame)
+//   P_AXIS             translation along the joint's own `axis` (a unit vector, parent frame)
 //   P_X/P_Y/P_Z        translation along the local axis
 //   P_XY/P_XZ/P_YZ     q = (first, second): translation in a plane
 //   PLANAR_XY          q = (x, y, theta_z);  PLANAR_XZ (x, z, theta_y);  PLANAR_YZ (y, z, theta_x)
@@ -35,25 +36,25 @@ enum class JointType {
   R_X, R_Y, R_Z, P_X, P_Y, P_Z,
   PLANAR_XY, PLANAR_XZ, PLANAR_YZ,
   S_EULER_XYZ, T_XYZ, SPATIAL_EULER_XYZ, UNIVERSAL_XY,
-  U_XY, U_XZ, U_YZ, P_XY, P_XZ, P_YZ, S_FIXED_XYZ, R_AXIS,
+  U_XY, U_XZ, U_YZ, P_XY, P_XZ, P_YZ, S_FIXED_XYZ, R_AXIS, P_AXIS,
 };
 // Number of joint types (they are numbered 0 .. kJointTypeCount - 1).
-constexpr int kJointTypeCount = static_cast<int>(JointType::R_AXIS) + 1;
+constexpr int kJointTypeCount = static_cast<int>(JointType::P_AXIS) + 1;
 
 // One elementary motion of a joint: a rotation about, or a translation along, a local axis.
 struct DofPrimitive {
   bool revolute = true;
-  int axis = 0;          // 0 = x, 1 = y, 2 = z; -1: the joint's own axis (R_AXIS), in `direction`
+  int axis = 0;          // 0 = x, 1 = y, 2 = z; -1: the joint's own axis (R_AXIS, P_AXIS), in `direction`
   int coordinate = 0;    // which of the joint's coordinates drives it (S_FIXED_XYZ applies c first)
   Vec3 direction = Vec3::UnitX();  // the unit axis in the frame it is applied in (every kind)
 };
 
 // Number of degrees of freedom of a joint type.
 int jointDofs(JointType type);
-// The elementary motions of a joint type, in the order they are applied (R_AXIS: axis -1 and a
-// direction of x until the model gives the joint's axis).
+// The elementary motions of a joint type, in the order they are applied (R_AXIS, P_AXIS: axis -1
+// and a direction of x until the model gives the joint's axis).
 std::vector<DofPrimitive> dofPrimitives(JointType type);
-// Whether the type needs Joint::axis (R_AXIS).
+// Whether the type needs Joint::axis (R_AXIS, P_AXIS).
 bool jointHasAxis(JointType type);
 // "R_X", ..., and back; parseJointType returns false on an unknown name.
 const char* jointTypeName(JointType type);
@@ -68,11 +69,16 @@ bool inertiaIsPositiveSemiDefinite(const Mat3& inertia);
 struct Joint {
   JointType type = JointType::R_Z;
   Vec3 location = Vec3::Zero();  // joint origin in the parent link's frame
-  Vec3 axis = Vec3::UnitZ();     // R_AXIS only: the rotation axis (unit length), parent frame
+  Vec3 axis = Vec3::UnitZ();     // R_AXIS, P_AXIS only: the rotation / sliding axis (unit length), parent frame
   VecX qInitial, qMin, qMax;     // one entry per degree of freedom
   bool actuated = false;         // an active joint of an HCDR
   VecX effortMin, effortMax;     // per dof, when actuated (N or N m)
 };
+
+// The first coordinate of q_initial outside [q_min, q_max], as the readers report it
+// ("q_initial[0] = 0.600000 lies outside [q_min, q_max] = [-0.350000, 0.350000]"); empty when
+// q_initial lies within its limits. Both model readers refuse such a joint (docs/model-format.md).
+std::string qInitialOutsideLimits(const Joint& joint);
 
 struct Link {
   std::string name;
