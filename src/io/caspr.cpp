@@ -8,6 +8,8 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <set>
@@ -130,6 +132,11 @@ Joint readJoint(const XmlElement& node, double effortBound) {
                                       str(j.qMax[i]) + ")");
     }
   }
+  // CASPR loads such a model; we refuse it here as the YAML reader does, so that convert never
+  // writes a file inspect refuses (docs/model-format.md, *Joints*).
+  if (const std::string outside = qInitialOutsideLimits(j); !outside.empty())
+    node.failAttribute("q_initial", outside + " (CASPR loads it; trispace refuses a model that starts outside its own "
+                                              "limits: correct q_initial or the limits in the file)");
   if (jointHasAxis(j.type)) {
     j.axis = node.vectorAttribute("axis", 3);
     if (!(j.axis.norm() > 0.0)) node.failAttribute("axis", "the axis must not be zero");
@@ -234,7 +241,7 @@ bool isReadableCableSet(const XmlElement& set) {
     if (cable.name() != "cable_ideal") return false;
     if (const auto attachments = cable.optionalChild("attachments"))
       for (const XmlElement& a : attachments->children())
-        if (a.name() != "attachment" && a.name() != "base_rotating_pulley" && a.name() != "screw_base_rotating_pulley")
+        if (a.name() != "attachment" && a.name() != "base_rotating_pulley")
           return false;
   }
   return true;
@@ -246,7 +253,8 @@ std::string alternativesHint(const std::vector<XmlElement>& sets, const std::str
     const std::string id = set.optionalAttribute("id").value_or("");
     if (id != chosen && isReadableCableSet(set)) ok.push_back(id);
   }
-  if (ok.empty()) return " No cable set in this file is made of ideal cables with point attachments and base pulleys only.";
+  if (ok.empty())
+    return " No cable set in this file is made of ideal cables with point attachments and fixed base pulleys only.";
   return " Cable sets in this file that trispace can read: " + joinNames(ok) +
          " (choose one with --cable-set or CasprOptions::cableSet).";
 }
@@ -266,7 +274,12 @@ Attachment readAttachment(const XmlElement& node, const Model& model, bool comRe
   return a;
 }
 
-Cable readCable(const XmlElement& node, const Model& model, const std::string& name, const std::string& hint) {
+// Read past with a warning: CASPR does not use it to build the model either, so no term of ours
+// (l, L, the force bounds, the dynamics) depends on it.
+const char* const kIgnoredWhy = "CASPR builds its model without it, and no term of trispace's model depends on it";
+
+Cable readCable(const XmlElement& node, const Model& model, const std::string& name, const std::string& hint,
+                const std::function<void(const std::string&)>& warn) {
   node.allowChildren({"properties", "attachments"});
   Cable cable;
   cable.name = name;
@@ -275,7 +288,7 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
     node.failAttribute("attachment_reference", "expected 'joint' or 'com', got '" + ref + "'");
 
   const XmlElement properties = node.child("properties");
-  properties.allowChildren({"force_min", "force_max"});
+  properties.allowChildren({"force_min", "force_max"}, {"force_error"}, kIgnoredWhy, warn);
   const XmlElement fMinNode = properties.child("force_min");
   cable.fMin = fMinNode.number();
   cable.fMax = properties.child("force_max").number();
@@ -285,40 +298,36 @@ Cable readCable(const XmlElement& node, const Model& model, const std::string& n
 
   const XmlElement attachments = node.child("attachments");
   for (const XmlElement& a : attachments.children()) {
-    const bool screw = a.name() == "screw_base_rotating_pulley";
-    if (screw || a.name() == "base_rotating_pulley") {
+    // The screw variant's outlet is not a fixed point: it travels along the winch's axis
+    // (winch_vector) by winch_groove_width per turn of the drum (winch_radius) as the cable winds,
+    // from a starting position that CASPR takes from the hardware, not from the XML. Reading it as
+    // a fixed outlet gives lengths off by centimetres; refuse it until the moving outlet is modelled.
+    if (a.name() == "screw_base_rotating_pulley")
+      a.fail("<screw_base_rotating_pulley> is not supported: its cable outlet moves along winch_vector by "
+             "winch_groove_width per drum turn as the cable winds, from a starting position the XML does not give "
+             "(CASPR takes it from the hardware); trispace models fixed outlets only (<attachment>, "
+             "<base_rotating_pulley>), and reading it as one would put every length off by centimetres." + hint);
+    if (a.name() == "base_rotating_pulley") {
       if (!cable.attachments.empty())
         a.fail("a <" + a.name() + "> must be the cable's first attachment: the cable leaves the base over it");
-      // The screw variant's winch moves along its axis as it turns (its groove's lead), so that
-      // the cable leaves it at the constant winch point: from there on it is the same pulley.
-      // The winch's own numbers are checked but do not enter l (docs/caspr.md).
-      if (screw) {
-        a.allowChildren({"constant_winch_point", "winch_vector", "cable_pulley_entry_vector", "pulley_radius",
-                         "winch_radius", "winch_groove_width"});
-        const XmlElement axis = a.child("winch_vector");
-        if (!(axis.vec3().norm() > 0.0)) axis.fail("the winch vector must not be zero");
-        for (const char* positive : {"winch_radius", "winch_groove_width"}) {
-          const XmlElement e = a.child(positive);
-          if (!(e.number() > 0.0)) e.fail(std::string(positive) + " must be positive, got " + str(e.number()));
-        }
-      } else {
-        a.allowChildren({"fixed_location", "pulley_radius", "cable_entry_vector"});
-      }
+      a.allowChildren({"fixed_location", "pulley_radius", "cable_entry_vector"});
       cable.hasPulley = true;
       const XmlElement radius = a.child("pulley_radius");
       cable.pulley.radius = radius.number();
       if (!(cable.pulley.radius > 0.0)) radius.fail("the pulley radius must be positive, got " + str(cable.pulley.radius));
-      const XmlElement entry = a.child(screw ? "cable_pulley_entry_vector" : "cable_entry_vector");
+      // The direction the cable runs in as it arrives at the pulley from its winch (confirmed
+      // against CASPR's lengths, docs/caspr.md).
+      const XmlElement entry = a.child("cable_entry_vector");
       cable.pulley.entry = entry.vec3();
       if (!(cable.pulley.entry.norm() > 0.0)) entry.fail("the cable entry vector must not be zero");
       cable.pulley.entry.normalize();
       // The pulley is on the base: its location is in the base frame whatever the reference.
-      cable.attachments.push_back(Attachment{0, a.child(screw ? "constant_winch_point" : "fixed_location").vec3()});
+      cable.attachments.push_back(Attachment{0, a.child("fixed_location").vec3()});
       continue;
     }
     if (a.name() != "attachment")
       a.fail("<" + a.name() + "> is not supported: trispace models ideal cables between fixed points (<attachment>), " +
-             "the first of them possibly a <base_rotating_pulley> or <screw_base_rotating_pulley>." + hint);
+             "the first of them possibly a <base_rotating_pulley>." + hint);
     cable.attachments.push_back(readAttachment(a, model, ref == "com"));
   }
   if (cable.attachments.size() < 2)
@@ -348,7 +357,7 @@ void readCables(const std::string& path, Model& model, const CasprOptions& optio
     if (node.name() != "cable_ideal")
       node.fail("<" + node.name() + "> is not supported: trispace models ideal (inextensible, massless) cables only (<cable_ideal>)." + hint);
     const std::string name = uniqueName(node.optionalAttribute("name").value_or(""), "cable" + std::to_string(k), names);
-    model.cables.push_back(readCable(node, model, name, hint));
+    model.cables.push_back(readCable(node, model, name, hint, options.warn));
   }
 }
 
@@ -454,9 +463,11 @@ Model loadCasprModel(const std::string& bodiesXml, const std::string& cablesXml,
   if (!(options.defaultEffortBound > 0.0) || !std::isfinite(options.defaultEffortBound))
     throw ModelError(SourceLocation{bodiesXml, 0, 0, ""},
                      "the default effort bound for actuated joints must be a positive finite number");
-  Model model = readBodies(bodiesXml, options);
+  CasprOptions withWarn = options;
+  if (!withWarn.warn) withWarn.warn = [](const std::string& message) { std::cerr << "trispace: warning: " << message << "\n"; };
+  Model model = readBodies(bodiesXml, withWarn);
   model.name = options.name.empty() ? modelNameFromBodies(bodiesXml) : options.name;
-  readCables(cablesXml, model, options);
+  readCables(cablesXml, model, withWarn);
   if (!opspaceXml.empty()) readOpSpaces(opspaceXml, model, options);
   else if (!options.opSet.empty())
     throw ModelError(SourceLocation{bodiesXml, 0, 0, ""},

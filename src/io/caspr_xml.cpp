@@ -118,12 +118,25 @@ XmlElement XmlElement::child(const char* name) const {
 }
 
 void XmlElement::allowChildren(std::initializer_list<const char*> allowed) const {
-  // The children's indexed paths are built only for an error: building them for every check was
-  // most of the time spent reading a bodies file.
+  allowChildren(allowed, {}, "", nullptr);
+}
+
+void XmlElement::allowChildren(std::initializer_list<const char*> allowed, std::initializer_list<const char*> ignored,
+                               const std::string& why, const std::function<void(const std::string&)>& warn) const {
+  auto among = [](const char* name, std::initializer_list<const char*> names) {
+    for (const char* n : names)
+      if (std::strcmp(name, n) == 0) return true;
+    return false;
+  };
+  // The children's indexed paths are built only for an error or a warning: building them for
+  // every check was most of the time spent reading a bodies file.
   for (auto* c = element_->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || std::strcmp(c->Name(), a) == 0;
-    if (ok) continue;
+    if (among(c->Name(), allowed)) continue;
+    if (among(c->Name(), ignored)) {
+      for (const XmlElement& child : children())
+        if (child.element_ == c) warn(child.location().str() + ": <" + child.name() + "> ignored: " + why);
+      continue;
+    }
     std::string list;
     for (const char* a : allowed) list.append(list.empty() ? "<" : ", <").append(a).append(">");
     const std::string expected = list.empty() ? "it has no child elements" : "trispace reads " + list;

@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include <Eigen/Core>
+#include <functional>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -38,6 +39,10 @@ class XmlElement {
   std::optional<XmlElement> optionalChild(const char* name) const;
   // Rejects children not in `allowed` (a typo, or something we do not model).
   void allowChildren(std::initializer_list<const char*> allowed) const;
+  // The same, where the children named in `ignored` are read past: `warn` is told of each one,
+  // "file:line: path: <name> ignored: " + why.
+  void allowChildren(std::initializer_list<const char*> allowed, std::initializer_list<const char*> ignored,
+                     const std::string& why, const std::function<void(const std::string&)>& warn) const;
 
   bool hasAttribute(const char* name) const { return element_->Attribute(name) != nullptr; }
   std::string attribute(const char* name) const;  // required

@@ -68,7 +68,7 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
       {"U_YZ", "0.1 0.2", JointType::U_YZ},          {"P_XY", "0.1 0.2", JointType::P_XY},
       {"P_XZ", "0.1 0.2", JointType::P_XZ},          {"P_YZ", "0.1 0.2", JointType::P_YZ},
       {"S_FIXED_XYZ", "0.1 0.2 0.3", JointType::S_FIXED_XYZ},
-      {"R_AXIS", "0.4", JointType::R_AXIS},
+      {"R_AXIS", "0.4", JointType::R_AXIS},          {"P_AXIS", "0.3", JointType::P_AXIS},
       {"S_QUATERNION", "0.70710678118654752 0.70710678118654752 0 0", JointType::S_EULER_XYZ},
       {"SPATIAL_QUATERNION", "1 2 3 0.86602540378443865 0 0.5 0", JointType::SPATIAL_EULER_XYZ},
   };
@@ -83,6 +83,7 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
     bodies += "<link_rigid num=\"" + std::to_string(k + 1) + "\" name=\"l" + std::to_string(k + 1) + "\">\n<joint type=\"" +
               rows[k].type + "\" q_initial=\"" + rows[k].values + "\" q_min=\"" + lo + "\" q_max=\"" + hi + "\"" +
               (std::string(rows[k].type) == "R_AXIS" ? " axis=\"0 0 2\"" : "") +
+              (std::string(rows[k].type) == "P_AXIS" ? " axis=\"0 3 4\"" : "") +
               "/>\n<physical><mass>1</mass><com_location>0.05 0 0</com_location><end_location>0.1 0 0</end_location>"
               "<inertia ref=\"com\"><Ixx>0.01</Ixx><Iyy>0.01</Iyy><Izz>0.01</Izz></inertia></physical>\n"
               "<parent><num>" + std::to_string(k) + "</num><location>" + (k ? "0.1 0 0" : "0 0 0") +
@@ -93,12 +94,7 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
 <cable_ideal name="over pulley" attachment_reference="joint"><properties><force_min>1</force_min><force_max>10</force_max></properties>
 <attachments><base_rotating_pulley><fixed_location>0 0 2</fixed_location><pulley_radius>0.05</pulley_radius>
 <cable_entry_vector>0 0 3</cable_entry_vector></base_rotating_pulley>
-<attachment><link>10</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
-<cable_ideal name="over screw pulley" attachment_reference="joint"><properties><force_min>1</force_min><force_max>10</force_max></properties>
-<attachments><screw_base_rotating_pulley><constant_winch_point>0 0 2</constant_winch_point><winch_vector>1 0 0</winch_vector>
-<cable_pulley_entry_vector>0 0 3</cable_pulley_entry_vector><pulley_radius>0.05</pulley_radius><winch_radius>0.06</winch_radius>
-<winch_groove_width>0.002</winch_groove_width></screw_base_rotating_pulley>
-<attachment><link>10</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
+<attachment><link>11</link><location>0.1 0 0</location></attachment></attachments></cable_ideal>
 </cable_set></cables>
 )";
   const std::string dir = test::scratchDir("caspr_more_kinds");
@@ -107,24 +103,30 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
   const Model model = loadCasprModel(dir);
   ASSERT_EQ(model.numLinks(), static_cast<int>(rows.size()));
   for (size_t k = 0; k < rows.size(); ++k) EXPECT_EQ(model.links[k].joint.type, rows[k].expected) << rows[k].type;
-  EXPECT_EQ(model.n, 6 * 2 + 3 + 1 + 3 + 6);
+  EXPECT_EQ(model.n, 6 * 2 + 3 + 1 + 1 + 3 + 6);
   EXPECT_EQ(model.links[7].joint.axis, Vec3(0, 0, 1));
+  // P_AXIS slides along its own axis, in the parent's frame, made unit length.
+  EXPECT_LT((model.links[8].joint.axis - Vec3(0, 0.6, 0.8)).norm(), 1e-15);
+  {
+    Data data(model);
+    VecX q = model.qInitial;
+    linkPoses(model, data, q);
+    const Vec3 before = data.o[8];
+    q[model.linkFirstDof[8]] += 0.5;  // the P_AXIS link's coordinate
+    linkPoses(model, data, q);
+    EXPECT_LT((data.o[8] - before - 0.5 * data.R[7] * Vec3(0, 0.6, 0.8)).norm(), 1e-12);
+  }
   // Quaternions (w, x, y, z) become XYZ Euler angles with no limits on the angles.
-  EXPECT_LT((model.links[8].joint.qInitial - Vec3(M_PI / 2, 0, 0)).norm(), 1e-12);
-  EXPECT_LT((model.links[9].joint.qInitial - (VecX(6) << 1, 2, 3, 0, M_PI / 3, 0).finished()).norm(), 1e-12);
-  EXPECT_EQ(model.links[9].joint.qMin.head<3>(), Vec3::Constant(-4));
-  EXPECT_EQ(model.links[9].joint.qMax[4], std::numeric_limits<double>::infinity());
+  EXPECT_LT((model.links[9].joint.qInitial - Vec3(M_PI / 2, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((model.links[10].joint.qInitial - (VecX(6) << 1, 2, 3, 0, M_PI / 3, 0).finished()).norm(), 1e-12);
+  EXPECT_EQ(model.links[10].joint.qMin.head<3>(), Vec3::Constant(-4));
+  EXPECT_EQ(model.links[10].joint.qMax[4], std::numeric_limits<double>::infinity());
   ASSERT_TRUE(model.cables[0].hasPulley);
   EXPECT_EQ(model.cables[0].pulley.radius, 0.05);
   EXPECT_EQ(model.cables[0].pulley.entry, Vec3(0, 0, 1));
   EXPECT_EQ(model.cables[0].attachments[0].link, 0);
   EXPECT_EQ(model.cables[0].attachments[0].location, Vec3(0, 0, 2));
-  // The screw variant is the same pulley from its constant winch point on.
-  ASSERT_EQ(model.m, 2);
-  EXPECT_TRUE(model.cables[1].hasPulley);
-  EXPECT_EQ(model.cables[1].attachments[0].location, model.cables[0].attachments[0].location);
-  EXPECT_EQ(model.cables[1].pulley.entry, model.cables[0].pulley.entry);
-  EXPECT_EQ(model.cables[1].pulley.radius, model.cables[0].pulley.radius);
+  ASSERT_EQ(model.m, 1);
   // MJCF cannot follow a swivelling pulley: export refuses, naming the cable.
   try {
     modelToMjcf(model);
@@ -139,6 +141,136 @@ TEST(CasprFixture, MoreJointTypesAndPulleys) {
   updateCableKinematics(copy, b, copy.qInitial);
   EXPECT_EQ(a.l, b.l);
   EXPECT_EQ(a.L, b.L);
+}
+
+// A one-link model written here: its joint element's attributes and its cables' attachments.
+Model oneLinkModel(const std::string& name, const std::string& joint, const std::vector<std::string>& attachments,
+                   const CasprOptions& options = {}) {
+  std::string cables = "<cables default_cable_set=\"s\"><cable_set id=\"s\">\n";
+  for (const std::string& a : attachments)
+    cables += "<cable_ideal name=\"c\" attachment_reference=\"joint\"><properties><force_min>1</force_min>"
+              "<force_max>10</force_max></properties><attachments>" + a + "</attachments></cable_ideal>\n";
+  cables += "</cable_set></cables>\n";
+  const std::string dir = test::scratchDir("caspr_" + name);
+  test::writeFile(dir + "/one_bodies.xml",
+                  "<bodies_system><links><link_rigid num=\"1\" name=\"l1\">\n<joint " + joint +
+                      "/>\n<physical><mass>1</mass><com_location>0.05 0 0</com_location><end_location>0.1 0 0"
+                      "</end_location><inertia ref=\"com\"><Ixx>0.01</Ixx><Iyy>0.01</Iyy><Izz>0.01</Izz></inertia>"
+                      "</physical>\n<parent><num>0</num><location>0 0 0</location></parent></link_rigid>\n"
+                      "</links></bodies_system>\n");
+  test::writeFile(dir + "/one_cables.xml", cables);
+  return loadCasprModel(dir, options);
+}
+
+std::string point(int link, const std::string& location) {
+  return "<attachment><link>" + std::to_string(link) + "</link><location>" + location + "</location></attachment>";
+}
+
+// docs/caspr.md called two readings guesses; CASPR's own lengths confirm both (SpiderBot_UR3's
+// pulley set and R_AXIS agree with CASPR to 1e-12). These pin them so that a change is caught.
+// cable_entry_vector e is the direction the cable runs in as it arrives at the pulley: a point
+// almost straight ahead along e is reached over a small wrap, one behind over half a turn.
+TEST(CasprReadings, CableEntryVectorIsTheDirectionTheCableArrivesIn) {
+  const double r = 0.1, h = 1.0;
+  auto lengthWithEntry = [&](const std::string& entry) {
+    // The link's origin at B = (2r, 0, h); the pulley's entry point A at the origin.
+    const Model model = oneLinkModel("entry" + std::to_string(entry.size()) + entry.substr(entry.size() - 2),
+                                     "type=\"T_XYZ\" q_initial=\"0.2 0 1\" q_min=\"-3 -3 -3\" q_max=\"3 3 3\"",
+                                     {"<base_rotating_pulley><fixed_location>0 0 0</fixed_location><pulley_radius>0.1"
+                                      "</pulley_radius><cable_entry_vector>" + entry +
+                                          "</cable_entry_vector></base_rotating_pulley>" + point(1, "0 0 0")});
+    Data data(model);
+    updateCableKinematics(model, data, model.qInitial);
+    return data.l[0];
+  };
+  // Arriving upwards, the cable turns over the top of the pulley (centre (r, 0, 0)) by
+  // pi - phi, phi = 2 atan(h / r), and runs on for r sin(phi) - h cos(phi).
+  const double phi = 2.0 * std::atan(h / r);
+  EXPECT_NEAR(lengthWithEntry("0 0 1"), r * (M_PI - phi) + r * std::sin(phi) - h * std::cos(phi), 1e-12);
+  // Arriving downwards, it turns half a turn under the pulley and leaves straight up at x = 2r.
+  EXPECT_NEAR(lengthWithEntry("0 0 -1"), M_PI * r + h, 1e-12);
+}
+
+// R_AXIS's axis attribute is the rotation axis in the parent's frame, right-handed, any length.
+TEST(CasprReadings, RAxisTurnsAboutItsAxisInTheParentFrame) {
+  const std::vector<std::string> cables = {point(0, "1 0 0.5") + point(1, "0.1 0 0"),
+                                           point(0, "0 1 0.5") + point(1, "0.1 0.05 0"),
+                                           point(0, "-1 -1 -0.5") + point(1, "0 0.1 0.02")};
+  const Model axis = oneLinkModel("raxis", "type=\"R_AXIS\" axis=\"0 0 2\" q_initial=\"0.3\" q_min=\"-4\" q_max=\"4\"", cables);
+  const Model down = oneLinkModel("raxis_down", "type=\"R_AXIS\" axis=\"0 0 -1\" q_initial=\"-0.3\" q_min=\"-4\" q_max=\"4\"", cables);
+  const Model rz = oneLinkModel("rz", "type=\"R_Z\" q_initial=\"0.3\" q_min=\"-4\" q_max=\"4\"", cables);
+  Data a(axis), b(down), c(rz);
+  for (double q : {-1.0, 0.3, 2.0}) {
+    updateCableKinematics(axis, a, VecX::Constant(1, q));
+    updateCableKinematics(down, b, VecX::Constant(1, -q));
+    updateCableKinematics(rz, c, VecX::Constant(1, q));
+    EXPECT_LT((a.l - c.l).norm(), 1e-14) << q;
+    EXPECT_LT((a.L - c.L).norm(), 1e-14) << q;
+    EXPECT_LT((b.l - c.l).norm(), 1e-14) << q;
+    EXPECT_LT((b.L + c.L).norm(), 1e-14) << q;
+  }
+}
+
+// <force_error> (Myorob_shoulder's cables) is read past with a located warning: CASPR does not
+// use it to build the model, and the model is the same as without it.
+TEST(CasprReadings, ElementsCasprIgnoresWarnAndChangeNothing) {
+  const std::string dir = test::scratchDir("caspr_force_error");
+  std::string cables = test::readFile(fixture("cables"));
+  const std::string from = "<force_max>100</force_max>";
+  const size_t at = cables.find(from);
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(cables.begin(), cables.begin() + static_cast<long>(at), '\n'));
+  cables.replace(at, from.size(), from + "<force_error>0.5</force_error>");
+  test::writeFile(dir + "/allkinds_cables.xml", cables);
+  std::vector<std::string> warnings;
+  CasprOptions options;
+  options.warn = [&](const std::string& w) { warnings.push_back(w); };
+  const Model with = loadCasprModel(fixture("bodies"), dir + "/allkinds_cables.xml", fixture("operational_spaces"), options);
+  ASSERT_EQ(warnings.size(), 1u);
+  const std::string prefix = dir + "/allkinds_cables.xml:" + std::to_string(line) +
+                             ": cables/cable_set[1]/cable_ideal[1]/properties/force_error: <force_error> ignored: ";
+  EXPECT_EQ(warnings[0].rfind(prefix, 0), 0u) << warnings[0];
+  std::mt19937 rng(7);
+  test::expectSameTerms(with, loadFixture(), rng, 3);
+  // Through the CLI, the warning goes to standard error and the conversion goes on.
+  const test::CliResult r = test::runCli({"convert", "caspr", "--bodies", fixture("bodies"), "--cables",
+                                          dir + "/allkinds_cables.xml", "-o", dir + "/out.yaml"}, dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.err.find("trispace: warning: " + dir + "/allkinds_cables.xml:" + std::to_string(line)), std::string::npos) << r.err;
+}
+
+// convert and inspect agree: a CASPR model that starts outside its limits is refused by both,
+// with the YAML reader's message (docs/model-format.md, *Joints*).
+TEST(CasprReadings, QInitialOutsideLimitsIsRefusedByConvertAndInspectAlike) {
+  const std::string dir = test::scratchDir("caspr_q_outside");
+  std::string bodies = test::readFile(fixture("bodies"));
+  const std::string from = "q_initial=\"0.1\" q_min=\"-1.5\"";
+  const size_t at = bodies.find(from);
+  ASSERT_NE(at, std::string::npos);
+  const int line = 1 + static_cast<int>(std::count(bodies.begin(), bodies.begin() + static_cast<long>(at), '\n'));
+  bodies.replace(at, from.size(), "q_initial=\"1.6\" q_min=\"-1.5\"");
+  test::writeFile(dir + "/allkinds_bodies.xml", bodies);
+  test::writeFile(dir + "/allkinds_cables.xml", test::readFile(fixture("cables")));
+  const std::string message = "q_initial[0] = 1.600000 lies outside [q_min, q_max] = [-1.500000, 1.500000]";
+  const std::string where = dir + "/allkinds_bodies.xml:" + std::to_string(line) +
+                            ": bodies_system/links/link_rigid[2]/joint@q_initial: " + message;
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"convert", "caspr", dir, "-o", dir + "/out.yaml"}, std::vector<std::string>{"inspect", dir}}) {
+    const test::CliResult r = test::runCli(args, dir);
+    EXPECT_EQ(r.exitCode, 2) << args[0];
+    EXPECT_NE(r.err.find(where), std::string::npos) << args[0] << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args[0];
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.yaml"));
+  // The YAML reader says the same of the same joint.
+  std::string yaml = modelToYaml(loadFixture());
+  const std::string yamlFrom = "q_initial: [0.1";
+  ASSERT_NE(yaml.find(yamlFrom), std::string::npos) << yaml.substr(0, 600);
+  yaml.replace(yaml.find(yamlFrom), yamlFrom.size(), "q_initial: [1.6");
+  test::writeFile(dir + "/model.yaml", yaml);
+  const test::CliResult r = test::runCli({"inspect", dir + "/model.yaml"}, dir);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("links[1].joint.q_initial: " + message), std::string::npos) << r.err;
 }
 
 TEST(CasprFixture, ParentsKeepTheCasprNumbering) {
@@ -488,16 +620,25 @@ INSTANTIATE_TEST_SUITE_P(
                 "<base_fixed_pulley>\n          <fixed_location>0 0 2</fixed_location>\n        </base_fixed_pulley>",
                 "cables/cable_set[2]/cable_ideal/attachments/base_fixed_pulley", "<base_fixed_pulley> is not supported",
                 0, "pulleys", "", "can read: main, single"},
-        BadCase{"ScrewPulleyWinchRadiusZero", "cables",
+        BadCase{"ScrewPulleyIsRefusedSayingWhy", "cables",
                 "<base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>\n"
                 "          <pulley_radius>0.05</pulley_radius>\n          <cable_entry_vector>0 0 1</cable_entry_vector>\n"
                 "        </base_rotating_pulley>",
                 "<screw_base_rotating_pulley>\n          <constant_winch_point>0 0 2</constant_winch_point>\n"
                 "          <winch_vector>1 0 0</winch_vector>\n          <cable_pulley_entry_vector>0 0 1</cable_pulley_entry_vector>\n"
-                "          <pulley_radius>0.05</pulley_radius>\n          <winch_radius>0</winch_radius>\n"
+                "          <pulley_radius>0.05</pulley_radius>\n          <winch_radius>0.06</winch_radius>\n"
                 "          <winch_groove_width>0.002</winch_groove_width>\n        </screw_base_rotating_pulley>",
-                "cables/cable_set[2]/cable_ideal/attachments/screw_base_rotating_pulley/winch_radius",
-                "winch_radius must be positive", 5, "pulleys"},
+                "cables/cable_set[2]/cable_ideal/attachments/screw_base_rotating_pulley",
+                "its cable outlet moves along winch_vector by winch_groove_width per drum turn", 0, "pulleys", "",
+                "can read: main, single"},
+        BadCase{"QInitialOutsideLimitsAsTheYamlReaderSays", "bodies", "q_initial=\"0.1\" q_min=\"-1.5\"",
+                "q_initial=\"1.6\" q_min=\"-1.5\"", "link_rigid[2]/joint@q_initial",
+                "q_initial[0] = 1.600000 lies outside [q_min, q_max] = [-1.500000, 1.500000] (CASPR loads it"},
+        BadCase{"UnknownCablePropertyIsStillRefused", "cables", "<force_max>100</force_max>",
+                "<force_max>100</force_max><stiffness>5</stiffness>", "cable_ideal[1]/properties/stiffness",
+                "unknown element <stiffness> in <properties>"},
+        BadCase{"PAxisZero", "bodies", "type=\"R_X\" q_initial=\"0.1\"", "type=\"P_AXIS\" axis=\"0 0 0\" q_initial=\"0.1\"",
+                "link_rigid[2]/joint@axis", "the axis must not be zero"},
         BadCase{"PulleyNotFirst", "cables", "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",
                 "        <attachment><link>0</link><location>0 0 3</location></attachment>\n"
                 "        <base_rotating_pulley>\n          <fixed_location>0 0 2</fixed_location>",

@@ -175,8 +175,9 @@ TEST(CasprReference, SpiderBotPulleySetImports) {
 
 // Every model of the CASPR library that is here (including ones this test has never seen) imports
 // with its default sets, or, when its default cable set is not ideal, with the ideal set the error
-// names; its terms at the initial state are finite. Only a model with no ideal cable set may fail,
-// and it must say so.
+// names; its terms at the initial state are finite. Only a model with no ideal cable set (such as
+// SpiderBot_UR3_Test's screw pulleys) or one that starts outside its joint limits (SJTUSnake) may
+// fail, and it must say so.
 TEST(CasprReference, WholeLibraryImportsAndIsInspected) {
   REQUIRE_REFERENCE_MODELS();
   namespace fs = std::filesystem;
@@ -210,9 +211,11 @@ TEST(CasprReference, WholeLibraryImportsAndIsInspected) {
       }
     } catch (const ModelError& e) {
       const std::string what = e.what();
-      EXPECT_NE(what.find("No cable set in this file is made of ideal cables"), std::string::npos)
-          << name << ": refused for another reason than non-ideal cables: " << what;
-      std::cout << "[ library  ] " << name << ": refused (no ideal cable set): " << what << "\n";
+      const bool noIdealSet = what.find("No cable set in this file is made of ideal cables") != std::string::npos;
+      const bool startsOutside = what.find("lies outside [q_min, q_max]") != std::string::npos;
+      EXPECT_TRUE(noIdealSet || startsOutside)
+          << name << ": refused for another reason than non-ideal cables or a start outside the limits: " << what;
+      std::cout << "[ library  ] " << name << ": refused: " << what << "\n";
       ++refused;
       continue;
     }
@@ -243,6 +246,41 @@ TEST(CasprReference, NonIdealDefaultSetNamesTheIdealSet) {
   CasprOptions options;
   options.cableSet = "stiff";
   EXPECT_EQ(loadCasprModel(refDir + "/2_DoF_VSD", options).m, 4);
+}
+
+// SpiderBot_UR3_Test's cables leave the base over screw pulleys, whose outlet moves as the cable
+// winds from a start the XML does not give: refused, at the first one, saying why.
+TEST(CasprReference, ScrewPulleysAreRefusedSayingWhy) {
+  REQUIRE_REFERENCE_MODELS();
+  try {
+    loadCasprModel(refDir + "/SpiderBot_UR3_Test");
+    ADD_FAILURE() << "SpiderBot_UR3_Test's screw pulleys loaded";
+  } catch (const ModelError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("SpiderBot_UR3_Test_cables.xml:12: cables/cable_set[1]/cable_ideal[1]/attachments/"
+                        "screw_base_rotating_pulley: <screw_base_rotating_pulley> is not supported: its cable outlet "
+                        "moves along winch_vector"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("from a starting position the XML does not give"), std::string::npos) << what;
+  }
+}
+
+// SJTUSnake starts at 0.6 rad outside its +-0.35 limits: CASPR loads it; convert and inspect both
+// refuse it, with the same located message (docs/model-format.md, *Joints*).
+TEST(CasprReference, StartOutsideTheLimitsIsRefusedByConvertAndInspect) {
+  REQUIRE_REFERENCE_MODELS();
+  const std::string scratch = test::scratchDir("ref_sjtu");
+  const std::string expected = "SJTUSnake_bodies.xml:6: bodies_system/links/link_rigid[1]/joint@q_initial: "
+                               "q_initial[0] = 0.600000 lies outside [q_min, q_max] = [-0.350000, 0.350000]";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"convert", "caspr", refDir + "/SJTUSnake", "-o", scratch + "/out.yaml"},
+        std::vector<std::string>{"inspect", refDir + "/SJTUSnake"}}) {
+    const test::CliResult r = test::runCli(args, scratch);
+    EXPECT_EQ(r.exitCode, 2) << args[0];
+    EXPECT_NE(r.err.find(expected), std::string::npos) << args[0] << ": " << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(scratch + "/out.yaml"));
 }
 
 TEST(CasprReference, ExampleModels) {

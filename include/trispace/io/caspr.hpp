@@ -5,6 +5,7 @@
 // "robot_bodies.xml:12: bodies_system/links/link_rigid[2]/joint@type: unknown joint type ...".
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct CasprOptions {
   double defaultEffortBound = 100.0;
   // Model name; empty = the bodies file name without "_bodies.xml" (BMArm_bodies.xml -> BMArm).
   std::string name;
+  // Told each element that is read past with a warning (one CASPR ignores too and that changes
+  // nothing in the model, such as <force_error>): "file:line: path: ...". Empty = written to
+  // standard error as "trispace: warning: ...".
+  std::function<void(const std::string&)> warn;
 };
 
 // A model from its CASPR files; opspaceXml may be empty (no operational spaces).
