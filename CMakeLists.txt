@@ -42,6 +42,17 @@ target_compile_options(trispace PRIVATE -Wall -Wextra -Wpedantic)
 # library into a shared object, and so may a project that installs trispace (find_package) and
 # builds a plugin. One set of objects for every configuration; the cost on x86-64 is negligible.
 set_target_properties(trispace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# URDF in (docs/urdf.md) needs liburdfdom; without it `convert urdf` says so, and URDF out still works.
+find_package(urdfdom CONFIG QUIET)
+if(urdfdom_FOUND)
+  target_link_libraries(trispace PRIVATE urdfdom::urdfdom_model)
+  target_compile_definitions(trispace PRIVATE TRISPACE_HAVE_URDFDOM)
+  set(TRISPACE_WITH_URDFDOM ON)
+  message(STATUS "trispace: liburdfdom found: convert urdf reads URDF robots")
+else()
+  set(TRISPACE_WITH_URDFDOM OFF)
+  message(STATUS "trispace: liburdfdom not found (Debian: liburdfdom-dev): building without URDF input (export-urdf still works)")
+endif()
 
 # The installed package: `find_package(trispace CONFIG REQUIRED)` and trispace::trispace, from
 # `cmake --install BUILD --component Development` (tests/consumer checks it). The headers of

@@ -19,6 +19,7 @@ void registerWorkspace(CLI::App& app);
 int runPlotScript(const std::string& directory, const std::string& output);
 
 void registerExportMjcf(CLI::App& app);
+void registerExportUrdf(CLI::App& app);
 void registerConvert(CLI::App& app);
 void registerPlot(CLI::App& app);
 void registerView(CLI::App& app);

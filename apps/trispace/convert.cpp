@@ -1,6 +1,8 @@
 // trispace convert caspr [DIR] [--bodies B --cables C [--opspace O]] [--cable-set NAME]
 //                        [--opspace-set NAME] [--effort-bound X] [--name NAME] [-o MODEL.yaml]:
 // a CASPR XML model as a trispace YAML model (docs/caspr.md).
+// trispace convert urdf ROBOT.urdf --cables CABLES.yaml [-o MODEL.yaml]: a URDF robot and its
+// cable sidecar as a trispace YAML model (docs/urdf.md).
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include "commands.hpp"
 #include "trispace/io/caspr.hpp"
 #include "trispace/io/model_io.hpp"
+#include "trispace/io/urdf.hpp"
 
 namespace trispace::cli {
 
@@ -30,6 +33,33 @@ std::string provenance(const CasprModelFiles& files, const CasprOptions& options
     s << "# CASPR gives no joint-effort bounds: every actuated joint got +-" << options.defaultEffortBound
       << " (--effort-bound); review them.\n";
   return s.str();
+}
+
+// The YAML to standard output, or to the file.
+void emit(const std::string& output, const std::string& text) {
+  if (output.empty()) {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(output);
+  if (!(out << text)) throw ConfigError(SourceLocation{output, 0, 0, ""}, "cannot write file");
+}
+
+struct ConvertUrdfOptions {
+  std::string urdf, cables, output;
+};
+
+void registerConvertUrdf(CLI::App& convert) {
+  auto opts = std::make_shared<ConvertUrdfOptions>();
+  auto* cmd = convert.add_subcommand("urdf", "A URDF robot with its cable sidecar (YAML) -> YAML");
+  cmd->add_option("urdf", opts->urdf, "URDF file")->required();
+  cmd->add_option("--cables", opts->cables, "The sidecar: cables, active joints, initial state (docs/urdf.md)")->required();
+  cmd->add_option("-o,--output", opts->output, "Output YAML file (default: standard output)");
+  cmd->callback([opts] {
+    const Model model = loadUrdfModel(opts->urdf, opts->cables);
+    emit(opts->output, "# Converted by 'trispace convert urdf' from:\n#   " + opts->urdf + "\n#   " + opts->cables + "\n" +
+                           modelToYaml(model));
+  });
 }
 
 }  // namespace
@@ -64,14 +94,9 @@ void registerConvert(CLI::App& app) {
       files = {opts->bodies, opts->cables, opts->opspace};
     }
     const Model model = loadCasprModel(files.bodies, files.cables, files.opspace, opts->caspr);
-    const std::string text = provenance(files, opts->caspr, model) + modelToYaml(model);
-    if (opts->output.empty()) {
-      std::cout << text;
-      return;
-    }
-    std::ofstream out(opts->output);
-    if (!(out << text)) throw ConfigError(SourceLocation{opts->output, 0, 0, ""}, "cannot write file");
+    emit(opts->output, provenance(files, opts->caspr, model) + modelToYaml(model));
   });
+  registerConvertUrdf(*convert);
 }
 
 }  // namespace trispace::cli

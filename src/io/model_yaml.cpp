@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "trispace/io/model_io.hpp"
+#include "model_yaml.hpp"
 #include "yaml_node.hpp"
 
 namespace trispace {
@@ -90,17 +91,20 @@ Joint readJoint(const YamlNode& node) {
   return j;
 }
 
-Attachment readAttachment(const YamlNode& node, const Model& model) {
+using io::FrameLookup;
+using io::LinkFrame;
+
+// The attachment, and the rotation of the frame its location was given in (for a pulley's entry).
+Attachment readAttachment(const YamlNode& node, const FrameLookup& frames, Mat3& rotation) {
   node.allowKeys({"link", "location"});
-  Attachment a;
   const YamlNode linkNode = node["link"];
-  a.link = model.linkNumber(linkNode.asString());
-  if (a.link < 0) linkNode.fail("attachment on link '" + linkNode.asString() + "', which does not exist");
-  a.location = node["location"].asVec3();
-  return a;
+  const std::optional<LinkFrame> frame = frames(linkNode.asString());
+  if (!frame) linkNode.fail("attachment on link '" + linkNode.asString() + "', which does not exist");
+  rotation = frame->rotation;
+  return Attachment{frame->link, frame->origin + frame->rotation * node["location"].asVec3()};
 }
 
-OperationalSpace readOpSpace(const YamlNode& node, const Model& model) {
+OperationalSpace readOpSpace(const YamlNode& node, const FrameLookup& frames) {
   node.allowKeys({"name", "type", "link", "offset", "axes"});
   OperationalSpace op;
   op.name = node["name"].asString();
@@ -110,9 +114,16 @@ OperationalSpace readOpSpace(const YamlNode& node, const Model& model) {
   else if (type == "pose") op.kind = OpSpaceKind::Pose;
   else node["type"].fail("unknown operational space type '" + type + "' (expected position, orientation or pose)");
   const YamlNode linkNode = node["link"];
-  op.link = model.linkNumber(linkNode.asString());
-  if (op.link <= 0) linkNode.fail("operational space on link '" + linkNode.asString() + "', which does not exist");
-  op.offset = node.has("offset") ? node["offset"].asVec3() : Vec3::Zero();
+  const std::optional<LinkFrame> frame = frames(linkNode.asString());
+  if (!frame || frame->link <= 0)
+    linkNode.fail("operational space on link '" + linkNode.asString() + "', which does not exist");
+  op.link = frame->link;
+  op.offset = frame->origin + frame->rotation * (node.has("offset") ? node["offset"].asVec3() : Vec3::Zero());
+  // Orientation coordinates are the model link's Euler angles: a frame turned against it would
+  // measure other angles (and position axes other rows).
+  if (!frame->rotation.isIdentity(0.0) && (op.kind != OpSpaceKind::Position || node.has("axes")))
+    linkNode.fail("link '" + linkNode.asString() + "' is turned against the model link it is fixed to: only a "
+                  "position space with all three axes can be on it");
   if (node.has("axes")) {
     const YamlNode axesNode = node["axes"];
     // An orientation space always has its three Euler angles: axes would be ignored.
@@ -163,6 +174,25 @@ Model readModel(const YamlNode& root) {
     model.links.push_back(link);
   }
 
+  const FrameLookup frames = [&model](const std::string& name) -> std::optional<LinkFrame> {
+    const int link = model.linkNumber(name);
+    if (link < 0) return std::nullopt;
+    return LinkFrame{link, Vec3::Zero(), Mat3::Identity()};
+  };
+  io::readCablesAndOperationalSpaces(root, model, frames);
+  try {
+    model.finalize();
+  } catch (const ModelError& e) {
+    root.fail(e.what());
+  }
+  return model;
+}
+
+}  // namespace
+
+namespace io {
+
+void readCablesAndOperationalSpaces(const YamlNode& root, Model& model, const FrameLookup& frames) {
   std::set<std::string> cableNames;
   if (root.has("cables")) {
     const YamlNode cables = root["cables"];
@@ -179,13 +209,17 @@ Model readModel(const YamlNode& root) {
       if (cable.fMin > cable.fMax) node["f_min"].fail("f_min is above f_max");
       const YamlNode attachments = node["attachments"];
       if (attachments.size() < 2) attachments.fail("a cable needs at least two attachments");
-      for (size_t s = 0; s < attachments.size(); ++s) cable.attachments.push_back(readAttachment(attachments.at(s), model));
+      Mat3 firstRotation = Mat3::Identity(), rotation;
+      for (size_t s = 0; s < attachments.size(); ++s) {
+        cable.attachments.push_back(readAttachment(attachments.at(s), frames, rotation));
+        if (s == 0) firstRotation = rotation;
+      }
       if (node.has("pulley")) {
         const YamlNode pulley = node["pulley"];
         pulley.allowKeys({"radius", "entry"});
         cable.hasPulley = true;
         cable.pulley.radius = pulley["radius"].asPositive();
-        cable.pulley.entry = readDirection(pulley["entry"]);
+        cable.pulley.entry = firstRotation * readDirection(pulley["entry"]);
         if (cable.attachments[0].link != 0)
           attachments.at(0)["link"].fail("a cable with a pulley starts at the pulley, on the base: this attachment must be on 'base'");
       }
@@ -199,19 +233,12 @@ Model readModel(const YamlNode& root) {
     for (size_t s = 0; s < ops.size(); ++s) {
       const YamlNode node = ops.at(s);
       checkUnique(opNames, node["name"], "operational space");
-      model.opSpaces.push_back(readOpSpace(node, model));
+      model.opSpaces.push_back(readOpSpace(node, frames));
     }
   }
-
-  try {
-    model.finalize();
-  } catch (const ModelError& e) {
-    root.fail(e.what());
-  }
-  return model;
 }
 
-void writeVector(std::ostream& out, const Eigen::Ref<const VecX>& v) {
+void writeYamlVector(std::ostream& out, const Eigen::Ref<const VecX>& v) {
   out << "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
     if (i > 0) out << ", ";
@@ -221,7 +248,46 @@ void writeVector(std::ostream& out, const Eigen::Ref<const VecX>& v) {
   out << "]";
 }
 
-}  // namespace
+std::string cablesAndOperationalSpacesYaml(const Model& model) {
+  std::ostringstream out;
+  out << std::setprecision(17);
+  if (!model.cables.empty()) {
+    out << "cables:\n";
+    for (const Cable& cable : model.cables) {
+      out << "  - name: " << YAML::Node(cable.name) << "\n    f_min: " << cable.fMin << "\n    f_max: " << cable.fMax << "\n";
+      if (cable.hasPulley) {
+        out << "    pulley: {radius: " << cable.pulley.radius << ", entry: ";
+        writeYamlVector(out, cable.pulley.entry);
+        out << "}\n";
+      }
+      out << "    attachments:\n";
+      for (const Attachment& a : cable.attachments) {
+        out << "      - {link: " << YAML::Node(model.linkName(a.link)) << ", location: ";
+        writeYamlVector(out, a.location);
+        out << "}\n";
+      }
+    }
+  }
+  if (!model.opSpaces.empty()) {
+    out << "operational_spaces:\n";
+    for (const OperationalSpace& op : model.opSpaces) {
+      const char* type = op.kind == OpSpaceKind::Position ? "position" : op.kind == OpSpaceKind::Orientation ? "orientation" : "pose";
+      out << "  - name: " << YAML::Node(op.name) << "\n    type: " << type << "\n    link: " << YAML::Node(model.linkName(op.link))
+          << "\n    offset: ";
+      writeYamlVector(out, op.offset);
+      out << "\n";
+      if (op.kind != OpSpaceKind::Orientation) {
+        std::string axes;
+        for (int a = 0; a < 3; ++a)
+          if (op.axes[a]) axes += static_cast<char>('x' + a);
+        out << "    axes: " << axes << "\n";
+      }
+    }
+  }
+  return out.str();
+}
+
+}  // namespace io
 
 Model parseModelYaml(const std::string& text, const std::string& sourceName) {
   return readModel(YamlNode::loadString(text, sourceName, ErrorKind::Model));
@@ -235,73 +301,41 @@ std::string modelToYaml(const Model& model) {
   out << "# trispace model (format: docs/model-format.md)\n";
   out << "name: " << YAML::Node(model.name) << "\n";
   out << "gravity: ";
-  writeVector(out, model.gravity);
+  io::writeYamlVector(out, model.gravity);
   out << "\nlinks:\n";
   for (const Link& link : model.links) {
     const Joint& j = link.joint;
     out << "  - name: " << YAML::Node(link.name) << "\n";
     out << "    parent: " << YAML::Node(model.linkName(link.parent)) << "\n";
     out << "    joint:\n      type: " << jointTypeName(j.type) << "\n      location: ";
-    writeVector(out, j.location);
+    io::writeYamlVector(out, j.location);
     if (jointHasAxis(j.type)) {
       out << "\n      axis: ";
-      writeVector(out, j.axis);
+      io::writeYamlVector(out, j.axis);
     }
     out << "\n      q_initial: ";
-    writeVector(out, j.qInitial);
+    io::writeYamlVector(out, j.qInitial);
     out << "\n      q_min: ";
-    writeVector(out, j.qMin);
+    io::writeYamlVector(out, j.qMin);
     out << "\n      q_max: ";
-    writeVector(out, j.qMax);
+    io::writeYamlVector(out, j.qMax);
     out << "\n";
     if (j.actuated) {
       out << "      actuated: true\n      effort_min: ";
-      writeVector(out, j.effortMin);
+      io::writeYamlVector(out, j.effortMin);
       out << "\n      effort_max: ";
-      writeVector(out, j.effortMax);
+      io::writeYamlVector(out, j.effortMax);
       out << "\n";
     }
     out << "    mass: " << link.mass << "\n    com: ";
-    writeVector(out, link.com);
+    io::writeYamlVector(out, link.com);
     const Mat3& I = link.inertia;
     out << "\n    inertia: {xx: " << I(0, 0) << ", yy: " << I(1, 1) << ", zz: " << I(2, 2) << ", xy: " << I(0, 1)
         << ", xz: " << I(0, 2) << ", yz: " << I(1, 2) << "}\n    end: ";
-    writeVector(out, link.end);
+    io::writeYamlVector(out, link.end);
     out << "\n";
   }
-  if (!model.cables.empty()) {
-    out << "cables:\n";
-    for (const Cable& cable : model.cables) {
-      out << "  - name: " << YAML::Node(cable.name) << "\n    f_min: " << cable.fMin << "\n    f_max: " << cable.fMax << "\n";
-      if (cable.hasPulley) {
-        out << "    pulley: {radius: " << cable.pulley.radius << ", entry: ";
-        writeVector(out, cable.pulley.entry);
-        out << "}\n";
-      }
-      out << "    attachments:\n";
-      for (const Attachment& a : cable.attachments) {
-        out << "      - {link: " << YAML::Node(model.linkName(a.link)) << ", location: ";
-        writeVector(out, a.location);
-        out << "}\n";
-      }
-    }
-  }
-  if (!model.opSpaces.empty()) {
-    out << "operational_spaces:\n";
-    for (const OperationalSpace& op : model.opSpaces) {
-      const char* type = op.kind == OpSpaceKind::Position ? "position" : op.kind == OpSpaceKind::Orientation ? "orientation" : "pose";
-      out << "  - name: " << YAML::Node(op.name) << "\n    type: " << type << "\n    link: " << YAML::Node(model.linkName(op.link))
-          << "\n    offset: ";
-      writeVector(out, op.offset);
-      out << "\n";
-      if (op.kind != OpSpaceKind::Orientation) {
-        std::string axes;
-        for (int a = 0; a < 3; ++a)
-          if (op.axes[a]) axes += static_cast<char>('x' + a);
-        out << "    axes: " << axes << "\n";
-      }
-    }
-  }
+  out << io::cablesAndOperationalSpacesYaml(model);
   return out.str();
 }
 

@@ -1,0 +1,396 @@
+// URDF + sidecar -> Model (docs/urdf.md). liburdfdom reads the URDF; tinyxml2 reads it again for
+// the line of each link and joint, which urdfdom does not keep, so that errors are located.
+//
+// Our link frames carry no fixed rotation: a URDF link's frame is kept as (the model link it
+// moves with, its origin and rotation in that link's frame). A joint's axis is turned into the
+// model link's frame (R_AXIS / P_AXIS unless it is a coordinate axis), a fixed joint merges its
+// child into the parent's model link, and a chain of one-dof joints through massless links (as
+// export-urdf writes a multi-dof joint) becomes the joint type whose motions it makes.
+#include "trispace/io/urdf.hpp"
+
+#ifdef TRISPACE_HAVE_URDFDOM
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+
+#include "caspr_xml.hpp"
+#include "model_yaml.hpp"
+#include "yaml_node.hpp"
+
+namespace trispace {
+
+namespace {
+
+using io::LinkFrame;
+using io::YamlNode;
+
+constexpr double kNoLimit = 1e300;  // as urdf_write.cpp writes an unlimited coordinate
+
+struct Primitive {
+  bool revolute = true;
+  Vec3 axis = Vec3::UnitX();  // in the moving frame of the model link
+  std::string joint;          // the URDF joint
+  int jointDof = 0;           // which of that joint's dofs (floating, planar: several)
+  double lower = -INFINITY, upper = INFINITY, effort = 0.0;
+};
+
+// A model link being built: where it hangs, the motions of its joint, the URDF links it holds.
+struct Building {
+  int parent = 0;
+  Vec3 location = Vec3::Zero();
+  std::vector<Primitive> motions;
+  std::string name;        // the URDF link whose frame it is (the last of a chain)
+  bool open = false;       // the last URDF link of the chain is massless and may go on
+  double mass = 0.0;
+  Vec3 moment = Vec3::Zero();                // sum of m c
+  std::vector<std::pair<double, std::pair<Vec3, Mat3>>> bodies;  // mass, (com, inertia) in the link frame
+};
+
+Mat3 rotation(const urdf::Rotation& r) { return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix(); }
+Vec3 vector(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
+
+// Index of the coordinate axis v is exactly, else -1.
+int coordinateAxis(const Vec3& v) {
+  for (int a = 0; a < 3; ++a)
+    if (v == Vec3::Unit(a)) return a;
+  return -1;
+}
+
+class UrdfReader {
+ public:
+  UrdfReader(const std::string& urdfPath, const std::string& sidecarPath, const UrdfOptions& options)
+      : path_(urdfPath), sidecar_(YamlNode::loadFile(sidecarPath, io::ErrorKind::Model)), warn_(options.warn) {
+    if (!warn_) warn_ = [](const std::string& m) { std::cerr << "trispace: warning: " << m << "\n"; };
+    const io::XmlDocument doc(urdfPath);  // malformed XML: a located error
+    const io::XmlElement root = doc.root("robot");
+    for (const io::XmlElement& e : root.children()) {
+      const std::optional<std::string> name = e.optionalAttribute("name");
+      if (!name) continue;
+      if (e.name() == "joint") {
+        jointLines_[*name] = e.line();
+        jointOrder_.push_back(*name);
+      } else if (e.name() == "link") {
+        linkLines_[*name] = e.line();
+      }
+    }
+    urdf_ = urdf::parseURDFFile(urdfPath);
+    if (!urdf_) fail(0, "", "liburdfdom cannot read this URDF (its reason is printed above)");
+  }
+
+  Model read() {
+    sidecar_.allowKeys({"name", "gravity", "joints", "links", "cables", "operational_spaces"});
+    const urdf::LinkConstSharedPtr root = urdf_->getRoot();
+    rootName_ = root->name;
+    frames_[rootName_] = LinkFrame{};
+    if (root->inertial && root->inertial->mass > 0.0)
+      warn_(where(linkLines_, rootName_, "link '" + rootName_ + "'") +
+            ": the root link is trispace's fixed base: its inertial is not used");
+    placeJoints();
+    Model model;
+    model.name = sidecar_.has("name") ? sidecar_["name"].asString() : urdf_->getName();
+    if (sidecar_.has("gravity")) model.gravity = sidecar_["gravity"].asVec3();
+    for (size_t k = 0; k < building_.size(); ++k) model.links.push_back(makeLink(building_[k]));
+    readEnds(model);
+    readJointSettings(model);
+    const io::FrameLookup lookup = [this](const std::string& name) -> std::optional<LinkFrame> {
+      const auto it = frames_.find(name);
+      if (it == frames_.end()) return std::nullopt;
+      return it->second;
+    };
+    io::readCablesAndOperationalSpaces(sidecar_, model, lookup);
+    try {
+      model.finalize();
+    } catch (const ModelError& e) {
+      throw ModelError(SourceLocation{path_ + " with " + sidecar_.file(), 0, 0, ""}, e.what());
+    }
+    return model;
+  }
+
+ private:
+  std::string where(const std::map<std::string, int>& lines, const std::string& name, const std::string& what) const {
+    const auto it = lines.find(name);
+    return SourceLocation{path_, it == lines.end() ? 0 : it->second, 0, what}.str();
+  }
+  [[noreturn]] void fail(int line, const std::string& what, const std::string& message) const {
+    throw ModelError(SourceLocation{path_, line, 0, what}, message);
+  }
+  [[noreturn]] void failJoint(const std::string& joint, const std::string& message) const {
+    const auto it = jointLines_.find(joint);
+    fail(it == jointLines_.end() ? 0 : it->second, "joint '" + joint + "'", message);
+  }
+  [[noreturn]] void failLink(const std::string& link, const std::string& message) const {
+    const auto it = linkLines_.find(link);
+    fail(it == linkLines_.end() ? 0 : it->second, "link '" + link + "'", message);
+  }
+
+  // The joints in file order, each once its parent link is placed.
+  void placeJoints() {
+    std::vector<std::string> pending = jointOrder_;
+    while (!pending.empty()) {
+      std::vector<std::string> later;
+      for (const std::string& name : pending) {
+        const urdf::JointConstSharedPtr joint = urdf_->getJoint(name);
+        if (!joint) continue;
+        if (frames_.count(joint->parent_link_name)) place(*joint);
+        else later.push_back(name);
+      }
+      if (later.size() == pending.size()) failJoint(later.front(), "its parent link is not connected to the root");
+      pending = later;
+    }
+  }
+
+  void addBody(Building& b, const urdf::Link& link, const LinkFrame& frame) {
+    if (!link.inertial || !(link.inertial->mass > 0.0)) return;
+    const urdf::Inertial& in = *link.inertial;
+    Mat3 inertia;
+    inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    const Mat3 r = frame.rotation * rotation(in.origin.rotation);
+    const Vec3 com = frame.origin + frame.rotation * vector(in.origin.position);
+    b.mass += in.mass;
+    b.moment += in.mass * com;
+    b.bodies.push_back({in.mass, {com, r * inertia * r.transpose()}});
+  }
+
+  void place(const urdf::Joint& joint) {
+    const LinkFrame parent = frames_.at(joint.parent_link_name);
+    const urdf::LinkConstSharedPtr child = urdf_->getLink(joint.child_link_name);
+    if (joint.mimic) failJoint(joint.name, "a mimic joint is not supported: it couples two coordinates, and trispace's are independent");
+    if (child->name == "base") failLink(child->name, "'base' is reserved for trispace's fixed base: rename the link");
+    if (joint.dynamics && (joint.dynamics->damping != 0.0 || joint.dynamics->friction != 0.0))
+      warn_(where(jointLines_, joint.name, "joint '" + joint.name + "'") +
+            ": damping and friction are ignored: trispace's model has none");
+    const Vec3 location = parent.origin + parent.rotation * vector(joint.parent_to_joint_origin_transform.position);
+    const Mat3 turn = parent.rotation * rotation(joint.parent_to_joint_origin_transform.rotation);
+    if (joint.type == urdf::Joint::FIXED) {
+      frames_[child->name] = LinkFrame{parent.link, location, turn};
+      if (parent.link > 0) addBody(building_[parent.link - 1], *child, frames_[child->name]);
+      return;
+    }
+    std::vector<Primitive> motions;
+    const Vec3 axis = turn * vector(joint.axis);
+    auto limits = [&](Primitive p) {
+      if (joint.limits && joint.type != urdf::Joint::CONTINUOUS) {
+        p.lower = joint.limits->lower <= -kNoLimit ? -INFINITY : joint.limits->lower;
+        p.upper = joint.limits->upper >= kNoLimit ? INFINITY : joint.limits->upper;
+      }
+      if (joint.limits) p.effort = joint.limits->effort;
+      return p;
+    };
+    switch (joint.type) {
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS:
+      case urdf::Joint::PRISMATIC:
+        if (!(axis.norm() > 0.0)) failJoint(joint.name, "the axis must not be zero");
+        motions.push_back(limits(Primitive{joint.type != urdf::Joint::PRISMATIC, axis.normalized(), joint.name, 0}));
+        break;
+      case urdf::Joint::FLOATING:
+      case urdf::Joint::PLANAR: {
+        // URDF gives these no coordinates: ours are those of SPATIAL_EULER_XYZ and PLANAR_*, in
+        // the joint's frame, which must then be the model link's (no rpy on the way).
+        if (!turn.isApprox(Mat3::Identity(), 1e-12))
+          failJoint(joint.name, "a floating or planar joint must not be turned against its parent's frame (rpy 0 on it "
+                                "and on the fixed joints above it): its coordinates are the parent's axes");
+        if (joint.type == urdf::Joint::FLOATING) {
+          for (int a = 0; a < 3; ++a) motions.push_back(Primitive{false, Vec3::Unit(a), joint.name, a});
+          for (int a = 0; a < 3; ++a) motions.push_back(Primitive{true, Vec3::Unit(a), joint.name, 3 + a});
+        } else {
+          const int normal = coordinateAxis(vector(joint.axis).normalized());
+          if (normal < 0) failJoint(joint.name, "a planar joint's axis (the plane's normal) must be x, y or z");
+          const int u = normal == 0 ? 1 : 0, v = normal == 2 ? 1 : 2;
+          motions = {Primitive{false, Vec3::Unit(u), joint.name, 0}, Primitive{false, Vec3::Unit(v), joint.name, 1},
+                     Primitive{true, Vec3::Unit(normal), joint.name, 2}};
+        }
+        break;
+      }
+      default:
+        failJoint(joint.name, "unknown joint type");
+    }
+    // A massless link on a moving joint with this one joint after it, at its origin: the same
+    // model link goes on (a multi-dof joint written as a chain).
+    const bool goesOn = parent.link > 0 && building_[parent.link - 1].open &&
+                        building_[parent.link - 1].name == joint.parent_link_name &&
+                        vector(joint.parent_to_joint_origin_transform.position).norm() == 0.0;
+    if (!goesOn) {
+      Building b;
+      b.parent = parent.link;
+      b.location = location;
+      building_.push_back(b);
+    } else if (!rotation(joint.parent_to_joint_origin_transform.rotation).isIdentity(0.0)) {
+      failJoint(joint.name, "a joint after a massless link must not turn its frame (rpy 0): the chain is one joint");
+    }
+    const int index = goesOn ? parent.link : static_cast<int>(building_.size());
+    Building& b = building_[index - 1];
+    for (const Primitive& p : motions) b.motions.push_back(p);
+    b.name = child->name;
+    frames_[child->name] = LinkFrame{index, Vec3::Zero(), turn};
+    // The massless link inside a chain moves with part of the joint only: no frame of ours.
+    if (goesOn) frames_.erase(joint.parent_link_name);
+    addBody(b, *child, frames_[child->name]);
+    b.open = b.mass == 0.0 && child->child_joints.size() == 1;
+  }
+
+  // The joint type whose motions these are, and each motion's coordinate.
+  Joint jointFor(const Building& b) {
+    Joint j;
+    const std::vector<Primitive>& m = b.motions;
+    j.location = b.location;
+    if (m.size() == 1 && coordinateAxis(m[0].axis) < 0) {
+      j.type = m[0].revolute ? JointType::R_AXIS : JointType::P_AXIS;
+      j.axis = m[0].axis;
+    } else {
+      bool found = false;
+      for (int t = 0; t < kJointTypeCount && !found; ++t) {
+        const std::vector<DofPrimitive> prims = dofPrimitives(static_cast<JointType>(t));
+        if (prims.size() != m.size()) continue;
+        bool same = true;
+        for (size_t s = 0; s < m.size(); ++s)
+          same = same && prims[s].axis >= 0 && prims[s].revolute == m[s].revolute && coordinateAxis(m[s].axis) == prims[s].axis;
+        if (same) {
+          j.type = static_cast<JointType>(t);
+          found = true;
+        }
+      }
+      if (!found)
+        failJoint(m.front().joint, "the joints from here to link '" + b.name + "' (through massless links) make no trispace "
+                                   "joint type: give the links between them mass, or make the chain one of the types of "
+                                   "docs/model-format.md");
+    }
+    const int nd = jointDofs(j.type);
+    const std::vector<DofPrimitive> prims = dofPrimitives(j.type);
+    j.qInitial = VecX::Zero(nd);
+    j.qMin.resize(nd);
+    j.qMax.resize(nd);
+    j.effortMin = VecX::Zero(nd);
+    j.effortMax = VecX::Zero(nd);
+    for (size_t s = 0; s < m.size(); ++s) {
+      const int c = prims[s].coordinate;
+      j.qMin[c] = m[s].lower;
+      j.qMax[c] = m[s].upper;
+      j.effortMin[c] = -m[s].effort;
+      j.effortMax[c] = m[s].effort;
+      coordinates_[m[s].joint].push_back({static_cast<int>(&b - building_.data()), c});
+    }
+    return j;
+  }
+
+  Link makeLink(const Building& b) {
+    Link link;
+    link.name = b.name;
+    link.parent = b.parent;
+    link.joint = jointFor(b);
+    if (!(b.mass > 0.0)) failLink(b.name, "a moving link needs a mass (an <inertial> with mass > 0), on it or on a link fixed to it");
+    link.mass = b.mass;
+    link.com = b.bodies.size() == 1 ? b.bodies[0].second.first : Vec3(b.moment / b.mass);
+    link.inertia.setZero();
+    for (const auto& [mass, body] : b.bodies) {
+      const Vec3 d = body.first - link.com;  // parallel axes: each body's inertia about the link's com
+      link.inertia += body.second + mass * (d.squaredNorm() * Mat3::Identity() - d * d.transpose());
+    }
+    return link;
+  }
+
+  void readEnds(Model& model) {
+    if (!sidecar_.has("links")) return;
+    const YamlNode links = sidecar_["links"];
+    for (const std::string& name : links.keys()) {
+      const YamlNode node = links[name];
+      node.allowKeys({"end"});
+      const auto it = frames_.find(name);
+      if (it == frames_.end() || it->second.link == 0) node.fail("no moving URDF link '" + name + "'");
+      Link& link = model.links[it->second.link - 1];
+      link.end = it->second.origin + it->second.rotation * node["end"].asVec3();
+    }
+  }
+
+  // The sidecar's joints: q_initial, actuated, effort bounds, by URDF joint name.
+  void readJointSettings(Model& model) {
+    std::map<std::string, YamlNode> given;
+    if (sidecar_.has("joints")) {
+      const YamlNode joints = sidecar_["joints"];
+      for (const std::string& name : joints.keys()) {
+        if (!coordinates_.count(name)) joints[name].fail("no moving URDF joint '" + name + "'");
+        given.emplace(name, joints[name]);
+      }
+    }
+    for (const auto& [name, coords] : coordinates_) {
+      const auto it = given.find(name);
+      const int nd = static_cast<int>(coords.size());
+      VecX q = VecX::Zero(nd);
+      bool actuated = false;
+      std::optional<VecX> effortMin, effortMax;
+      if (it != given.end()) {
+        const YamlNode& node = it->second;
+        node.allowKeys({"q_initial", "actuated", "effort_min", "effort_max"});
+        if (node.has("q_initial")) q = node["q_initial"].asVector(nd);
+        actuated = node.has("actuated") && node["actuated"].asBool();
+        if (node.has("effort_min")) effortMin = node["effort_min"].asVector(nd);
+        if (node.has("effort_max")) effortMax = node["effort_max"].asVector(nd);
+        if (!actuated && (effortMin || effortMax)) node.fail("effort bounds are given but the joint is not 'actuated: true'");
+      }
+      for (int d = 0; d < nd; ++d) {
+        Joint& j = model.links[coords[d].first].joint;
+        const int c = coords[d].second;
+        j.qInitial[c] = q[d];
+        if (actuated) {
+          j.actuated = true;
+          if (effortMin) j.effortMin[c] = (*effortMin)[d];
+          if (effortMax) j.effortMax[c] = (*effortMax)[d];
+          if (!(j.effortMax[c] > j.effortMin[c]))
+            it->second.fail("an actuated joint needs effort bounds: give effort_min and effort_max, or the URDF limit's effort");
+        }
+      }
+    }
+    for (Link& link : model.links) {
+      if (!link.joint.actuated) link.joint.effortMin = link.joint.effortMax = VecX();
+      if (const std::string outside = qInitialOutsideLimits(link.joint); !outside.empty()) {
+        const std::string& joint = building_[&link - model.links.data()].motions.front().joint;
+        const auto it = given.find(joint);
+        if (it != given.end() && it->second.has("q_initial")) it->second["q_initial"].fail(outside);
+        failJoint(joint, outside + " (q_initial is 0 unless the sidecar's joints give it)");
+      }
+    }
+  }
+
+  std::string path_;
+  YamlNode sidecar_;
+  std::function<void(const std::string&)> warn_;
+  urdf::ModelInterfaceSharedPtr urdf_;
+  std::map<std::string, int> jointLines_, linkLines_;
+  std::vector<std::string> jointOrder_;
+  std::string rootName_;
+  std::map<std::string, LinkFrame> frames_;
+  std::vector<Building> building_;
+  std::map<std::string, std::vector<std::pair<int, int>>> coordinates_;  // URDF joint -> (link index, coordinate)
+};
+
+}  // namespace
+
+bool urdfReaderAvailable() { return true; }
+
+Model loadUrdfModel(const std::string& urdfPath, const std::string& sidecarPath, const UrdfOptions& options) {
+  return UrdfReader(urdfPath, sidecarPath, options).read();
+}
+
+}  // namespace trispace
+
+#else
+
+namespace trispace {
+
+bool urdfReaderAvailable() { return false; }
+
+Model loadUrdfModel(const std::string& urdfPath, const std::string&, const UrdfOptions&) {
+  throw ModelError(SourceLocation{urdfPath, 0, 0, ""},
+                   "this trispace was built without liburdfdom (Debian: liburdfdom-dev), so it cannot read URDF");
+}
+
+}  // namespace trispace
+
+#endif
