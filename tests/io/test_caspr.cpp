@@ -211,17 +211,25 @@ TEST(CasprReadings, RAxisTurnsAboutItsAxisInTheParentFrame) {
   }
 }
 
+// Writes the fixture file of this kind into dir with `from` (which must be there) replaced by `to`;
+// returns the line `from` was on.
+int writeChangedFixture(const std::string& kind, const std::string& from, const std::string& to, const std::string& dir) {
+  std::string text = test::readFile(fixture(kind));
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at == std::string::npos) return 0;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  text.replace(at, from.size(), to);
+  test::writeFile(dir + "/allkinds_" + kind + ".xml", text);
+  return line;
+}
+
 // <force_error> (Myorob_shoulder's cables) is read past with a located warning: CASPR does not
 // use it to build the model, and the model is the same as without it.
 TEST(CasprReadings, ElementsCasprIgnoresWarnAndChangeNothing) {
   const std::string dir = test::scratchDir("caspr_force_error");
-  std::string cables = test::readFile(fixture("cables"));
-  const std::string from = "<force_max>100</force_max>";
-  const size_t at = cables.find(from);
-  ASSERT_NE(at, std::string::npos);
-  const int line = 1 + static_cast<int>(std::count(cables.begin(), cables.begin() + static_cast<long>(at), '\n'));
-  cables.replace(at, from.size(), from + "<force_error>0.5</force_error>");
-  test::writeFile(dir + "/allkinds_cables.xml", cables);
+  const int line = writeChangedFixture("cables", "<force_max>100</force_max>",
+                                       "<force_max>100</force_max><force_error>0.5</force_error>", dir);
   std::vector<std::string> warnings;
   CasprOptions options;
   options.warn = [&](const std::string& w) { warnings.push_back(w); };
@@ -243,13 +251,7 @@ TEST(CasprReadings, ElementsCasprIgnoresWarnAndChangeNothing) {
 // with the YAML reader's message (docs/model-format.md, *Joints*).
 TEST(CasprReadings, QInitialOutsideLimitsIsRefusedByConvertAndInspectAlike) {
   const std::string dir = test::scratchDir("caspr_q_outside");
-  std::string bodies = test::readFile(fixture("bodies"));
-  const std::string from = "q_initial=\"0.1\" q_min=\"-1.5\"";
-  const size_t at = bodies.find(from);
-  ASSERT_NE(at, std::string::npos);
-  const int line = 1 + static_cast<int>(std::count(bodies.begin(), bodies.begin() + static_cast<long>(at), '\n'));
-  bodies.replace(at, from.size(), "q_initial=\"1.6\" q_min=\"-1.5\"");
-  test::writeFile(dir + "/allkinds_bodies.xml", bodies);
+  const int line = writeChangedFixture("bodies", "q_initial=\"0.1\" q_min=\"-1.5\"", "q_initial=\"1.6\" q_min=\"-1.5\"", dir);
   test::writeFile(dir + "/allkinds_cables.xml", test::readFile(fixture("cables")));
   const std::string message = "q_initial[0] = 1.600000 lies outside [q_min, q_max] = [-1.500000, 1.500000]";
   const std::string where = dir + "/allkinds_bodies.xml:" + std::to_string(line) +
