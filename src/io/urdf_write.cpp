@@ -3,8 +3,8 @@
 // motions are applied, through massless links "<link>__1" ... "<link>__<k-1>".
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <set>
 #include <sstream>
 
@@ -21,10 +21,11 @@ namespace {
 // reader takes back as no limit (a continuous joint when a revolute one has neither).
 constexpr double kNoLimit = 1e300;
 
+// The shortest text that reads back as the same double (0.18, not 0.17999999999999999).
 std::string num(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  const std::to_chars_result end = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, end.ptr);
 }
 
 // Text in an XML attribute.

@@ -190,6 +190,25 @@ TEST(Urdf, HandWrittenUrdfReadsAsTheRobotItDescribes) {
   EXPECT_LE(largestDifference(yaml, loadModelYaml(dir + "/arm.yaml"), 4, 2), 1e-12);
 }
 
+// docs/urdf.md's sidecar example is a sidecar of the hand-written arm, so the documentation
+// cannot drift from the reader.
+TEST(Urdf, DocsSidecarExampleLoads) {
+  REQUIRE_URDF_READER();
+  const std::string doc = test::readFile(std::string(TRISPACE_SOURCE_DIR) + "/docs/urdf.md");
+  const size_t a = doc.find("```yaml\n", doc.find("## The sidecar"));
+  ASSERT_NE(a, std::string::npos);
+  const std::string dir = test::scratchDir("urdf_docs");
+  test::writeFile(dir + "/arm.urdf", kHandUrdf);
+  test::writeFile(dir + "/arm.cables.yaml", doc.substr(a + 8, doc.find("```", a + 8) - a - 8));
+  const Model model = loadUrdfModel(dir + "/arm.urdf", dir + "/arm.cables.yaml");
+  EXPECT_EQ(model.p, 2);
+  EXPECT_EQ(model.tauMin, Eigen::Vector2d(-20, -5));
+  EXPECT_EQ(model.tauMax, Eigen::Vector2d(20, 8));
+  EXPECT_EQ(model.links[0].end, Vec3(0.4, 0, 0));
+  EXPECT_EQ(model.m, 1);
+  EXPECT_EQ(model.r, 3);
+}
+
 TEST(Urdf, ExportUrdfWritesTheUrdfAndTheSidecar) {
   REQUIRE_URDF_READER();
   const std::string dir = test::scratchDir("urdf_export_cli");
