@@ -56,10 +56,11 @@ struct Building {
 Mat3 rotation(const urdf::Rotation& r) { return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix(); }
 Vec3 vector(const urdf::Vector3& v) { return Vec3(v.x, v.y, v.z); }
 
-// Index of the coordinate axis v is exactly, else -1.
+// Index of the coordinate axis v is, to round-off (an axis turned by rpy of pi/2 has 6e-17 in
+// its other entries), else -1.
 int coordinateAxis(const Vec3& v) {
   for (int a = 0; a < 3; ++a)
-    if (v == Vec3::Unit(a)) return a;
+    if ((v - Vec3::Unit(a)).norm() <= 1e-12) return a;
   return -1;
 }
 
@@ -217,13 +218,12 @@ class UrdfReader {
     const bool goesOn = parent.link > 0 && building_[parent.link - 1].open &&
                         building_[parent.link - 1].name == joint.parent_link_name &&
                         vector(joint.parent_to_joint_origin_transform.position).norm() == 0.0;
+    // Its rpy may turn the frame: the axes are taken in our link's moving frame all the same.
     if (!goesOn) {
       Building b;
       b.parent = parent.link;
       b.location = location;
       building_.push_back(b);
-    } else if (!rotation(joint.parent_to_joint_origin_transform.rotation).isIdentity(0.0)) {
-      failJoint(joint.name, "a joint after a massless link must not turn its frame (rpy 0): the chain is one joint");
     }
     const int index = goesOn ? parent.link : static_cast<int>(building_.size());
     Building& b = building_[index - 1];

@@ -190,6 +190,46 @@ TEST(Urdf, HandWrittenUrdfReadsAsTheRobotItDescribes) {
   EXPECT_LE(largestDifference(yaml, loadModelYaml(dir + "/arm.yaml"), 4, 2), 1e-12);
 }
 
+// A spherical joint as a ROS user writes it: three joints about their own z axes, their frames
+// turned by rpy, through massless links. It reads as our S_EULER_XYZ; the ball's frame is turned
+// by Rz(pi/2) against ours, so its cable point (0.1, 0.2, 0.3) is our (-0.2, 0.1, 0.3).
+TEST(Urdf, TurnedChainThroughMasslessLinksIsOurJointType) {
+  REQUIRE_URDF_READER();
+  const std::string dir = test::scratchDir("urdf_turned_chain");
+  std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"ball\">\n  <link name=\"world\"/>\n";
+  const char* rpy[] = {"0 1.5707963267948966 0", "-1.5707963267948966 0 0", "0 -1.5707963267948966 0"};
+  const char* links[] = {"world", "s1", "s2", "ball"};
+  for (int k = 0; k < 3; ++k) {
+    urdf += std::string("  <joint name=\"q") + std::to_string(k + 1) + "\" type=\"revolute\"><parent link=\"" + links[k] +
+            "\"/><child link=\"" + links[k + 1] + "\"/><origin xyz=\"" + (k == 0 ? "0 0 1" : "0 0 0") + "\" rpy=\"" +
+            rpy[k] + "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" effort=\"0\" velocity=\"0\"/></joint>\n";
+    if (k < 2) urdf += std::string("  <link name=\"") + links[k + 1] + "\"/>\n";
+  }
+  urdf += "  <link name=\"ball\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.01\" "
+          "iyz=\"0\" izz=\"0.01\"/></inertial></link>\n</robot>\n";
+  const std::string cables = R"(cables:
+  - {name: a, f_min: 0, f_max: 1, attachments: [{link: world, location: [1, 0, 0]}, {link: ball, location: [0.1, 0.2, 0.3]}]}
+  - {name: b, f_min: 0, f_max: 1, attachments: [{link: world, location: [0, 1, 2]}, {link: ball, location: [0, 0, 0.1]}]}
+)";
+  const std::string ours = R"(name: ball
+links:
+  - name: ball
+    parent: base
+    joint: {type: S_EULER_XYZ, location: [0, 0, 1], q_min: [-1, -1, -1], q_max: [1, 1, 1]}
+    mass: 1
+    inertia: {xx: 0.01, yy: 0.01, zz: 0.01}
+cables:
+  - {name: a, f_min: 0, f_max: 1, attachments: [{link: base, location: [1, 0, 0]}, {link: ball, location: [-0.2, 0.1, 0.3]}]}
+  - {name: b, f_min: 0, f_max: 1, attachments: [{link: base, location: [0, 1, 2]}, {link: ball, location: [0, 0, 0.1]}]}
+)";
+  test::writeFile(dir + "/ball.urdf", urdf);
+  test::writeFile(dir + "/ball.cables.yaml", cables);
+  const Model model = loadUrdfModel(dir + "/ball.urdf", dir + "/ball.cables.yaml");
+  ASSERT_EQ(model.numLinks(), 1);
+  EXPECT_EQ(model.links[0].joint.type, JointType::S_EULER_XYZ);
+  EXPECT_LE(largestDifference(parseModelYaml(ours, "ball.yaml"), model, 6, 4), 1e-12);
+}
+
 // docs/urdf.md's sidecar example is a sidecar of the hand-written arm, so the documentation
 // cannot drift from the reader.
 TEST(Urdf, DocsSidecarExampleLoads) {
