@@ -230,6 +230,26 @@ cables:
   EXPECT_LE(largestDifference(parseModelYaml(ours, "ball.yaml"), model, 6, 4), 1e-12);
 }
 
+// The BMArm written by hand in URDF, ROS style (tests/fixtures/urdf/), is models/bmarm.yaml.
+TEST(Urdf, HandWrittenBmarmIsOurBmarm) {
+  REQUIRE_URDF_READER();
+  const std::string dir = std::string(TRISPACE_TEST_DIR) + "/fixtures/urdf";
+  const Model urdf = loadUrdfModel(dir + "/bmarm.urdf", dir + "/bmarm.cables.yaml");
+  const Model ours = loadModelYaml(test::shippedModelPath("bmarm"));
+  const double worst = largestDifference(ours, urdf, 12, 21);
+  std::cout << "[ urdf     ] hand-written BMArm vs models/bmarm.yaml: largest relative difference " << worst << "\n";
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_EQ(urdf.name, "BMArm");
+  ASSERT_EQ(urdf.numLinks(), 2);
+  EXPECT_EQ(urdf.links[0].joint.type, JointType::S_EULER_XYZ);
+  EXPECT_EQ(urdf.links[1].joint.type, JointType::R_X);
+  EXPECT_EQ(urdf.qInitial, ours.qInitial);
+  EXPECT_EQ(urdf.qMin, ours.qMin);
+  EXPECT_EQ(urdf.fMax, ours.fMax);
+  EXPECT_EQ(urdf.r, 3);
+  for (int k = 0; k < 2; ++k) EXPECT_LT((urdf.links[k].end - ours.links[k].end).norm(), 1e-15);
+}
+
 // docs/urdf.md's sidecar example is a sidecar of the hand-written arm, so the documentation
 // cannot drift from the reader.
 TEST(Urdf, DocsSidecarExampleLoads) {
