@@ -77,6 +77,21 @@ Errors derivativeErrors(const Model& model, const VecX& q, const VecX& qdot) {
   return e;
 }
 
+// A pulley cable whose next point lies within (or nearly on) the pulley's circle has no tangent
+// there: the model lets it leave at once, and l has a kink that finite differences cannot follow.
+// Random states reach it now and then; a robot never does.
+bool insideAPulley(const Model& model, const Data& data) {
+  for (int c = 0; c < model.m; ++c) {
+    const Cable& cable = model.cables[c];
+    if (!cable.hasPulley) continue;
+    const Vec3 d = data.attachmentWorld[data.cableFirstAttachment[c] + 1] - cable.attachments[0].location;
+    const double along = d.dot(cable.pulley.entry);
+    const double swivel = (d - along * cable.pulley.entry).norm();
+    if (std::hypot(swivel - cable.pulley.radius, along) < 1.01 * cable.pulley.radius) return true;
+  }
+  return false;
+}
+
 void checkModel(const Model& model, std::mt19937& rng, const std::string& label) {
   int checked = 0;
   Data probe(model);
@@ -84,7 +99,7 @@ void checkModel(const Model& model, std::mt19937& rng, const std::string& label)
     const VecX q = test::randomState(rng, model);
     const VecX qdot = test::randomVector(rng, model.n, 1.0);
     updateModel(model, probe, q, qdot);
-    if (nearGimbalLock(model, probe)) continue;
+    if (nearGimbalLock(model, probe) || insideAPulley(model, probe)) continue;
     const Errors e = derivativeErrors(model, q, qdot);
     EXPECT_LT(e.L, kTolerance) << label << " L at state " << checked;
     EXPECT_LT(e.J, kTolerance) << label << " J at state " << checked;
