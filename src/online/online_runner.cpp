@@ -46,7 +46,7 @@ class OnlineRunner::Loop {
       info_.feedbackValid = takeFeedback() ? 1 : 0;
       if (!failure_.empty() || robotLost(wake)) break;
       const StepOutput& out = step_.control(k * Ts_, theta, Ts_);
-      if (sensorFrozen(wake)) break;  // after control: against this period's reference
+      if (sensorFrozen()) break;  // after control: against this period's reference
       sendCommand(out, wake);
       score(k, recorder);
       if (settings_.periodsDone) settings_.periodsDone->store(periods_, std::memory_order_relaxed);
@@ -189,9 +189,9 @@ class OnlineRunner::Loop {
   }
 
   // A reading that has not changed while its command moved: a sensor stuck at its last values.
-  bool sensorFrozen(Seconds wake) {
+  bool sensorFrozen() {
     const FrozenSensor frozen =
-        watchdog_.frozenSensor(wake, command_.lengths, command_.activePositions, step_.reference().x);
+        watchdog_.frozenSensor(command_.lengths, command_.activePositions, step_.reference().x);
     if (frozen.index == -1) return false;
     if (frozen.index == FrozenSensor::kEveryReading)
       failure_.format("every sensor reads the same for %g s while the reference moved %g (m or rad): a frozen sensor",

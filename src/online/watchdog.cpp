@@ -136,19 +136,21 @@ double Watchdog::stampAge(Seconds now) const noexcept {
   return haveLast_ ? now - (last_.stamp + offset_) : std::numeric_limits<double>::quiet_NaN();
 }
 
-FrozenSensor Watchdog::frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive,
+FrozenSensor Watchdog::frozenSensor(const VecX& commandedLengths, const VecX& commandedActive,
                                     const VecX& reference) noexcept {
   FrozenSensor frozen;
   if (!haveLast_ || !(settings_.frozenSensorTime > 0.0)) return frozen;
   if (referenceAtChange_.hasNaN()) referenceAtChange_ = reference;
-  const double still = now - anyChangedAt_, moved = (reference - referenceAtChange_).cwiseAbs().maxCoeff();
+  // How long the admitted samples have read the same: a robot that sends nothing valid any more is
+  // stale, not frozen.
+  const double still = last_.arrival - anyChangedAt_, moved = (reference - referenceAtChange_).cwiseAbs().maxCoeff();
   if (still > settings_.frozenSensorTime && moved > settings_.frozenSensorMotion)
     return {FrozenSensor::kEveryReading, still, moved};
   const int m = model_.m;
   for (int i = 0; i < m + model_.p; ++i) {
     const double command = i < m ? commandedLengths[i] : commandedActive[i - m];
     if (std::isnan(commandAtChange_[i])) commandAtChange_[i] = command;  // the command when it last changed
-    const double still = now - changedAt_[i], moved = std::abs(command - commandAtChange_[i]);
+    const double still = last_.arrival - changedAt_[i], moved = std::abs(command - commandAtChange_[i]);
     if (frozen.index < 0 && still > settings_.frozenSensorTime && moved > settings_.frozenSensorMotion)
       frozen = {i, still, moved};
   }

@@ -312,14 +312,16 @@ TEST(ExperimentFile, PerturbationInLengthModeIsAnError) {
 TEST(ExperimentFile, RobotInertiaMismatchOnIdealCablesInLengthModeIsAnError) {
   // The same for the robot behind the seam: on ideal cables in length mode it goes where the
   // lengths put it. With elastic cables, or in force mode, the keys are read.
-  for (const char* key : {"mass_scale=1.2", "inertia_scale=0.8", "com_offset=[0, 0.005, 0]"}) {
-    const std::string message = parseError(kGood, {"plant.mode=length", std::string("robot.mismatch.") + key});
+  for (const char* key : {"mass_scale: 1.2", "inertia_scale: 0.8", "com_offset: [0, 0.005, 0]"}) {
+    const std::string robot = std::string("robot:\n  mismatch:\n    ") + key + "\n";
+    const std::string message = parseError(kGood + robot, {"plant.mode=length"});
     EXPECT_NE(message.find("has no effect on this robot"), std::string::npos) << key << ": " << message;
     EXPECT_NE(message.find("robot.mismatch."), std::string::npos) << key << ": " << message;
   }
-  EXPECT_NO_THROW(parseExperiment(kGood, kSource, baseDir(),
-                                  {"plant.mode=length", "robot.cables.stiffness=2e4", "robot.mismatch.mass_scale=1.2"}));
-  EXPECT_NO_THROW(parseExperiment(kGood, kSource, baseDir(), {"plant.mode=force", "robot.mismatch.mass_scale=1.2"}));
+  const std::string heavier = "robot:\n  mismatch:\n    mass_scale: 1.2\n";
+  EXPECT_NO_THROW(parseExperiment(kGood + heavier + "  cables:\n    stiffness: 2.0e4\n", kSource, baseDir(),
+                                  {"plant.mode=length"}));
+  EXPECT_NO_THROW(parseExperiment(kGood + heavier, kSource, baseDir(), {"plant.mode=force"}));
 }
 
 TEST(ExperimentFile, PredictionStartIsRead) {

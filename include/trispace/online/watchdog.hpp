@@ -65,11 +65,12 @@ class Watchdog {
   // offset the smallest arrival - stamp seen, allowed to grow at the drift bound (a robot clock
   // slower than ours); NaN before the first sample.
   double stampAge(Seconds now) const noexcept;
-  // The first reading unchanged (bit for bit) for frozenSensorTime while its command (the lengths
+  // The first reading unchanged (bit for bit) over admitted samples spanning frozenSensorTime (a
+  // robot that sends nothing valid is stale, not frozen) while its command (the lengths
   // and active positions last sent) moved more than frozenSensorMotion; or every reading unchanged
   // that long while the reference (x_d) moved more than frozenSensorMotion (predicting from the
   // estimate, the commands stay near a frozen pose, but the task goes on); index -1 when none.
-  FrozenSensor frozenSensor(Seconds now, const VecX& commandedLengths, const VecX& commandedActive,
+  FrozenSensor frozenSensor(const VecX& commandedLengths, const VecX& commandedActive,
                             const VecX& reference) noexcept;
 
   const VecX& lengthMin() const { return lengthMin_; }
