@@ -44,9 +44,13 @@ def test_the_paced_loop_thread_only_sleeps():
     trace = os.path.join(out, "trace.txt")
     # Without SCHED_FIFO and mlockall (strace slows every call; a real-time thread under it could
     # starve the machine): the loop's own calls are the same either way.
+    # LeakSanitizer cannot run under ptrace (the sanitized build): its leak check is off here, the
+    # rest of the sanitizers stay on.
+    env = dict(os.environ)
+    env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":detect_leaks=0").lstrip(":")
     proc = subprocess.Popen(["strace", "-f", "-qq", "-o", trace, CLI, "run", STAR, "--robot", "sim",
                              "--realtime", "--no-realtime-priority", "--duration", "1", "-o", out],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode == 0, stdout + stderr
     window = loop_thread_calls(trace)

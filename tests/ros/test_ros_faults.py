@@ -218,7 +218,10 @@ def test_samples_queued_before_the_run(ros_env, tmp_path):
 
 def test_nobody_subscribed_to_the_commands(ros_env, tmp_path):
     result = fault_case(ros_env, tmp_path, fault="no-subscriber")
-    check("nobody subscribed to the commands", result, lambda r: "nobody takes the commands" in r, 2)
+    # The robot's unsubscription reaches the runner through the transport's teardown, the monitor's
+    # 5 ms poll and the next period's send: about 2 periods measured here (1.9-2.0), 2.9 in the
+    # sanitized build, whose threads run slower; 3 periods is the bound for both.
+    check("nobody subscribed to the commands", result, lambda r: "nobody takes the commands" in r, 3)
 
 
 def test_master_dies(ros_env, tmp_path):
