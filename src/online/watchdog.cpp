@@ -110,7 +110,11 @@ FeedbackVerdict Watchdog::admit(const Feedback& f) noexcept {
     if (!(f.stamp > last_.stamp)) return FeedbackVerdict::StampNotAdvancing;
     if (f.sequence != 0 && last_.sequence != 0 && f.sequence <= last_.sequence)
       return FeedbackVerdict::SequenceNotAdvancing;
-    if ((f.stamp - last_.stamp) - (f.arrival - last_.arrival) > settings_.maxClockJump) return FeedbackVerdict::ClockJump;
+    // Causality: no sample arrives sooner after it was taken than the quickest one did (the
+    // offset, the smallest arrival - stamp seen). Measured against the last sample instead, a
+    // sample held up in transit (a system that did not run our receiver for 100 ms) followed by
+    // a prompt one would look like a clock that jumped.
+    if (offset_ - (f.arrival - f.stamp) > settings_.maxClockJump) return FeedbackVerdict::ClockJump;
     const double reach = settings_.maxCableSpeed * (f.stamp - last_.stamp);
     for (int c = 0; c < model_.m; ++c)
       if (std::abs(f.lengths[c] - last_.lengths[c]) > reach) return FeedbackVerdict::ImpossibleJump;

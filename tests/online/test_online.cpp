@@ -447,6 +447,36 @@ TEST(Watchdog, SaysWhatIsWrongWithASample) {
   EXPECT_EQ(w.check(g), FeedbackVerdict::NonFinite);
 }
 
+TEST(Watchdog, ASampleHeldUpInTransitIsNotAClockJumpButAClockThatJumpsIs) {
+  const Experiment ex = experiment("fastkit_star");
+  Watchdog w(*ex.model, WatchdogSettings{});
+  Feedback f(*ex.model);
+  Data data(*ex.model);
+  updateCableKinematics(*ex.model, data, ex.run.q0);
+  f.lengths = data.l;
+  for (int j = 0; j < ex.model->p; ++j) f.active[j] = ex.run.q0[ex.model->activeDofs[j]];
+  // Taken every 10 ms, arriving 0.5 ms later on our clock (offset 100 s)...
+  auto sample = [&](int k, double delay) {
+    Feedback g = f;
+    g.stamp = 0.01 * k;
+    g.arrival = 100.0 + g.stamp + 5e-4 + delay;
+    g.sequence = static_cast<unsigned long long>(k + 1);
+    return g;
+  };
+  for (int k = 0; k < 5; ++k) ASSERT_EQ(w.admit(sample(k, 0.0)), FeedbackVerdict::Valid) << k;
+  // ...then one held up 150 ms (the receiver not run), the next one prompt: both real samples.
+  EXPECT_EQ(w.admit(sample(5, 0.15)), FeedbackVerdict::Valid);
+  EXPECT_EQ(w.admit(sample(20, 0.0)), FeedbackVerdict::Valid);
+  // The robot's clock jumps 1 s ahead: it says its samples arrived before they were taken.
+  Feedback jumped = sample(21, 0.0);
+  jumped.stamp += 1.0;
+  EXPECT_EQ(w.admit(jumped), FeedbackVerdict::ClockJump);
+  // Within the allowance (a quicker transport than before) it is not a jump.
+  Feedback quicker = sample(22, 0.0);
+  quicker.arrival -= 4e-4;
+  EXPECT_EQ(w.admit(quicker), FeedbackVerdict::Valid);
+}
+
 TEST(LatencyHistogram, PercentilesWithinHalfAPercentOfTheExactOnes) {
   std::mt19937 rng(3);
   std::lognormal_distribution<double> dist(2.0, 1.0);

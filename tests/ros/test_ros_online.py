@@ -64,7 +64,7 @@ def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
         # periods they skip are the machine's (reported, see docs/online.md).
         assert summary["loop"]["overruns"] < 0.01 * steps, summary["loop"]
         print("loop:", summary["loop"])
-        assert summary["feedback"]["rejected"] == 0
+        assert summary["feedback"]["rejected"] == 0, summary["feedback"]
         assert not summary["safe_stop"]["triggered"]
         online_rows = read_log(out_dir / "log.csv")
         keep = undisturbed_periods(online_rows)

@@ -20,7 +20,7 @@ struct WatchdogSettings {
   double jointMargin = 0.1;       // active joints: accepted within their range widened by this fraction
   double maxCableSpeed = 5.0;     // m/s: a length that moves faster between two samples is a glitch
   double clockDrift = 1e-3;       // s/s: how fast the robot's clock may drift from ours
-  double maxClockJump = 0.05;     // s: stamps that run ahead of the arrivals by more: the robot's clock jumped
+  double maxClockJump = 0.05;     // s: a stamp that says the sample arrived sooner than the quickest one by more: the robot's clock jumped
   double frozenSensorTime = 0.2;  // s: a reading unchanged this long while its command moves is frozen (0: off)
   double frozenSensorMotion = 1e-3;  // m (rad for active joints): how far the command must move meanwhile
 };
@@ -37,7 +37,7 @@ enum class FeedbackVerdict {
   StampNotAdvancing,     // the stamp is not after the last admitted sample's
   SequenceNotAdvancing,  // the sequence number is not after the last admitted sample's
   ImpossibleJump,        // a cable length moved faster than maxCableSpeed since the last sample
-  ClockJump,             // the stamp ran ahead of the arrival by more than maxClockJump
+  ClockJump,             // arrival - stamp fell below the smallest seen by more than maxClockJump
 };
 const char* feedbackVerdictName(FeedbackVerdict verdict);
 
