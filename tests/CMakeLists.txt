@@ -57,11 +57,21 @@ else()
   message(STATUS "trispace: ROS tests skipped (ROS 1 or roscore not found)")
 endif()
 
-# The paced loop's thread under strace: no system call but its sleep (pytest).
+# The paced loop's thread of the real CLI: under strace no system call but its sleep, and counted by
+# a preloaded malloc no allocation (pytest; on the simulated robot, and through ROS below).
+add_library(loop_alloc_preload MODULE support/loop_alloc_preload.cpp)
+target_link_libraries(loop_alloc_preload PRIVATE ${CMAKE_DL_LIBS})
+set(TRISPACE_LOOP_TEST_ENV "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};TRISPACE_ALLOC_PRELOAD=$<TARGET_FILE:loop_alloc_preload>;PYTHONDONTWRITEBYTECODE=1")
 add_test(NAME online.loop_thread_syscalls
   COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/online/test_loop_syscalls.py)
 set_tests_properties(online.loop_thread_syscalls PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
-  ENVIRONMENT "TRISPACE_CLI=$<TARGET_FILE:trispace_cli>;TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  ENVIRONMENT "${TRISPACE_LOOP_TEST_ENV}")
+if(TRISPACE_ROS_FOUND AND TRISPACE_ROSCORE)
+  add_test(NAME ros.loop_thread
+    COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_loop_thread.py)
+  set_tests_properties(ros.loop_thread PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
+    ENVIRONMENT "${TRISPACE_LOOP_TEST_ENV}")
+endif()
 
 # tools/generate_chain.py against the committed generated models, and scripts/plot_scaling.py
 # (pytest, with PyYAML and matplotlib).

@@ -7,10 +7,8 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Geometry>
-#include <semaphore.h>
 
 #include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <deque>
 #include <thread>
@@ -107,10 +105,7 @@ struct RosRobot::Impl {
   Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
       : model(m), ns(n), settings(s), feedback(Feedback(m), 512),
         activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
-        data(m) {
-    sem_init(&commandPosted, 0, 0);
-  }
-  ~Impl() { sem_destroy(&commandPosted); }
+        data(m) {}
   const Model& model;
   std::string ns;
   RosRobotSettings settings;
@@ -132,7 +127,6 @@ struct RosRobot::Impl {
   Seconds activeStamp = kNoTime;
 
   TripleBuffer<Command> commands;
-  sem_t commandPosted;
   std::atomic<bool> stopping{false};
   std::thread publisher;
   bool holdPublished = false;  // the last value of NS/safe_stop (publisher thread)
@@ -306,12 +300,14 @@ struct RosRobot::Impl {
     }
   }
 
+  // Polls the commands (RosRobotSettings::publishPoll): the loop's thread is never asked to
+  // wake this one. The last command (the hold, at the end) is published before it returns.
   void publishLoop() {
     for (;;) {
-      while (sem_wait(&commandPosted) != 0 && errno == EINTR) {
-      }
+      const bool last = stopping.load();
       if (commands.update()) publish(commands.readSlot());
-      if (stopping.load()) return;
+      if (last) return;
+      sleepUntil(monotonicNow() + settings.publishPoll);
     }
   }
 };
@@ -352,7 +348,6 @@ RosRobot::RosRobot(const Model& model, const std::string& ns, const RosRobotSett
 RosRobot::~RosRobot() {
   Impl& s = *impl_;
   s.stopping = true;
-  sem_post(&s.commandPosted);
   if (s.publisher.joinable()) s.publisher.join();  // the last command (a hold) is published first
   if (s.monitor.joinable()) s.monitor.join();
   ros::Duration(0.05).sleep();                     // let the transport send it before we leave
@@ -379,7 +374,6 @@ SendStatus RosRobot::send(const Command& c) noexcept {
   // gets the latched safe_stop).
   s.commands.writeSlot() = c;
   s.commands.publish();
-  sem_post(&s.commandPosted);
   if (!ros::ok() || s.masterLost.load(std::memory_order_relaxed)) return SendStatus::Disconnected;
   if (s.receivers.load(std::memory_order_relaxed) == 0) return SendStatus::NoReceiver;
   return SendStatus::Sent;

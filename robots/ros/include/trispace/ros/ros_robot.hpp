@@ -10,8 +10,8 @@
 //   /tf               tf2_msgs/TFMessage      out: the links' frames under NS/base
 // Callbacks run on a spinner thread and publishing on a thread of its own; next() and send() in
 // the control loop only copy through a wait-free ring (every sample, online/spsc_ring.hpp) and
-// triple buffer (the newest command) and post a semaphore: no allocation, no lock a
-// lower-priority thread could hold. A monitor thread keeps in atomics what send() reports: whether
+// triple buffer (the newest command), which the publisher thread polls: no allocation, no lock a
+// lower-priority thread could hold, no system call (tests/ros/test_ros_loop_thread.py). A monitor thread keeps in atomics what send() reports: whether
 // anyone subscribes to the commands (NoReceiver) and whether the master still answers.
 
 #include <memory>
@@ -39,6 +39,10 @@ void rosInitOnce(const std::string& nodeName, double timeoutS = 5.0);
 struct RosRobotSettings {
   double markerRate = 20.0;  // Hz of NS/markers and /tf (0: none)
   int pathPoints = 2000;     // points kept of the reference and actual paths
+  // s: how often the publisher thread looks for a new command. send() only writes a triple
+  // buffer, so the control loop's thread makes no system call (a semaphore post is a futex
+  // wake); the price is up to this much latency (0.1 ms on average at the default).
+  double publishPoll = 2e-4;
 };
 
 class RosRobot : public Robot {
