@@ -31,7 +31,8 @@ nlohmann::json onlineRunSummary(const Experiment& experiment, const VecX& theta,
                     {"reason", r.safeStop.triggered ? nlohmann::json(r.safeStop.reason) : nlohmann::json(nullptr)},
                     {"time", r.safeStop.triggered ? toJson(r.safeStop.time) : nlohmann::json(nullptr)},
                     {"periods_after_last_feedback",
-                     r.safeStop.triggered ? toJson(r.safeStop.periodsAfterLastFeedback) : nlohmann::json(nullptr)}};
+                     r.safeStop.triggered ? toJson(r.safeStop.periodsAfterLastFeedback) : nlohmann::json(nullptr)},
+                    {"robot_fault", r.safeStop.triggered ? nlohmann::json(r.safeStop.robotFault) : nlohmann::json(nullptr)}};
   s["memory"] = {{"rss_kb_at_start", r.rssStartKb}, {"rss_kb_at_end", r.rssEndKb}};
   s["log_rows_dropped"] = r.logDropped;
   return s;

@@ -79,6 +79,7 @@ class OnlineRunner::Loop {
     jitter_.clear();
     feedbackAge_.clear();
     failure_.clear();
+    robotFault_ = false;
     lastValidStamp_ = lastValidArrival_ = kNoTime;
     haveValid_ = stale_ = false;
     periods_ = 0;
@@ -102,7 +103,10 @@ class OnlineRunner::Loop {
       advanceRobot(now(0.0));
     }
     t0_ = now(0.0);
-    if (!haveValid_) failure_.set("no valid feedback from the robot within the start-up timeout");
+    if (!haveValid_) {
+      failure_.set("no valid feedback from the robot within the start-up timeout");
+      robotFault_ = true;
+    }
     result_.rssStartKb = residentMemoryKb();  // every buffer is there: the loop must not grow it
   }
 
@@ -178,6 +182,7 @@ class OnlineRunner::Loop {
     if (!silent && !lagging) return false;
     if (!stale_) ++result_.feedback.staleEvents;
     stale_ = true;
+    robotFault_ = true;
     // %g: as a stream prints it.
     if (silent)
       failure_.format("no valid feedback for %g ms (the limit is %g periods, %g ms)", age * 1e3,
@@ -193,6 +198,7 @@ class OnlineRunner::Loop {
     const FrozenSensor frozen =
         watchdog_.frozenSensor(command_.lengths, command_.activePositions, step_.reference().x);
     if (frozen.index == -1) return false;
+    robotFault_ = true;
     if (frozen.index == FrozenSensor::kEveryReading)
       failure_.format("every sensor reads the same for %g s while the reference moved %g (m or rad): a frozen sensor",
                       frozen.seconds, frozen.moved);
@@ -234,7 +240,9 @@ class OnlineRunner::Loop {
     c.xDesired = step_.reference().x;
     if (!failure_.empty()) return;
     const SendStatus sent = robot_.send(c);
-    if (sent != SendStatus::Sent) failure_.format("the robot did not take the command (%s)", sendStatusName(sent));
+    if (sent == SendStatus::Sent) return;
+    failure_.format("the robot did not take the command (%s)", sendStatusName(sent));
+    robotFault_ = true;
   }
 
   // What the log and the metrics see: the robot's true pose where it is simulated here, else the
@@ -261,6 +269,7 @@ class OnlineRunner::Loop {
     SafeStopInfo& stop = result_.safeStop;
     stop.triggered = true;
     stop.reason = failure_.c_str();
+    stop.robotFault = robotFault_;
     stop.time = k * Ts_;
     stop.periodsAfterLastFeedback = haveValid_ ? (now(t0_ + k * Ts_) - lastValidArrival_) / Ts_ : kNaN;
     Command& c = command_;
@@ -319,6 +328,9 @@ class OnlineRunner::Loop {
   // One run's state.
   OnlineResult result_;
   Reason failure_;  // the safe stop's reason; empty while running
+  // The robot or its sensors failed (lost, frozen, did not take a command), not the controller:
+  // a trial session stops there rather than score the trial (trials.cpp).
+  bool robotFault_ = false;
   bool realtime_ = false;
   RealtimeStatus rt_;
   Seconds origin_ = 0.0;

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/sim/estimation.hpp"
@@ -59,9 +61,9 @@ struct SessionInterrupted : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A stop requested, or the robot failed (not the controller): not the trial's outcome to score.
 bool interruptsSession(const OnlineResult& r) {
-  const std::string& why = r.safeStop.reason;
-  return r.safeStop.triggered && (why.rfind("stopped by", 0) == 0 || why.rfind("no valid feedback", 0) == 0);
+  return r.safeStop.triggered && (r.safeStop.robotFault || r.safeStop.reason.rfind("stopped by", 0) == 0);
 }
 
 bool sameTheta(const VecX& a, const VecX& b) {
@@ -110,8 +112,8 @@ LearningResult scoreTrials(const std::vector<TrialRecord>& trials, const Learnin
   return scoreEvaluations(std::move(evaluations), learning, theta0, perIteration);
 }
 
-double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
-                     double duration, double settle) {
+ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
+                         double duration, double settle) {
   const Model& model = *setup.model;
   const double Ts = 1.0 / setup.run.frequency;
   const bool realtime = online.realtime;
@@ -138,24 +140,32 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
   Command c(model);
   c.period = Ts;
   c.forces = model.fMin;  // pretension for winches that take a force feed-forward
+  ReturnMove result;
   // The move is abandoned: the robot holds where it was last seen (or at the command), told more than once.
-  auto abandon = [&] {
+  auto abandon = [&](std::string why) {
+    result.abandoned = std::move(why);
+    result.time = now(0.0);
     c.hold = true;
     c.lengths = valid.lengths;
     c.activePositions = valid.active;
     c.rates.setZero();
     c.activeRates.setZero();
     for (int i = 0; i < 3; ++i) robot.send(c);
-    return kNaN;
+    return result;
   };
   advanceRobot(now(0.0));
   while (!takeValid()) {
-    if (!realtime || now(0.0) > online.watchdog.startupTimeout) return kNaN;  // nothing to hold at
+    if (!realtime || now(0.0) > online.watchdog.startupTimeout) {  // nothing to hold at
+      result.abandoned = "no valid feedback from the robot within the start-up timeout";
+      result.time = now(0.0);
+      return result;
+    }
     sleepUntil(monotonicNow() + 1e-3);
     advanceRobot(now(0.0));
   }
   VecX qStart = q;  // warm start: the trials end near where they begin
-  if (!fk.solve(valid.lengths, valid.active, qStart).converged || !qStart.allFinite()) return abandon();
+  if (!fk.solve(valid.lengths, valid.active, qStart).converged || !qStart.allFinite())
+    return abandon("the start's forward kinematics did not converge");
   const double maxAge = online.watchdog.maxAgePeriods * Ts;
   Seconds lastArrival = now(0.0);
   VecX qc(model.n), qdc(model.n);
@@ -165,9 +175,11 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
     if (realtime) sleepUntil(origin + t);
     const Seconds wake = now(t);
     advanceRobot(wake);
-    if (online.stopSignal && online.stopSignal->load()) return abandon();
+    if (online.stopSignal && online.stopSignal->load())
+      return abandon(online.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT");
     if (takeValid()) lastArrival = wake;
-    if (wake - lastArrival > maxAge + 1e-9) return abandon();  // the robot is gone: stop commanding it
+    if (wake - lastArrival > maxAge + 1e-9)  // the robot is gone: stop commanding it
+      return abandon("no valid feedback for " + std::to_string(std::lround((wake - lastArrival) * 1e3)) + " ms");
     // The lengths are for the end of this period.
     double sigma = 1.0, dsigma = 0.0;
     if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma);
@@ -183,11 +195,18 @@ double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& 
     }
     c.qEstimate = qc;
     c.feedbackSourceStamp = valid.sourceStamp;
-    if (robot.send(c) != SendStatus::Sent) return abandon();
+    const SendStatus sent = robot.send(c);
+    if (sent != SendStatus::Sent)
+      return abandon(std::string("the robot did not take the command (") + sendStatusName(sent) + ")");
   }
+  result.time = now(0.0);
   VecX qEnd = q;
-  if (!fk.solve(valid.lengths, valid.active, qEnd).converged) return kNaN;
-  return (qEnd - q).norm();
+  if (!fk.solve(valid.lengths, valid.active, qEnd).converged) {
+    result.abandoned = "the end's forward kinematics did not converge";
+    return result;
+  }
+  result.errorNorm = (qEnd - q).norm();
+  return result;
 }
 
 TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings& learning, Robot& robot,
@@ -220,10 +239,14 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     rec.theta = theta;
     // Every trial, the first included, starts with the same move to the start and settle, so that
     // all of them begin alike (the first would otherwise start from where the robot settled).
-    rec.returnErrorNorm = returnToStart(setup, robot, online, q0, settings.returnDuration, settings.settleDuration);
-    if (!std::isfinite(rec.returnErrorNorm))
-      throw SessionInterrupted("the robot's feedback was lost (or a stop was requested) during the move back "
-                               "to the start");
+    const ReturnMove back = returnToStart(setup, robot, online, q0, settings.returnDuration, settings.settleDuration);
+    rec.returnErrorNorm = back.errorNorm;
+    if (!back.done()) {
+      char when[96];
+      std::snprintf(when, sizeof when, "the move back to the start before trial %d was abandoned %.2f s into it: ",
+                    index, back.time);
+      throw SessionInterrupted(when + back.abandoned);
+    }
     TrialMonitor monitor(callbacks.recorderFor ? callbacks.recorderFor(index) : nullptr);
     monitor.setCables(model.m);
     const OnlineResult r = runner.run(theta, &monitor);

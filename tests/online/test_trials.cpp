@@ -47,10 +47,12 @@ class Unreliable : public Robot {
   SendStatus send(const Command& c) noexcept override {
     lastHold_ = c.hold;
     ++sent_;
-    return inner_.send(c);
+    const SendStatus status = inner_.send(c);
+    return disconnectAfter_ >= 0 && sent_ > disconnectAfter_ ? SendStatus::Disconnected : status;
   }
+  void setClockOrigin(Seconds origin) noexcept override { inner_.setClockOrigin(origin); }
   SimulatedRobot& inner_;
-  int silentAfter_ = -1, samples_ = 0, sent_ = 0;
+  int silentAfter_ = -1, disconnectAfter_ = -1, samples_ = 0, sent_ = 0;
   bool lastHold_ = false;
 };
 
@@ -61,10 +63,52 @@ TEST(Trials, AReturnMoveAbandonedWhenTheRobotFallsSilentEndsInAHold) {
   auto inner = robotFor(ex);
   Unreliable robot(*inner);
   robot.silentAfter_ = 50;  // half a second into a 1 s move
-  const double error = returnToStart(ex, robot, fast(*inner), ex.run.q0, 1.0, 0.1);
-  EXPECT_TRUE(std::isnan(error));
+  const ReturnMove back = returnToStart(ex, robot, fast(*inner), ex.run.q0, 1.0, 0.1);
+  EXPECT_FALSE(back.done());
+  EXPECT_TRUE(std::isnan(back.errorNorm));
+  EXPECT_EQ(back.abandoned.rfind("no valid feedback for", 0), 0u) << back.abandoned;
   EXPECT_TRUE(robot.lastHold_);
   EXPECT_LT(robot.sent_, 60);  // stopped within the watchdog's limit, not at the move's end
+}
+
+// A robot that fails during a trial (here it stops taking commands) ends the session there: the
+// trial is not scored as the parameters' failure, and a resumed session runs it again.
+TEST(Trials, ARobotThatFailsDuringATrialInterruptsTheSessionInsteadOfScoringIt) {
+  const Experiment ex = shortStar();
+  auto inner = robotFor(ex);
+  Unreliable robot(*inner);
+  TrialSettings ts;
+  ts.trials = 3;
+  ts.returnDuration = 0.5;
+  ts.settleDuration = 0.1;
+  // The return move and settle take 61 commands; the second trial's starts after 61 + 150 + 61.
+  robot.disconnectAfter_ = 61 + 150 + 61 + 50;
+  const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, fast(*inner), ts, {});
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_NE(r.interruption.find("did not take the command"), std::string::npos) << r.interruption;
+  ASSERT_EQ(r.trials.size(), 1u) << "the broken trial was scored";
+  EXPECT_TRUE(r.trials[0].success);
+  EXPECT_TRUE(robot.lastHold_);
+}
+
+// The robot dies during the move back to the start between two trials: the move is abandoned
+// with a hold, and the session stops saying where and why.
+TEST(Trials, ARobotThatDiesDuringTheReturnMoveBetweenTrialsStopsTheSession) {
+  const Experiment ex = shortStar();
+  auto inner = robotFor(ex);
+  Unreliable robot(*inner);
+  TrialSettings ts;
+  ts.trials = 3;
+  ts.returnDuration = 0.5;
+  ts.settleDuration = 0.1;
+  robot.disconnectAfter_ = 61 + 150 + 25;  // a quarter of a second into the second return move
+  const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, fast(*inner), ts, {});
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.interruption.rfind("the move back to the start before trial 1 was abandoned", 0), 0u) << r.interruption;
+  EXPECT_NE(r.interruption.find("did not take the command (disconnected)"), std::string::npos) << r.interruption;
+  EXPECT_EQ(r.trials.size(), 1u);
+  EXPECT_TRUE(robot.lastHold_);
+  EXPECT_EQ(robot.sent_, 61 + 150 + 26 + 3) << "stopped at the first command not taken, then three holds";
 }
 
 TEST(Trials, ReturnMoveRestoresTheStartSoTheNextTrialRepeatsTheFirst) {

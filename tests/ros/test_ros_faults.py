@@ -16,12 +16,9 @@ sample) is allowed the limit plus 2 periods plus the loop's own worst wake-up la
 values: `online.frozen_sensor_time`, 0.2 s, plus 2) plus the same lateness. The lateness term is the
 VM's, not ours: it is printed with each result.
 
-Until the core's watchdog checks stamps, jumps, frozen sensors and the stamps' lag (issue 24's
-core, on another branch), stamps-frozen, stamps-backwards, jump, values-frozen and clock-jump fail:
-the run goes on with that feedback, or stops later for another reason. Against that core's work
-in progress (2026-12-20) all but values-frozen passed: in length mode a frozen estimate keeps the
-commands within about 0.5 qdd* Ts^2 (1-2 mm) of the frozen pose, so a check on the commands'
-motion barely sees it, and the run ends 3.4 s later on the tracking error.
+The session case (the robot killed during the move back to the start between two trials) runs
+`--trials 2` and checks the move's abandonment, the hold, exit code 4 and what trial 0 wrote. The
+measured times are in docs/online.md, "Faults injected".
 """
 import json
 import os
@@ -31,7 +28,7 @@ import time
 
 import pytest
 
-from ros_common import CLI, LIMIT, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: F401
+from ros_common import CLI, LIMIT, STAR, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: F401
 
 PERIOD = 0.01  # the experiment's control period (100 Hz)
 FAULT_AFTER = 1.0  # s after the first command
@@ -234,6 +231,52 @@ def test_master_dies(ros_env, tmp_path):
     # Checked every 20 ms, lost after two failed checks: up to 4 periods, plus 2 (on the wall
     # clock, to the observer: the runner cannot see when the master died).
     check("ROS master dies", result, lambda r: "disconnected" in r, 6)
+
+
+def test_robot_dies_during_the_return_move_between_trials(ros_env, tmp_path):
+    """A session of two trials (1 s of the star each, a 2 s move back to the start before each): the
+    robot is killed 1 s into the move before trial 1. The move is abandoned with a hold, the session
+    stops (exit 4) saying where and why, and what trial 0 wrote is whole."""
+    robot, _ = start_virtual_robot(ros_env)
+    observer = start_observer(ros_env)
+    out = tmp_path / "session"
+    try:
+        run = subprocess.Popen([CLI, "run", STAR, "--robot", "ros", "--realtime", "--trials", "2", "--duration", "1",
+                                "--return-time", "2", "--max-feedback-age", LIMIT, "-o", str(out)],
+                               env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        printed = []
+        for line in run.stdout:  # the session prints each trial as it ends
+            printed.append(line)
+            if "trial 0 (iteration" in line:
+                break
+        assert any("trial 0 (iteration" in line for line in printed), "".join(printed) + run.stderr.read()
+        time.sleep(1.0)  # the return move before trial 1 is half done (its settle follows)
+        fault_mono = time.monotonic()  # before the signal: the time measured bounds the detection's
+        robot.kill()
+        rest, err = run.communicate(timeout=60)
+    finally:
+        stop(robot)
+        stop_seen = observed(observer)
+    output = "".join(printed) + rest + err
+    assert run.returncode == 4, output
+    assert "the move back to the start before trial 1 was abandoned" in err, err
+    nobody, silent = "nobody takes the commands" in err, "no valid feedback for" in err
+    assert nobody or silent, err
+    assert stop_seen is not None, "no safe_stop reached the observer"
+    wall = (stop_seen - fault_mono) / PERIOD
+    # A killed robot's subscription closes at once (the monitor polls every 5 ms); silence takes the
+    # limit. Plus the longest freeze of this VM (155 ms, 16 periods), which may fall on either side.
+    bound = (2 if nobody else limit + 2) + 16
+    RESULTS["robot killed during the return move"] = (None, wall, None, 0.0, err.strip().splitlines()[-1].split(": ", 2)[-1])
+    print(f"\nFAULT robot killed during the return move: safe_stop at the robot's side after {wall:.1f} periods"
+          f" (wall clock); {err.strip()}")
+    assert wall <= bound, (wall, bound)
+    learn = json.load(open(out / "learn.json"))
+    assert "the move back to the start before trial 1" in learn["interrupted"], learn
+    with open(out / "trials.csv") as f:
+        assert len(f.read().strip().splitlines()) == 2  # the header and trial 0
+    rows = read_log(out / "trial_000" / "log.csv")
+    assert len(rows) == 100 and all(None not in r.values() for r in rows)
 
 
 def test_zz_table():

@@ -56,6 +56,10 @@ struct SafeStopInfo {
   std::string reason;
   double time = 0.0;                      // s of trajectory time
   double periodsAfterLastFeedback = 0.0;  // age of the last valid sample then, in periods
+  // The robot or its sensors failed (no valid feedback, stamps lagging, a frozen sensor, a
+  // command not taken), not the controller (tracking error, QP, estimation): not the trial's
+  // outcome, so a trial session stops rather than score it.
+  bool robotFault = false;
 };
 
 struct OnlineResult {

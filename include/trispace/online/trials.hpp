@@ -11,6 +11,7 @@
 // answered from the record until the record runs out, then the robot runs the rest.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -80,12 +81,20 @@ TrialSessionResult runTrialSession(const RunSetup& setup, const LearningSettings
                                    const OnlineSettings& online, const TrialSettings& settings,
                                    const std::vector<TrialRecord>& previous, const TrialCallbacks& callbacks = {});
 
+// How a move back to the start ended.
+struct ReturnMove {
+  double errorNorm = std::numeric_limits<double>::quiet_NaN();  // |estimate - q| at the end; NaN: abandoned
+  std::string abandoned;  // why it was abandoned (empty: it was not)
+  double time = 0.0;      // s into the move when it ended
+  bool done() const { return abandoned.empty(); }
+};
+
 // Moves the robot from where its feedback says it is to q over `duration` (a minimum-jerk
 // joint-space path, as cable-length commands at the control rate), then holds for `settle`.
-// Returns the estimate's distance to q at the end; NaN when the move was abandoned (the feedback
-// lost, the start's forward kinematics not converged, a command not taken, a stop requested),
-// after sending a hold three times.
-double returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
-                     double duration, double settle);
+// Abandoned, after sending a hold three times, when the feedback is lost (no valid sample for the
+// watchdog's limit), the start's forward kinematics does not converge, a command is not taken or
+// a stop is requested.
+ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettings& online, const VecX& q,
+                         double duration, double settle);
 
 }  // namespace trispace
