@@ -27,14 +27,24 @@ RUN = ["run", STAR, "--robot", "ros", "--realtime", "--no-realtime-priority", "-
 
 
 def run_against_the_virtual_robot(env, out, prefix=(), run_env=None):
-    robot, _ = start_virtual_robot(env)
-    try:
-        proc = subprocess.run([*prefix, CLI, *RUN, "-o", out], capture_output=True, text=True,
-                              env=run_env or env, timeout=300)
-    finally:
-        stop(robot)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return proc
+    """One run, repeated (up to three) when it was stopped for silence from the robot: strace slows
+    every thread it follows, and this VM freezes a virtual CPU for up to 155 ms at times (ros_common),
+    which is the machine's, not what this test is about."""
+    outputs = []
+    for attempt in range(3):
+        robot, _ = start_virtual_robot(env)
+        try:
+            proc = subprocess.run([*prefix, CLI, *RUN, "-o", f"{out}{attempt}"], capture_output=True, text=True,
+                                  env=run_env or env, timeout=300)
+        finally:
+            stop(robot)
+        if proc.returncode == 0:
+            return proc
+        outputs.append(proc.stdout + proc.stderr)
+        if "no valid feedback" not in proc.stderr:
+            break
+        print(f"\nattempt {attempt}: stopped for silence from the robot: {proc.stderr.strip()}")
+    pytest.fail("the run failed:\n" + "\n".join(outputs))
 
 
 @pytest.mark.skipif(shutil.which("strace") is None, reason="strace is not installed (Debian: strace)")
