@@ -660,7 +660,7 @@ def plot_learn(directory, out):
                                read_json(os.path.join(sub, "summary.json"), required=False))
             except (OSError, ValueError) as error:
                 raise PlotError(str(error)) from None
-        else:
+        elif which == "before" or learn.get("learned", True):  # a row with `learn: false` has no after/
             warn(f"{directory}: no {which}/log.csv")
     if runs:
         plot_comparison(learn, runs, name, out)

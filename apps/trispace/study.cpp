@@ -83,16 +83,22 @@ void registerStudy(CLI::App& app) {
       StudyRowResult& r = results[i];
       const StudyRow& row = r.row;
       ProgressBar bar(row.name, !opts->quiet && cluster::size() == 1);
-      r.outputs = learnAndCompare(r.experiment, jobs, [&](const LearningProgress& p) {
-        std::ostringstream extra;
-        extra << "iteration " << p.iteration << "/" << p.iterations << ", best P " << p.bestP;
-        bar.update(p.evaluations, p.plannedEvaluations, extra.str());
-      });
+      if (row.learn)
+        r.outputs = learnAndCompare(r.experiment, jobs, [&](const LearningProgress& p) {
+          std::ostringstream extra;
+          extra << "iteration " << p.iteration << "/" << p.iterations << ", best P " << p.bestP;
+          bar.update(p.evaluations, p.plannedEvaluations, extra.str());
+        });
+      else
+        r.outputs = runWithoutLearning(r.experiment);
       bar.finish();
       writeLearnOutputs(dir + "/" + row.name, r.experiment, r.outputs);
-      std::cout << row.name << ": P " << r.outputs.learning.P0 << " -> " << r.outputs.learning.PStar << " ("
-                << r.outputs.learning.wallTimeS << " s); before " << (r.outputs.before.success ? "success" : "FAILURE")
-                << ", after " << (r.outputs.after.success ? "success" : "FAILURE") << "\n";
+      if (row.learn)
+        std::cout << row.name << ": P " << r.outputs.learning.P0 << " -> " << r.outputs.learning.PStar << " ("
+                  << r.outputs.learning.wallTimeS << " s); before " << (r.outputs.before.success ? "success" : "FAILURE")
+                  << ", after " << (r.outputs.after.success ? "success" : "FAILURE") << "\n";
+      else
+        std::cout << row.name << ": not learned; " << (r.outputs.before.success ? "success" : "FAILURE") << "\n";
       mine.emplace_back(i, studyTableLines(r));
       // The tables need only the metrics: the logs are on disk, and memory holds one row's at a time.
       r.outputs.before.log = RunLog{};

@@ -1,5 +1,6 @@
 #include "trispace/control/computed_torque.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -32,6 +33,20 @@ StepStatus stepStatusOf(DistributionStatus s) {
 
 }  // namespace
 
+// Second-order inverse kinematics at the reference state: qddRef_ = J+ b(qRef_, qdRef_) with
+// the null-space term.
+void ComputedTorqueController::inverseKinematicsAcceleration(const Reference& ref) noexcept {
+  linkPoses(model_, ikData_, qRef_);
+  linkVelocities(model_, ikData_, qdRef_);
+  operationalPose(model_, ikData_);
+  operationalJacobian(model_, ikData_);
+  operationalBias(model_, ikData_);
+  operationalPdLaw(model_, ikData_, ref, settings_.kp, settings_.kd, eIk_, edotIk_, y_);
+  pinv_.factor(ikData_.Jtask, wqInv_);
+  pinv_.apply(y_, qddRef_);
+  nullSpaceStep(ikData_, qddRef_);
+}
+
 ComputedTorqueController::ComputedTorqueController(const Model& model, const ControllerSettings& settings)
     : model_(model),
       settings_(withSharedDefaults(model, settings)),
@@ -52,6 +67,7 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const Con
       y_(VecX::Zero(model.r)),
       v_(VecX::Zero(model.n)),
       a_(VecX::Zero(model.m + model.p)),
+      refAhead_(model.r),
       lastFeasible_(restingActuation(model)) {
   if (settings.type != ControllerType::ComputedTorqueJoint && settings.type != ControllerType::ComputedTorqueOperational)
     throw ConfigError("controller: ComputedTorqueController needs a computed-torque control.type");
@@ -111,22 +127,29 @@ StepStatus ComputedTorqueController::step(const VecX& q, const VecX& qdot, const
       qdRef_ = qdot;
       started_ = true;
     }
-    linkPoses(model, ikData_, qRef_);
-    linkVelocities(model, ikData_, qdRef_);
-    operationalPose(model, ikData_);
-    operationalJacobian(model, ikData_);
-    operationalBias(model, ikData_);
-    operationalPdLaw(model, ikData_, ref, settings_.kp, settings_.kd, eIk_, edotIk_, y_);
-    pinv_.factor(ikData_.Jtask, wqInv_);
-    pinv_.apply(y_, qddRef_);
-    nullSpaceStep(ikData_, qddRef_);
+    inverseKinematicsAcceleration(ref);
     const ComputedTorqueSettings& ct = settings_.computedTorque;
     qddD_ = qddRef_;
     qddD_ += ct.jointKd.cwiseProduct(qdRef_ - qdot);
     qddD_ += ct.jointKp.cwiseProduct(qRef_ - q);
-    // The reference moves on over one period (semi-implicit Euler).
-    qdRef_ += Ts * qddRef_;
-    qRef_ += Ts * qdRef_;
+    // The reference moves on over one period by semi-implicit Euler, in substeps short enough for
+    // the operational PD it follows (kd h <= 1 and sqrt(kp) h <= 1): over a whole period, the
+    // hardware helix's gains (kd 282, kp 20000 at 100 Hz: kd Ts = 2.8) make it diverge. Within
+    // the period the reference is extrapolated to second order.
+    const double rate = std::max(settings_.kd.maxCoeff(), std::sqrt(settings_.kp.maxCoeff())) * Ts;
+    const int substeps = std::clamp(static_cast<int>(std::ceil(rate)), 1, 64);
+    const double h = Ts / substeps;
+    for (int s = 0; s < substeps; ++s) {
+      if (s > 0) {
+        const double t = s * h;
+        refAhead_.x = ref.x + t * ref.xd + (0.5 * t * t) * ref.xdd;
+        refAhead_.xd = ref.xd + t * ref.xdd;
+        refAhead_.xdd = ref.xdd;
+        inverseKinematicsAcceleration(refAhead_);
+      }
+      qdRef_ += h * qddRef_;
+      qRef_ += h * qdRef_;
+    }
   } else {
     // Resolved acceleration: J qdd_d = b at the estimate, the null space stabilised.
     pinv_.factor(data_.Jtask, wqInv_);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 
 #include "trispace/io/run_io.hpp"
 #include "trispace/sim/memory.hpp"
@@ -28,6 +29,17 @@ LearnOutputs learnAndCompare(const Experiment& experiment, int jobs, const Learn
   out.learning = learnTheta(experiment, jobs, progress, sharing);
   out.before = sim.run(out.learning.theta0, experiment.seed, true);
   out.after = sim.run(out.learning.thetaStar, experiment.seed, true);
+  return out;
+}
+
+LearnOutputs runWithoutLearning(const Experiment& experiment) {
+  Simulation sim = experiment.makeSimulation();
+  requireLogMemory(sim, experiment);
+  LearnOutputs out;
+  out.learned = false;
+  out.learning.theta0 = out.learning.thetaStar = experiment.theta0;
+  out.learning.P0 = out.learning.PStar = std::numeric_limits<double>::quiet_NaN();
+  out.before = sim.run(experiment.theta0, experiment.seed, true);
   return out;
 }
 
@@ -58,7 +70,8 @@ nlohmann::json learnSummary(const Experiment& experiment, const LearnOutputs& ou
   j["evaluation_time_s"] = l.evaluations.empty() ? 0.0 : evalTime / static_cast<double>(l.evaluations.size());
   j["theta_update_time_us"] = l.updateTimeUs;
   j["before"] = runSummary(experiment, l.theta0, outputs.before);
-  j["after"] = runSummary(experiment, l.thetaStar, outputs.after);
+  j["learned"] = outputs.learned;
+  j["after"] = outputs.learned ? runSummary(experiment, l.thetaStar, outputs.after) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -80,7 +93,7 @@ void writeLearnOutputs(const std::string& directory, const Experiment& experimen
     csv << "\n";
   }
   writeRunOutputs(directory + "/before", experiment, l.theta0, outputs.before);
-  writeRunOutputs(directory + "/after", experiment, l.thetaStar, outputs.after);
+  if (outputs.learned) writeRunOutputs(directory + "/after", experiment, l.thetaStar, outputs.after);
 }
 
 }  // namespace trispace

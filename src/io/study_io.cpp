@@ -59,7 +59,7 @@ Study loadStudy(const std::string& path) {
   if (rows.size() == 0) rows.fail("a study needs at least one row");
   for (size_t i = 0; i < rows.size(); ++i) {
     const YamlNode r = rows.at(i);
-    r.allowKeys({"name", "robot", "trajectory", "experiment", "set", "paper"});
+    r.allowKeys({"name", "robot", "trajectory", "experiment", "set", "paper", "learn"});
     StudyRow row;
     row.name = r["name"].asString();
     row.robot = r.has("robot") ? r["robot"].asString() : row.name;
@@ -76,6 +76,7 @@ Study loadStudy(const std::string& path) {
       for (size_t k = 0; k < set.size(); ++k) row.overrides.push_back(set.at(k).asString());
     }
     if (r.has("paper")) row.paper = readPaper(r["paper"]);
+    if (r.has("learn")) row.learn = r["learn"].asBool();
     for (const auto& other : study.rows)
       if (other.name == row.name) r["name"].fail("duplicate row name '" + row.name + "'");
     study.rows.push_back(row);
@@ -91,11 +92,14 @@ StudyTableLines studyTableLines(const StudyRowResult& r) {
     const RunMetrics& b = r.outputs.before.metrics;
     const RunMetrics& a = r.outputs.after.metrics;
     auto val = [&](double v) -> std::string { return std::isfinite(v) ? std::to_string(v) : ""; };
-    s << r.row.robot << "," << r.row.trajectory << "," << r.outputs.before.success << "," << r.outputs.after.success;
+    const bool learned = r.outputs.learned;  // else the after columns stay empty
+    s << r.row.robot << "," << r.row.trajectory << "," << r.outputs.before.success << ","
+      << (learned ? std::to_string(r.outputs.after.success) : "");
     for (const RunMetrics* m : {&b, &a})
-      for (int i = 0; i < 3; ++i) s << "," << (i < m->rmse.size() ? val(m->rmse[i]) : "");
-    s << "," << val(b.avgCableForceNorm) << "," << val(a.avgCableForceNorm) << "," << val(b.avgDirectNorm) << ","
-      << val(a.avgDirectNorm) << "," << val(b.stepMeanUs * 1e-6) << "," << val(r.outputs.before.wallTimeS) << ","
+      for (int i = 0; i < 3; ++i) s << "," << (i < m->rmse.size() && (learned || m == &b) ? val(m->rmse[i]) : "");
+    s << "," << val(b.avgCableForceNorm) << "," << (learned ? val(a.avgCableForceNorm) : "") << ","
+      << val(b.avgDirectNorm) << "," << (learned ? val(a.avgDirectNorm) : "") << "," << val(b.stepMeanUs * 1e-6)
+      << "," << val(r.outputs.before.wallTimeS) << ","
       << val(r.outputs.learning.wallTimeS) << ","
       << val(r.outputs.learning.P0) << "," << val(r.outputs.learning.PStar) << "," << r.outputs.learning.evaluations.size()
       << "\n";
@@ -117,20 +121,27 @@ StudyTableLines studyTableLines(const StudyRowResult& r) {
     const std::string o = run.success ? fmt(ours, 3, false) : "Fail";
     return o + " / " + (paperFailed ? std::string("Fail") : fmtOpt(paper));
   };
-  const bool direct = r.experiment.model->p > 0;
+  const bool direct = r.experiment.model->p > 0, learned = r.outputs.learned;
+  const std::string notLearned = "not learned";
   s << "| " << r.row.robot << " | " << r.row.trajectory << " | " << rmse(before, r.row.paper.rmseBefore, r.row.paper.failedBefore)
-    << " | " << rmse(after, r.row.paper.rmseAfter, false) << " | "
+    << " | " << (learned ? rmse(after, r.row.paper.rmseAfter, false) : notLearned) << " | "
     << num(before, before.metrics.avgCableForceNorm, r.row.paper.forceBefore, false) << " | "
-    << num(after, after.metrics.avgCableForceNorm, r.row.paper.forceAfter, false) << " | "
+    << (learned ? num(after, after.metrics.avgCableForceNorm, r.row.paper.forceAfter, false) : notLearned) << " | "
     << (direct ? num(before, before.metrics.avgDirectNorm, r.row.paper.directBefore, r.row.paper.failedBefore) : "- / -")
-    << " | " << (direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -") << " | "
+    << " | "
+    << (!learned ? notLearned : direct ? num(after, after.metrics.avgDirectNorm, r.row.paper.directAfter, false) : "- / -")
+    << " | "
     << fmt(before.metrics.stepMeanUs * 1e-6, 2) << " / " << fmtOpt(r.row.paper.controllerTime) << " | "
     << fmt(before.wallTimeS, 3, false) << " / " << fmtOpt(r.row.paper.netTime) << " | "
     << fmt(r.outputs.learning.wallTimeS, 3, false) << " |\n";
   lines.markdown = s.str();
-  lines.learning = "- " + r.row.robot + " " + r.row.trajectory + ": " + fmt(r.outputs.learning.P0, 4, false) + " -> " +
-                   fmt(r.outputs.learning.PStar, 4, false) + " (" + std::to_string(r.outputs.learning.evaluations.size()) +
-                   " evaluations, " + fmt(r.outputs.learning.wallTimeS, 3, false) + " s)\n";
+  if (learned)
+    lines.learning = "- " + r.row.robot + " " + r.row.trajectory + ": " + fmt(r.outputs.learning.P0, 4, false) + " -> " +
+                     fmt(r.outputs.learning.PStar, 4, false) + " (" +
+                     std::to_string(r.outputs.learning.evaluations.size()) + " evaluations, " +
+                     fmt(r.outputs.learning.wallTimeS, 3, false) + " s)\n";
+  else
+    lines.learning = "- " + r.row.robot + " " + r.row.trajectory + ": not learned (`learn: false`: theta0 only)\n";
   return lines;
 }
 

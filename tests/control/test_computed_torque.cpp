@@ -183,5 +183,18 @@ TEST(ComputedTorque, ShippedExperimentRunsAndTracks) {
   }
 }
 
+// Gains too stiff to integrate the joint reference over a whole period (the hardware helix's kd 282
+// and kp 20000 at 100 Hz: kd Ts = 2.8, where semi-implicit Euler diverges): the inverse
+// kinematics substeps, and the run tracks. Before the substeps it failed at 0.07 s.
+TEST(ComputedTorque, JointReferenceStaysStableWithStiffGains) {
+  const Experiment ex = loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix.yaml",
+                                       {"control.type=computed_torque_joint", "duration=2"});
+  Simulation sim = ex.makeSimulation();
+  const RunResult r = sim.run(ex.theta0, ex.seed, false);
+  EXPECT_TRUE(r.success) << r.failureReason;
+  EXPECT_EQ(r.metrics.qpFailures, 0);
+  EXPECT_LT(r.metrics.rmse.norm(), 0.005);
+}
+
 }  // namespace
 }  // namespace trispace

@@ -57,6 +57,8 @@ class ComputedTorqueController final : public Controller {
   DistributionStatus lastDistribution_ = DistributionStatus::Optimal;
   bool started_ = false;
   VecX qRef_, qdRef_, qddRef_, qddD_, wrench_, b_, eIk_, edotIk_, y_, v_, wqInv_, a_, lastFeasible_;
+  Reference refAhead_;  // the reference within the period, for the inverse kinematics' substeps
+  void inverseKinematicsAcceleration(const Reference& ref) noexcept;  // qddRef_ at (qRef_, qdRef_)
 };
 
 }  // namespace trispace

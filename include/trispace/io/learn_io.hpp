@@ -14,7 +14,11 @@ namespace trispace {
 struct LearnOutputs {
   LearningResult learning;
   RunResult before, after;  // full runs with theta0 and theta*, on the experiment's own noise seed
+  bool learned = true;      // false: `before` only (runWithoutLearning); `after` and the search are empty
 };
+
+// The theta0 run alone, with its full log, for a study row that does not learn.
+LearnOutputs runWithoutLearning(const Experiment& experiment);
 
 // Throws ConfigError when the two full logs of learnAndCompare would not fit in the memory the
 // machine has (sim/memory.hpp): checked before learning starts, not after hours of it.

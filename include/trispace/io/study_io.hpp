@@ -23,6 +23,7 @@ struct StudyRow {
   std::string experimentPath;
   std::vector<std::string> overrides;
   PaperRow paper;
+  bool learn = true;  // false: theta0 only (a controller without theta, such as a baseline)
 };
 
 struct Study {
