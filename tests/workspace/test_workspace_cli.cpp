@@ -2,6 +2,7 @@
 // (loopback only). The mpirun cases skip when mpirun is not installed.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -108,16 +109,45 @@ TEST(StudyCli, TwoRanksGiveTheOneProcessTable) {
   std::string study = "name: tiny\nrows:\n";
   for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
     study += std::string("  - name: ") + row + "\n    experiment: " + ex + row + ".yaml\n    set: [learning.iterations=1]\n";
+  // A baseline row (not learned) on the second rank.
+  study += "  - name: bmarm_star_ct\n    experiment: " + ex + "bmarm_star.yaml\n    set: [control.type=computed_torque_joint]\n"
+           "    learn: false\n";
   test::writeFile(dir + "/tiny.yaml", study);
   const auto one = runCli({"study", dir + "/tiny.yaml", "-o", dir + "/one", "--no-plots", "-q", "-j", "2"}, dir);
   ASSERT_EQ(one.exitCode, 0) << one.err;
   ASSERT_EQ(runMpi(2, {"study", dir + "/tiny.yaml", "-o", dir + "/two", "--no-plots", "-q", "-j", "1"}, dir), 0)
       << readFile(dir + "/mpi_out.txt");
+  EXPECT_NE(readFile(dir + "/two/table.md").find("- bmarm_star_ct : not learned"), std::string::npos);
   const std::string a = readFile(dir + "/one/table.md"), b = readFile(dir + "/two/table.md");
   EXPECT_NE(a.find("| bmarm_star | "), std::string::npos) << a;
   EXPECT_EQ(withoutTimings(a), withoutTimings(b));
   for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
     EXPECT_EQ(readFile(dir + "/one/" + row + "/iterations.csv"), readFile(dir + "/two/" + row + "/iterations.csv")) << row;
+}
+
+// A row with `learn: false` (a baseline: no theta to learn) runs theta0 once: the same run as
+// `simulate` with its overrides, no search, no after/ directory, and the table says so.
+TEST(StudyCli, ARowThatDoesNotLearnIsTheSimulateRun) {
+  const std::string dir = scratchDir("study_nolearn");
+  const std::string ex = paths::sourceDir() + "/experiments/table2/bmarm_star.yaml";
+  test::writeFile(dir + "/s.yaml", "name: s\nrows:\n  - name: ct\n    robot: BMArm\n    trajectory: Star, CT\n"
+                                   "    experiment: " + ex + "\n    set: [control.type=computed_torque_joint]\n"
+                                   "    learn: false\n");
+  const auto study = runCli({"study", dir + "/s.yaml", "-o", dir + "/out", "--no-plots", "-q"}, dir);
+  ASSERT_EQ(study.exitCode, 0) << study.err;
+  const auto sim = runCli({"simulate", ex, "--set", "control.type=computed_torque_joint", "-o", dir + "/sim", "-q"}, dir);
+  ASSERT_EQ(sim.exitCode, 0) << sim.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/ct/after"));
+  const nlohmann::json learn = nlohmann::json::parse(readFile(dir + "/out/ct/learn.json"));
+  EXPECT_FALSE(learn["learned"].get<bool>());
+  EXPECT_EQ(learn["evaluations"].get<int>(), 0);
+  const nlohmann::json before = nlohmann::json::parse(readFile(dir + "/out/ct/before/summary.json"));
+  const nlohmann::json simulated = nlohmann::json::parse(readFile(dir + "/sim/summary.json"));
+  EXPECT_EQ(before["rmse"], simulated["rmse"]);
+  EXPECT_EQ(before["avg_cable_force_norm"], simulated["avg_cable_force_norm"]);
+  const std::string table = readFile(dir + "/out/table.md");
+  EXPECT_NE(table.find("| BMArm | Star, CT | "), std::string::npos) << table;
+  EXPECT_NE(table.find("not learned"), std::string::npos) << table;
 }
 
 TEST(LearnCli, TwoRanksGiveTheOneProcessSearch) {
