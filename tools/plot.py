@@ -642,15 +642,17 @@ def plot_learn(directory, out):
     try:
         learn = read_json(os.path.join(directory, "learn.json"), required=False)
         it_path = os.path.join(directory, "iterations.csv")
-        iterations = Iterations(it_path) if os.path.isfile(it_path) else None
+        searched = (learn or {}).get("learned", True)
+        iterations = Iterations(it_path) if searched and os.path.isfile(it_path) else None
     except (OSError, ValueError) as error:
         raise PlotError(str(error)) from None
     if learn is None:
         warn(f"{directory}: no learn.json; plotting from what is there")
         learn = {}
     name = learn.get("experiment") or os.path.basename(os.path.normpath(directory))
-    plot_performance(learn, iterations, name, out)
-    plot_theta(learn, iterations, name, out)
+    if learn.get("learned", True):  # a study row with `learn: false` ran theta0 only: no search to draw
+        plot_performance(learn, iterations, name, out)
+        plot_theta(learn, iterations, name, out)
     runs = {}
     for which in ("before", "after"):
         sub = os.path.join(directory, which)
@@ -878,13 +880,18 @@ def plot_study(directory, out):
 
 
 def plot_study_overview(directory, rows, out):
-    values = []
+    values, learned = [], []
     for row in rows:
         try:
             learn = read_json(os.path.join(directory, row, "learn.json"), required=False) or {}
         except ValueError:
             learn = {}  # already reported with the row's own figures
-        values.append((number(learn.get("P0")), number(learn.get("P_star"))))
+        if learn.get("learned", True):  # rows with `learn: false` have no P to show
+            learned.append(row)
+            values.append((number(learn.get("P0")), number(learn.get("P_star"))))
+    rows = learned
+    if not rows:
+        return
     if not any(math.isfinite(a) or math.isfinite(b) for a, b in values):
         return
     fig, axes = plt.subplots(1, 1, figsize=(max(5.0, 1.0 + 0.9 * len(rows)), 3.6), layout="constrained")

@@ -79,6 +79,10 @@ void writeLearnOutputs(const std::string& directory, const Experiment& experimen
   createOutputDirectory(directory);
   writeJson(directory + "/learn.json", learnSummary(experiment, outputs));
   const LearningResult& l = outputs.learning;
+  if (!outputs.learned) {  // theta0's run only: no search to write
+    writeRunOutputs(directory + "/before", experiment, l.theta0, outputs.before);
+    return;
+  }
   std::ofstream csv(directory + "/iterations.csv");
   if (!csv) throw ConfigError(SourceLocation{directory + "/iterations.csv", 0, 0, ""}, "cannot write file");
   csv << std::setprecision(10) << "iteration,evaluation,success,P,P_E,P_C,P_D,best_P";
@@ -93,7 +97,7 @@ void writeLearnOutputs(const std::string& directory, const Experiment& experimen
     csv << "\n";
   }
   writeRunOutputs(directory + "/before", experiment, l.theta0, outputs.before);
-  if (outputs.learned) writeRunOutputs(directory + "/after", experiment, l.thetaStar, outputs.after);
+  writeRunOutputs(directory + "/after", experiment, l.thetaStar, outputs.after);
 }
 
 }  // namespace trispace

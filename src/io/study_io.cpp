@@ -84,6 +84,16 @@ Study loadStudy(const std::string& path) {
   return study;
 }
 
+namespace {
+// A text field of the CSV (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+}  // namespace
+
 StudyTableLines studyTableLines(const StudyRowResult& r) {
   StudyTableLines lines;
   {
@@ -93,7 +103,7 @@ StudyTableLines studyTableLines(const StudyRowResult& r) {
     const RunMetrics& a = r.outputs.after.metrics;
     auto val = [&](double v) -> std::string { return std::isfinite(v) ? std::to_string(v) : ""; };
     const bool learned = r.outputs.learned;  // else the after columns stay empty
-    s << r.row.robot << "," << r.row.trajectory << "," << r.outputs.before.success << ","
+    s << csvField(r.row.robot) << "," << csvField(r.row.trajectory) << "," << r.outputs.before.success << ","
       << (learned ? std::to_string(r.outputs.after.success) : "");
     for (const RunMetrics* m : {&b, &a})
       for (int i = 0; i < 3; ++i) s << "," << (i < m->rmse.size() && (learned || m == &b) ? val(m->rmse[i]) : "");

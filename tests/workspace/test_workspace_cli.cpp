@@ -148,6 +148,9 @@ TEST(StudyCli, ARowThatDoesNotLearnIsTheSimulateRun) {
   const std::string table = readFile(dir + "/out/table.md");
   EXPECT_NE(table.find("| BMArm | Star, CT | "), std::string::npos) << table;
   EXPECT_NE(table.find("not learned"), std::string::npos) << table;
+  // The CSV quotes a field with a comma, and leaves the after columns empty.
+  const std::string csv = readFile(dir + "/out/table.csv");
+  EXPECT_NE(csv.find("\nBMArm,\"Star, CT\",1,,"), std::string::npos) << csv;
 }
 
 TEST(LearnCli, TwoRanksGiveTheOneProcessSearch) {
