@@ -34,8 +34,7 @@ void registerExportUrdf(CLI::App& app) {
   cmd->add_option("--sidecar", opts->sidecar, "The sidecar to write (default: the URDF's path with .cables.yaml)");
   cmd->callback([opts] {
     const Model model = loadModelWith(opts->model, opts->modelOptions);
-    const std::string sidecar =
-        opts->sidecar.empty() ? std::filesystem::path(opts->output).replace_extension(".cables.yaml").string() : opts->sidecar;
+    const std::string sidecar = opts->sidecar.empty() ? urdfSidecarPath(opts->output) : opts->sidecar;
     const UrdfFiles files = modelToUrdf(model, std::filesystem::path(sidecar).filename().string());
     write(opts->output, files.urdf);
     write(sidecar, files.sidecar);

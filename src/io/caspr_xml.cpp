@@ -226,13 +226,13 @@ XmlDocument::XmlDocument(const std::string& path)
   }
 }
 
-XmlElement XmlDocument::root(const char* expectedName) const {
+XmlElement XmlDocument::root(const char* expectedName, const char* hint) const {
   const tinyxml2::XMLElement* r = doc_->RootElement();
   if (!r) throw ModelError(SourceLocation{*file_, 0, 0, ""}, std::string("no root element (expected <") + expectedName + ">)");
   XmlElement root(r, file_, r->Name());
   if (root.name() != expectedName)
     root.fail("the root element is <" + root.name() + ">, expected <" + expectedName +
-              "> (is this the right kind of CASPR file?)");
+              "> (" + hint + ")");
   return root;
 }
 

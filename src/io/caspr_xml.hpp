@@ -69,8 +69,8 @@ class XmlElement {
 class XmlDocument {
  public:
   explicit XmlDocument(const std::string& path);
-  // The root element; it must be called `expectedName`.
-  XmlElement root(const char* expectedName) const;
+  // The root element; it must be called `expectedName` (else the error ends with `hint`).
+  XmlElement root(const char* expectedName, const char* hint = "is this the right kind of CASPR file?") const;
   const std::string& file() const { return *file_; }
 
  private:

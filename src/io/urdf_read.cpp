@@ -8,16 +8,29 @@
 // export-urdf writes a multi-dof joint) becomes the joint type whose motions it makes.
 #include "trispace/io/urdf.hpp"
 
+#include <filesystem>
+
+namespace trispace {
+
+std::string urdfSidecarPath(const std::string& urdfPath) {
+  return std::filesystem::path(urdfPath).replace_extension(".cables.yaml").string();
+}
+
+}  // namespace trispace
+
 #ifdef TRISPACE_HAVE_URDFDOM
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 
 #include "caspr_xml.hpp"
@@ -64,25 +77,105 @@ int coordinateAxis(const Vec3& v) {
   return -1;
 }
 
+// A missing input said plainly (the readers' "cannot open file" does not say why), and which
+// input it is: for a sidecar found by its default name, the user learns the name looked for.
+void requireFile(const std::string& path, const std::string& role) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw ModelError(SourceLocation{path, 0, 0, ""},
+                     (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "no such file or directory") +
+                         " (" + role + ")");
+  if (std::filesystem::is_directory(status)) throw ModelError(SourceLocation{path, 0, 0, ""}, "is a directory, expected " + role);
+}
+
+YamlNode loadSidecar(const std::string& urdfPath, const std::string& sidecarPath) {
+  requireFile(urdfPath, "the URDF");  // first: a missing URDF is the error to report
+  requireFile(sidecarPath, "the URDF's cable sidecar, docs/urdf.md");
+  return YamlNode::loadFile(sidecarPath, io::ErrorKind::Model);
+}
+
+// liburdfdom reports through console_bridge, by default to standard error and apart from its
+// verdict (it may even log an error and go on, dropping an <inertial> whose mass is not a
+// number). Its messages are collected instead while it parses, so that a refusal is one located
+// error of ours and a warning goes where UrdfOptions says. console_bridge's handler and level
+// are global: one parse at a time, at the level that passes warnings and errors (a program that
+// silenced console_bridge would otherwise have its refusals go unseen).
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  UrdfdomMessages()
+      : lock_(mutex()), previous_(console_bridge::getOutputHandler()), previousLevel_(console_bridge::getLogLevel()) {
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
+  }
+  ~UrdfdomMessages() override {
+    console_bridge::setLogLevel(previousLevel_);
+    console_bridge::useOutputHandler(previous_);
+  }
+  UrdfdomMessages(const UrdfdomMessages&) = delete;
+  UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    std::string line = text;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR ? errors : warnings).push_back(line);
+  }
+
+  std::vector<std::string> errors, warnings;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  console_bridge::OutputHandler* previous_;
+  console_bridge::LogLevel previousLevel_;
+};
+
+// The name in "... joint [elbow] ..." (kind "joint", any case), as liburdfdom names an element.
+std::optional<std::string> bracketedName(const std::string& message, const std::string& kind) {
+  std::string lower = message;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  const size_t at = lower.find(kind + " [");
+  if (at == std::string::npos) return std::nullopt;
+  const size_t begin = at + kind.size() + 2, end = message.find(']', begin);
+  if (end == std::string::npos) return std::nullopt;
+  return message.substr(begin, end - begin);
+}
+
 class UrdfReader {
  public:
   UrdfReader(const std::string& urdfPath, const std::string& sidecarPath, const UrdfOptions& options)
-      : path_(urdfPath), sidecar_(YamlNode::loadFile(sidecarPath, io::ErrorKind::Model)), warn_(options.warn) {
+      : path_(urdfPath), sidecar_(loadSidecar(urdfPath, sidecarPath)), warn_(options.warn) {
     if (!warn_) warn_ = [](const std::string& m) { std::cerr << "trispace: warning: " << m << "\n"; };
     const io::XmlDocument doc(urdfPath);  // malformed XML: a located error
-    const io::XmlElement root = doc.root("robot");
+    const io::XmlElement root = doc.root("robot", "is this a URDF file?");
+    std::vector<io::XmlElement> joints;
+    std::vector<std::string> links;
     for (const io::XmlElement& e : root.children()) {
+      if (e.name() != "joint" && e.name() != "link") continue;
       const std::optional<std::string> name = e.optionalAttribute("name");
-      if (!name) continue;
+      if (!name) fail(e.line(), "<" + e.name() + ">", "a " + e.name() + " needs a name");
+      std::map<std::string, int>& lines = e.name() == "joint" ? jointLines_ : linkLines_;
+      if (const auto [first, added] = lines.emplace(*name, e.line()); !added)
+        fail(e.line(), e.name() + " '" + *name + "'", "defined twice (first on line " + std::to_string(first->second) + ")");
       if (e.name() == "joint") {
-        jointLines_[*name] = e.line();
         jointOrder_.push_back(*name);
-      } else if (e.name() == "link") {
-        linkLines_[*name] = e.line();
+        joints.push_back(e);
+      } else {
+        links.push_back(*name);
       }
     }
-    urdf_ = urdf::parseURDFFile(urdfPath);
-    if (!urdf_) fail(0, "", "liburdfdom cannot read this URDF (its reason is printed above)");
+    checkTree(joints, links);
+    std::vector<std::string> warnings;
+    {
+      UrdfdomMessages messages;
+      urdf_ = urdf::parseURDFFile(urdfPath);
+      if (!urdf_ || !messages.errors.empty()) failUrdfdom(messages.errors);
+      warnings = messages.warnings;
+    }
+    for (const std::string& w : warnings) warn_(path_ + ": liburdfdom: " + w);
   }
 
   Model read() {
@@ -130,6 +223,51 @@ class UrdfReader {
     const auto it = linkLines_.find(link);
     fail(it == linkLines_.end() ? 0 : it->second, "link '" + link + "'", message);
   }
+  // The tree's faults, checked here where the lines are known: liburdfdom says only that the
+  // tree cannot be built, or that it has two roots.
+  void checkTree(const std::vector<io::XmlElement>& joints, const std::vector<std::string>& links) const {
+    std::map<std::string, std::string> parentJoint;  // link -> the joint it is the child of
+    for (size_t k = 0; k < joints.size(); ++k) {
+      const std::string& joint = jointOrder_[k];
+      std::string ends[2];
+      for (int i = 0; i < 2; ++i) {
+        const char* end = i == 0 ? "parent" : "child";
+        const std::optional<io::XmlElement> e = joints[k].optionalChild(end);
+        const std::optional<std::string> link = e ? e->optionalAttribute("link") : std::nullopt;
+        if (!link) continue;  // liburdfdom says it is missing
+        if (!linkLines_.count(*link))
+          fail(e->line(), "joint '" + joint + "'", std::string("its ") + end + " link '" + *link + "' is not a <link> of this file");
+        ends[i] = *link;
+      }
+      if (ends[1].empty()) continue;
+      if (ends[0] == ends[1]) failJoint(joint, "its parent and child are the same link '" + ends[0] + "'");
+      if (const auto [other, added] = parentJoint.emplace(ends[1], joint); !added)
+        failJoint(joint, "link '" + ends[1] + "' is already the child of joint '" + other->second + "' (line " +
+                             std::to_string(jointLines_.at(other->second)) + "): a link has one parent joint");
+    }
+    std::optional<std::string> root;
+    for (const std::string& link : links) {
+      if (parentJoint.count(link)) continue;
+      if (root)
+        failLink(link, "neither it nor link '" + *root + "' (line " + std::to_string(linkLines_.at(*root)) +
+                           ") is any joint's child: a URDF has one root link, and every other link is some joint's child");
+      root = link;
+    }
+  }
+
+  // liburdfdom's refusal in its own words, at the line of the joint or link it names.
+  [[noreturn]] void failUrdfdom(const std::vector<std::string>& errors) const {
+    std::string text;
+    for (const std::string& e : errors) text += (text.empty() ? "" : "; ") + e;
+    const std::string message = "liburdfdom cannot read this URDF" + (text.empty() ? std::string() : ": " + text);
+    for (const std::string& e : errors) {
+      if (const std::optional<std::string> joint = bracketedName(e, "joint"); joint && jointLines_.count(*joint))
+        failJoint(*joint, message);
+      if (const std::optional<std::string> link = bracketedName(e, "link"); link && linkLines_.count(*link))
+        failLink(*link, message);
+    }
+    fail(0, "", message);
+  }
 
   // The joints in file order, each once its parent link is placed.
   void placeJoints() {
@@ -148,10 +286,17 @@ class UrdfReader {
   }
 
   void addBody(Building& b, const urdf::Link& link, const LinkFrame& frame) {
-    if (!link.inertial || !(link.inertial->mass > 0.0)) return;
+    if (!link.inertial) return;
     const urdf::Inertial& in = *link.inertial;
+    // liburdfdom takes any number; a negative or non-finite one would otherwise be dropped here
+    // and reported as a missing mass.
+    if (!std::isfinite(in.mass) || in.mass < 0.0)
+      failLink(link.name, "the <inertial>'s mass must be a finite number >= 0, got " + std::to_string(in.mass));
+    if (in.mass == 0.0) return;
     Mat3 inertia;
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!inertia.allFinite() || !inertiaIsPositiveSemiDefinite(inertia))
+      failLink(link.name, "the <inertia> (ixx ... izz) must be finite and positive semi-definite: no negative principal moment");
     const Mat3 r = frame.rotation * rotation(in.origin.rotation);
     const Vec3 com = frame.origin + frame.rotation * vector(in.origin.position);
     b.mass += in.mass;
@@ -180,6 +325,9 @@ class UrdfReader {
       if (joint.limits && joint.type != urdf::Joint::CONTINUOUS) {
         p.lower = joint.limits->lower <= -kNoLimit ? -INFINITY : joint.limits->lower;
         p.upper = joint.limits->upper >= kNoLimit ? INFINITY : joint.limits->upper;
+        if (!(p.lower <= p.upper))
+          failJoint(joint.name, "<limit> lower = " + std::to_string(joint.limits->lower) + " is above upper = " +
+                                    std::to_string(joint.limits->upper));
       }
       if (joint.limits) p.effort = joint.limits->effort;
       return p;

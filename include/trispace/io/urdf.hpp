@@ -25,6 +25,10 @@ bool urdfReaderAvailable();
 // A model from a URDF file and its sidecar.
 Model loadUrdfModel(const std::string& urdfPath, const std::string& sidecarPath, const UrdfOptions& options = {});
 
+// Where a URDF's sidecar is when none is named: beside it, robot.urdf -> robot.cables.yaml (as
+// export-urdf writes it).
+std::string urdfSidecarPath(const std::string& urdfPath);
+
 // The model as URDF (for robot_state_publisher and RViz) and its sidecar: loadUrdfModel of the
 // two gives the model back (the same l, L, M, C, G to round-off). Each multi-dof joint becomes a
 // chain of one-dof URDF joints through massless links; `sidecarName` is the sidecar's file name,
