@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "support/files_and_cli.hpp"
+#include "trispace/io/urdf.hpp"
 
 namespace trispace {
 namespace {
@@ -80,6 +81,10 @@ TEST(BadInputs, EveryCaseFailsWithOneClearMessage) {
       std::cout << "[ SKIPPED  ] " << c.command << ": running as root, which reads unreadable files\n";
       continue;
     }
+    if (!urdfReaderAvailable() && c.command.rfind("convert urdf", 0) == 0) {
+      std::cout << "[ SKIPPED  ] " << c.command << ": this build reads no URDF (no liburdfdom)\n";
+      continue;
+    }
     SCOPED_TRACE("cases.txt:" + std::to_string(c.lineNumber) + ": " + c.file + " | " + c.command);
     const std::string out = scratch + "/out";
     fs::remove_all(out);
@@ -87,6 +92,7 @@ TEST(BadInputs, EveryCaseFailsWithOneClearMessage) {
     replaceAll(command, "{file}", corpus + c.file);
     replaceAll(command, "{out}", out);
     replaceAll(command, "{fixture}", std::string(TRISPACE_TEST_DIR) + "/fixtures/caspr/allkinds");
+    replaceAll(command, "{urdf}", std::string(TRISPACE_TEST_DIR) + "/fixtures/urdf");
     replaceAll(command, "{dir}", dir);
     replaceAll(command, "{missing}", scratch + "/no_such_model.yaml");
     replaceAll(command, "{unreadable}", unreadable);
