@@ -1,12 +1,15 @@
 // trispace.Model: loading, sizes and names, the model's terms at a state, forward and inverse
 // dynamics, forward kinematics from cable lengths.
+#include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "common.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/model_io.hpp"
 #include "trispace/io/run_io.hpp"
+#include "trispace/io/urdf.hpp"
 #include "trispace/sim/estimation.hpp"
 
 namespace trispace::python {
@@ -21,6 +24,17 @@ void setState(const ModelHandle& h, py::object q, py::object qdot) {
   updateModel(model, *h.data, qv, qdotv);
 }
 
+// A URDF robot and its cable sidecar (the default one beside it when none is named). A missing
+// URDF or sidecar is a FileNotFoundError, as a missing model is.
+Model loadUrdf(const std::string& path, const std::optional<std::filesystem::path>& cables) {
+  const std::string sidecar = cables ? cables->string() : urdfSidecarPath(path);
+  return loadFrom(path, [&] { return loadFrom(sidecar, [&] { return loadUrdfModel(path, sidecar); }); });
+}
+
+bool isUrdf(const std::string& path, const std::string& format) {
+  return format == "urdf" || (format == "auto" && std::filesystem::path(path).extension() == ".urdf");
+}
+
 // Names of the actuation vector a = [f; tau], as summary.json and the plots label them.
 std::vector<std::string> actuatorNames(const Model& model) {
   std::vector<std::string> names;
@@ -32,6 +46,8 @@ std::vector<std::string> actuatorNames(const Model& model) {
 }  // namespace
 
 void bindModel(py::module_& m) {
+  m.def("urdf_reader_available", &urdfReaderAvailable,
+        "Whether this trispace reads URDF (it was built with liburdfdom); Model.load of a URDF needs it.");
   py::class_<FkResult>(m, "ForwardKinematicsResult", "What forward kinematics from cable lengths found.")
       .def_readonly("converged", &FkResult::converged, "True when the lengths were matched (or the step vanished)")
       .def_readonly("iterations", &FkResult::iterations, "Levenberg-Marquardt iterations used")
@@ -53,8 +69,14 @@ and the equations of motion are M qdd + C + G = B a with B = [-L^T  A].
       .def_static(
           "load",
           [](const std::filesystem::path& file, const std::string& format, const std::string& cableSet,
-             const std::string& opspaceSet, double effortBound) {
+             const std::string& opspaceSet, double effortBound, const std::optional<std::filesystem::path>& cables) {
             const std::string path = file.string();
+            if (isUrdf(path, format)) {
+              return std::make_shared<ModelHandle>(std::make_shared<const Model>(loadUrdf(path, cables)), path);
+            }
+            if (cables)
+              throw py::value_error("cables: a cable sidecar goes with a URDF (a .urdf file, or format=\"urdf\"); " + path +
+                                    " is read as " + (format == "auto" ? std::string("a trispace YAML or CASPR model") : format));
             CasprOptions caspr;
             caspr.cableSet = cableSet;
             caspr.opSet = opspaceSet;
@@ -63,14 +85,18 @@ and the equations of motion are M qdd + C + G = B a with B = [-L^T  A].
             return std::make_shared<ModelHandle>(std::make_shared<const Model>(std::move(model)), path);
           },
           py::arg("path"), py::arg("format") = "auto", py::arg("cable_set") = "", py::arg("opspace_set") = "",
-          py::arg("effort_bound") = CasprOptions{}.defaultEffortBound, R"doc(
-Load a model: a trispace YAML file, or a CASPR model directory (or its *_bodies.xml).
+          py::arg("effort_bound") = CasprOptions{}.defaultEffortBound, py::arg("cables") = py::none(), R"doc(
+Load a model: a trispace YAML file, a CASPR model directory (or its *_bodies.xml), or a URDF
+robot with its cable sidecar (docs/urdf.md).
 
-format: "yaml", "caspr" or "auto" (a directory is CASPR). The CASPR options are those of the
-CLI's --cable-set, --opspace-set and --effort-bound: cable_set and opspace_set choose a set by
-id ("" = the file's default); effort_bound bounds every actuated joint (N or N m).
-Raises FileNotFoundError for a missing path and ModelError (a ValueError) naming the file, line
-and key for anything wrong inside it.
+format: "yaml", "caspr", "urdf" or "auto" (a directory is CASPR, a .urdf file URDF). The CASPR
+options are those of the CLI's --cable-set, --opspace-set and --effort-bound: cable_set and
+opspace_set choose a set by id ("" = the file's default); effort_bound bounds every actuated
+joint (N or N m). cables: a URDF's sidecar, as `convert urdf --cables` takes it; by default the
+one beside it that export-urdf writes (robot.urdf -> robot.cables.yaml). Reading URDF needs a
+trispace built with liburdfdom (urdf_reader_available()); without it, a ModelError says so.
+Raises FileNotFoundError for a missing path (or sidecar) and ModelError (a ValueError) naming
+the file, line and key (URDF: line and element) for anything wrong inside it.
 )doc")
       .def_property_readonly("name", [](const ModelHandle& h) { return h.model->name; })
       .def_property_readonly(

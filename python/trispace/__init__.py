@@ -32,6 +32,7 @@ from ._trispace import (  # noqa: F401
     Toroidal,
     Trajectory,
     bmarm_star,
+    urdf_reader_available,
 )
 
 __all__ = [name for name in dir() if not name.startswith("_")]

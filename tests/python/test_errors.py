@@ -1,7 +1,7 @@
 """Errors: the CLI's located messages as Python exceptions, and no crash from any argument."""
 import numpy as np
 import pytest
-from conftest import SOURCE, cli_error
+from conftest import SOURCE, cli_error, run_cli
 
 import trispace
 
@@ -101,3 +101,54 @@ def test_other_bad_run_arguments():
         ex.simulate(seed=-1)
     with pytest.raises(ValueError, match="jobs"):
         ex.learn(jobs=0)
+
+
+def exported_bmarm_urdf(tmp_path):
+    urdf = tmp_path / "bmarm.urdf"
+    run_cli("export-urdf", BMARM, "-o", urdf)
+    return urdf, tmp_path / "bmarm.cables.yaml"
+
+
+@pytest.mark.skipif(not trispace.urdf_reader_available(), reason="this trispace was built without liburdfdom")
+def test_a_bad_urdf_or_sidecar_gives_the_cli_message(tmp_path):
+    urdf, sidecar = exported_bmarm_urdf(tmp_path)
+    good_urdf, good_sidecar = urdf.read_text(), sidecar.read_text()
+
+    sidecar.write_text(good_sidecar.replace("link: upper_arm", "link: upperarm", 1))
+    with pytest.raises(trispace.ModelError) as e:
+        trispace.Model.load(str(urdf))
+    assert str(e.value) == cli_error("convert", "urdf", urdf, "--cables", sidecar)
+    assert str(e.value).startswith(str(sidecar) + ":") and "attachment on link 'upperarm'" in str(e.value)
+
+    sidecar.write_text(good_sidecar)
+    urdf.write_text(good_urdf.replace('<child link="lower_arm"/>', '<child link="forearm"/>'))
+    with pytest.raises(trispace.ModelError) as e:
+        trispace.Model.load(str(urdf), cables=str(sidecar))
+    assert str(e.value) == cli_error("convert", "urdf", urdf, "--cables", sidecar)
+    line = next(k for k, text in enumerate(good_urdf.splitlines(), 1) if '<child link="lower_arm"/>' in text)
+    assert str(e.value).startswith("{}:{}: joint '".format(urdf, line)) and "'forearm'" in str(e.value)
+
+
+@pytest.mark.skipif(not trispace.urdf_reader_available(), reason="this trispace was built without liburdfdom")
+def test_a_missing_urdf_or_sidecar_raises_file_not_found(tmp_path):
+    urdf, sidecar = exported_bmarm_urdf(tmp_path)
+    sidecar.unlink()
+    with pytest.raises(FileNotFoundError) as e:
+        trispace.Model.load(str(urdf))  # the default sidecar, named in the message
+    assert str(e.value) == cli_error("convert", "urdf", urdf, "--cables", sidecar)
+    assert str(sidecar) in str(e.value) and "sidecar" in str(e.value)
+    with pytest.raises(FileNotFoundError) as e:
+        trispace.Model.load(str(tmp_path / "nothing.urdf"), cables=str(sidecar))
+    assert "nothing.urdf: no such file or directory" in str(e.value)
+
+
+def test_cables_belong_to_a_urdf():
+    with pytest.raises(ValueError, match="cables: a cable sidecar goes with a URDF"):
+        trispace.Model.load(str(BMARM), cables="bmarm.cables.yaml")
+
+
+@pytest.mark.skipif(trispace.urdf_reader_available(), reason="this trispace reads URDF")
+def test_without_liburdfdom_a_urdf_load_says_so(tmp_path):
+    urdf, sidecar = exported_bmarm_urdf(tmp_path)
+    with pytest.raises(trispace.ModelError, match="built without liburdfdom"):
+        trispace.Model.load(str(urdf))

@@ -1,7 +1,7 @@
 """Model.load, evaluate, dynamics and forward kinematics against the CLI and independent checks."""
 import numpy as np
 import pytest
-from conftest import SOURCE, caspr_model, cli_json
+from conftest import SOURCE, caspr_model, cli_json, run_cli
 
 import trispace
 
@@ -61,6 +61,35 @@ def test_caspr_directory_with_the_cli_options(name, options, flags):
         np.testing.assert_array_equal(model.a_max[model.m:], 20.0)
     else:
         assert model.r == 1
+
+
+needs_urdf_reader = pytest.mark.skipif(not trispace.urdf_reader_available(),
+                                       reason="this trispace was built without liburdfdom")
+
+
+@needs_urdf_reader
+@pytest.mark.parametrize("name", sorted(p.name for p in (SOURCE / "models").glob("*.yaml")))
+def test_urdf_exported_from_a_shipped_model_loads_as_that_model(tmp_path, name):
+    ours = trispace.Model.load(str(SOURCE / "models" / name))
+    urdf = tmp_path / "robot.urdf"
+    run_cli("export-urdf", SOURCE / "models" / name, "-o", urdf)
+    beside = trispace.Model.load(urdf)  # the sidecar export-urdf wrote beside it: robot.cables.yaml
+    elsewhere = tmp_path / "cables" / "sidecar.yaml"
+    elsewhere.parent.mkdir()
+    (tmp_path / "robot.cables.yaml").rename(elsewhere)  # so that only the named one can be read
+    named = trispace.Model.load(str(urdf), cables=str(elsewhere))
+    for model in (beside, named):
+        assert model.path == str(urdf)
+        assert (model.n, model.m, model.p, model.r) == (ours.n, ours.m, ours.p, ours.r)
+        assert model.link_names == ours.link_names and model.cable_names == ours.cable_names
+        assert model.active_dofs == ours.active_dofs
+        np.testing.assert_array_equal(model.q_initial, ours.q_initial)
+        for seed in range(3):
+            q, qdot = state(ours, seed)
+            expected, got = ours.evaluate(q, qdot), model.evaluate(q, qdot)
+            for key in ("l", "L", "M", "C", "G"):
+                scale = max(1.0, np.abs(expected[key]).max())
+                np.testing.assert_allclose(got[key], expected[key], rtol=0, atol=1e-12 * scale, err_msg=key)
 
 
 def test_sizes_and_names():
