@@ -98,8 +98,9 @@ using io::LinkFrame;
 Attachment readAttachment(const YamlNode& node, const FrameLookup& frames, Mat3& rotation) {
   node.allowKeys({"link", "location"});
   const YamlNode linkNode = node["link"];
-  const std::optional<LinkFrame> frame = frames(linkNode.asString());
-  if (!frame) linkNode.fail("attachment on link '" + linkNode.asString() + "', which does not exist");
+  std::string whyNot = "which does not exist";
+  const std::optional<LinkFrame> frame = frames(linkNode.asString(), whyNot);
+  if (!frame) linkNode.fail("attachment on link '" + linkNode.asString() + "', " + whyNot);
   rotation = frame->rotation;
   return Attachment{frame->link, frame->origin + frame->rotation * node["location"].asVec3()};
 }
@@ -114,9 +115,9 @@ OperationalSpace readOpSpace(const YamlNode& node, const FrameLookup& frames) {
   else if (type == "pose") op.kind = OpSpaceKind::Pose;
   else node["type"].fail("unknown operational space type '" + type + "' (expected position, orientation or pose)");
   const YamlNode linkNode = node["link"];
-  const std::optional<LinkFrame> frame = frames(linkNode.asString());
-  if (!frame || frame->link <= 0)
-    linkNode.fail("operational space on link '" + linkNode.asString() + "', which does not exist");
+  std::string whyNot = "which does not exist";
+  const std::optional<LinkFrame> frame = frames(linkNode.asString(), whyNot);
+  if (!frame || frame->link <= 0) linkNode.fail("operational space on link '" + linkNode.asString() + "', " + whyNot);
   op.link = frame->link;
   op.offset = frame->origin + frame->rotation * (node.has("offset") ? node["offset"].asVec3() : Vec3::Zero());
   // Orientation coordinates are the model link's Euler angles: a frame turned against it would
@@ -174,7 +175,7 @@ Model readModel(const YamlNode& root) {
     model.links.push_back(link);
   }
 
-  const FrameLookup frames = [&model](const std::string& name) -> std::optional<LinkFrame> {
+  const FrameLookup frames = [&model](const std::string& name, std::string&) -> std::optional<LinkFrame> {
     const int link = model.linkNumber(name);
     if (link < 0) return std::nullopt;
     return LinkFrame{link, Vec3::Zero(), Mat3::Identity()};

@@ -20,8 +20,9 @@ struct LinkFrame {
   Vec3 origin = Vec3::Zero();
   Mat3 rotation = Mat3::Identity();
 };
-// The frame a link name means, or nothing when there is no such link.
-using FrameLookup = std::function<std::optional<LinkFrame>(const std::string& name)>;
+// The frame a link name means, or nothing when it has none: `whyNot` then says why, to follow
+// "attachment on link 'x', " (it comes in as "which does not exist").
+using FrameLookup = std::function<std::optional<LinkFrame>(const std::string& name, std::string& whyNot)>;
 
 // Reads root's `cables` and `operational_spaces` (docs/model-format.md) into `model`, their link
 // names resolved by `frames` and their points moved into the model links' frames.

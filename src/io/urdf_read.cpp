@@ -32,6 +32,7 @@ std::string urdfSidecarPath(const std::string& urdfPath) {
 #include <map>
 #include <mutex>
 #include <optional>
+#include <set>
 
 #include "caspr_xml.hpp"
 #include "model_yaml.hpp"
@@ -193,10 +194,11 @@ class UrdfReader {
     for (size_t k = 0; k < building_.size(); ++k) model.links.push_back(makeLink(building_[k]));
     readEnds(model);
     readJointSettings(model);
-    const io::FrameLookup lookup = [this](const std::string& name) -> std::optional<LinkFrame> {
+    const io::FrameLookup lookup = [this](const std::string& name, std::string& whyNot) -> std::optional<LinkFrame> {
       const auto it = frames_.find(name);
-      if (it == frames_.end()) return std::nullopt;
-      return it->second;
+      if (it != frames_.end()) return it->second;
+      if (insideChain_.count(name)) whyNot = insideChainReason();
+      return std::nullopt;
     };
     io::readCablesAndOperationalSpaces(sidecar_, model, lookup);
     try {
@@ -211,6 +213,10 @@ class UrdfReader {
   std::string where(const std::map<std::string, int>& lines, const std::string& name, const std::string& what) const {
     const auto it = lines.find(name);
     return SourceLocation{path_, it == lines.end() ? 0 : it->second, 0, what}.str();
+  }
+  static std::string insideChainReason() {
+    return "a massless link inside a chain of joints, which moves with part of the joint only and so has no frame of "
+           "trispace's (docs/urdf.md): use the link at the chain's end, or give this one a mass";
   }
   [[noreturn]] void fail(int line, const std::string& what, const std::string& message) const {
     throw ModelError(SourceLocation{path_, line, 0, what}, message);
@@ -379,7 +385,10 @@ class UrdfReader {
     b.name = child->name;
     frames_[child->name] = LinkFrame{index, Vec3::Zero(), turn};
     // The massless link inside a chain moves with part of the joint only: no frame of ours.
-    if (goesOn) frames_.erase(joint.parent_link_name);
+    if (goesOn) {
+      frames_.erase(joint.parent_link_name);
+      insideChain_.insert(joint.parent_link_name);
+    }
     addBody(b, *child, frames_[child->name]);
     b.open = b.mass == 0.0 && child->child_joints.size() == 1;
   }
@@ -451,6 +460,7 @@ class UrdfReader {
       const YamlNode node = links[name];
       node.allowKeys({"end"});
       const auto it = frames_.find(name);
+      if (insideChain_.count(name)) node.fail("link '" + name + "' is " + insideChainReason());
       if (it == frames_.end() || it->second.link == 0) node.fail("no moving URDF link '" + name + "'");
       Link& link = model.links[it->second.link - 1];
       link.end = it->second.origin + it->second.rotation * node["end"].asVec3();
@@ -514,6 +524,7 @@ class UrdfReader {
   std::vector<std::string> jointOrder_;
   std::string rootName_;
   std::map<std::string, LinkFrame> frames_;
+  std::set<std::string> insideChain_;  // URDF links inside a chain read as one joint: no frame of ours
   std::vector<Building> building_;
   std::map<std::string, std::vector<std::pair<int, int>>> coordinates_;  // URDF joint -> (link index, coordinate)
 };
