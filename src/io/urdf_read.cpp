@@ -230,9 +230,10 @@ class UrdfReader {
     fail(it == linkLines_.end() ? 0 : it->second, "link '" + link + "'", message);
   }
   // The tree's faults, checked here where the lines are known: liburdfdom says only that the
-  // tree cannot be built, or that it has two roots.
+  // tree cannot be built, or that it has two roots (or none).
   void checkTree(const std::vector<io::XmlElement>& joints, const std::vector<std::string>& links) const {
     std::map<std::string, std::string> parentJoint;  // link -> the joint it is the child of
+    std::map<std::string, std::string> parentLink;   // joint -> its parent link
     for (size_t k = 0; k < joints.size(); ++k) {
       const std::string& joint = jointOrder_[k];
       std::string ends[2];
@@ -245,6 +246,7 @@ class UrdfReader {
           fail(e->line(), "joint '" + joint + "'", std::string("its ") + end + " link '" + *link + "' is not a <link> of this file");
         ends[i] = *link;
       }
+      parentLink[joint] = ends[0];
       if (ends[1].empty()) continue;
       if (ends[0] == ends[1]) failJoint(joint, "its parent and child are the same link '" + ends[0] + "'");
       if (const auto [other, added] = parentJoint.emplace(ends[1], joint); !added)
@@ -258,6 +260,13 @@ class UrdfReader {
         failLink(link, "neither it nor link '" + *root + "' (line " + std::to_string(linkLines_.at(*root)) +
                            ") is any joint's child: a URDF has one root link, and every other link is some joint's child");
       root = link;
+    }
+    // With one parent joint each, a link whose parents do not end at a root hangs from a loop.
+    for (const std::string& link : links) {
+      std::set<std::string> seen;
+      for (std::string at = link; parentJoint.count(at); at = parentLink.at(parentJoint.at(at)))
+        if (!seen.insert(at).second)
+          failJoint(parentJoint.at(at), "its links form a loop (through link '" + at + "'): a URDF's links form a tree");
     }
   }
 
