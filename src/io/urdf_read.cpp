@@ -134,15 +134,18 @@ class UrdfdomMessages : public console_bridge::OutputHandler {
   console_bridge::LogLevel previousLevel_;
 };
 
-// The name in "... joint [elbow] ..." (kind "joint", any case), as liburdfdom names an element.
-std::optional<std::string> bracketedName(const std::string& message, const std::string& kind) {
+// The name in "... joint [elbow] ..." or "link 'upper' ..." (kind "joint" or "link", any case),
+// as liburdfdom names an element.
+std::optional<std::string> namedIn(const std::string& message, const std::string& kind) {
   std::string lower = message;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-  const size_t at = lower.find(kind + " [");
-  if (at == std::string::npos) return std::nullopt;
-  const size_t begin = at + kind.size() + 2, end = message.find(']', begin);
-  if (end == std::string::npos) return std::nullopt;
-  return message.substr(begin, end - begin);
+  for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'\'', '\''}}) {
+    const size_t at = lower.find(kind + " " + open);
+    if (at == std::string::npos) continue;
+    const size_t begin = at + kind.size() + 2, end = message.find(close, begin);
+    if (end != std::string::npos) return message.substr(begin, end - begin);
+  }
+  return std::nullopt;
 }
 
 class UrdfReader {
@@ -176,7 +179,10 @@ class UrdfReader {
       if (!urdf_ || !messages.errors.empty()) failUrdfdom(messages.errors);
       warnings = messages.warnings;
     }
-    for (const std::string& w : warnings) warn_(path_ + ": liburdfdom: " + w);
+    // liburdfdom may say one thing twice (an undefined material: once per pass over the links).
+    for (size_t k = 0; k < warnings.size(); ++k)
+      if (std::find(warnings.begin(), warnings.begin() + k, warnings[k]) == warnings.begin() + k)
+        warn_(subject(warnings[k]).str() + ": liburdfdom: " + warnings[k]);
   }
 
   Model read() {
@@ -270,17 +276,20 @@ class UrdfReader {
     }
   }
 
-  // liburdfdom's refusal in its own words, at the line of the joint or link it names.
+  // The joint or link a liburdfdom message names, with its line (the file alone when none).
+  SourceLocation subject(const std::string& message) const {
+    for (const auto& [kind, lines] : {std::pair{"joint", &jointLines_}, std::pair{"link", &linkLines_}})
+      if (const std::optional<std::string> name = namedIn(message, kind); name && lines->count(*name))
+        return SourceLocation{path_, lines->at(*name), 0, std::string(kind) + " '" + *name + "'"};
+    return SourceLocation{path_, 0, 0, ""};
+  }
+  // liburdfdom's refusal in its own words, at the line of the first joint or link it names.
   [[noreturn]] void failUrdfdom(const std::vector<std::string>& errors) const {
     std::string text;
     for (const std::string& e : errors) text += (text.empty() ? "" : "; ") + e;
     const std::string message = "liburdfdom cannot read this URDF" + (text.empty() ? std::string() : ": " + text);
-    for (const std::string& e : errors) {
-      if (const std::optional<std::string> joint = bracketedName(e, "joint"); joint && jointLines_.count(*joint))
-        failJoint(*joint, message);
-      if (const std::optional<std::string> link = bracketedName(e, "link"); link && linkLines_.count(*link))
-        failLink(*link, message);
-    }
+    for (const std::string& e : errors)
+      if (const SourceLocation at = subject(e); at.line > 0) throw ModelError(at, message);
     fail(0, "", message);
   }
 

@@ -278,6 +278,29 @@ TEST(Urdf, ExportUrdfWritesTheUrdfAndTheSidecar) {
   EXPECT_LE(largestDifference(loadModelYaml(test::shippedModelPath("bmarm")), back, 4, 9), 1e-12);
 }
 
+// liburdfdom's warnings (it says "material undefined" twice) come through UrdfOptions::warn once,
+// at the line of the link they name, and nothing reaches standard error on the way; the CLI
+// prints that one line.
+TEST(Urdf, LiburdfdomWarningsAreOursOnceAndLocated) {
+  REQUIRE_URDF_READER();
+  const std::string fixture = std::string(TRISPACE_TEST_DIR) + "/fixtures/urdf";
+  const std::string dir = test::scratchDir("urdf_warnings");
+  std::string urdf = test::readFile(fixture + "/bmarm.urdf");
+  const std::string geometry = "<geometry><cylinder radius=\"0.015\" length=\"0.367\"/></geometry>";
+  ASSERT_NE(urdf.find(geometry), std::string::npos);
+  urdf.insert(urdf.find(geometry) + geometry.size(), "\n      <material name=\"nosuch\"/>");
+  test::writeFile(dir + "/arm.urdf", urdf);
+  std::vector<std::string> warnings;
+  const UrdfOptions options{[&](const std::string& w) { warnings.push_back(w); }};
+  loadUrdfModel(dir + "/arm.urdf", fixture + "/bmarm.cables.yaml", options);
+  const std::string expected = dir + "/arm.urdf:33: link 'upper_arm': liburdfdom: link 'upper_arm' material 'nosuch' undefined.";
+  EXPECT_EQ(warnings, std::vector<std::string>{expected});
+  const test::CliResult r =
+      test::runCli({"convert", "urdf", dir + "/arm.urdf", "--cables", fixture + "/bmarm.cables.yaml", "-o", dir + "/arm.yaml"}, dir);
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "trispace: warning: " + expected + "\n");
+}
+
 // Errors name the file, the line and the element (URDF) or the key (sidecar).
 TEST(Urdf, ErrorsAreLocated) {
   REQUIRE_URDF_READER();
