@@ -25,9 +25,11 @@ void setState(const ModelHandle& h, py::object q, py::object qdot) {
 }
 
 // A URDF robot and its cable sidecar (the default one beside it when none is named). A missing
-// URDF or sidecar is a FileNotFoundError, as a missing model is.
+// URDF or sidecar is a FileNotFoundError, as a missing model is, in a build that reads URDF; in
+// one without liburdfdom, the ModelError that says so comes whatever the files.
 Model loadUrdf(const std::string& path, const std::optional<std::filesystem::path>& cables) {
   const std::string sidecar = cables ? cables->string() : urdfSidecarPath(path);
+  if (!urdfReaderAvailable()) return loadUrdfModel(path, sidecar);
   return loadFrom(path, [&] { return loadFrom(sidecar, [&] { return loadUrdfModel(path, sidecar); }); });
 }
 

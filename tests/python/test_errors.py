@@ -152,3 +152,6 @@ def test_without_liburdfdom_a_urdf_load_says_so(tmp_path):
     urdf, sidecar = exported_bmarm_urdf(tmp_path)
     with pytest.raises(trispace.ModelError, match="built without liburdfdom"):
         trispace.Model.load(str(urdf))
+    sidecar.unlink()  # still that error, not FileNotFoundError: the file is not what is wrong
+    with pytest.raises(trispace.ModelError, match="built without liburdfdom"):
+        trispace.Model.load(str(urdf))
