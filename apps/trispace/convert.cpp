@@ -1,7 +1,7 @@
 // trispace convert caspr [DIR] [--bodies B --cables C [--opspace O]] [--cable-set NAME]
 //                        [--opspace-set NAME] [--effort-bound X] [--name NAME] [-o MODEL.yaml]:
 // a CASPR XML model as a trispace YAML model (docs/caspr.md).
-// trispace convert urdf ROBOT.urdf --cables CABLES.yaml [-o MODEL.yaml]: a URDF robot and its
+// trispace convert urdf ROBOT.urdf [--cables CABLES.yaml] [-o MODEL.yaml]: a URDF robot and its
 // cable sidecar as a trispace YAML model (docs/urdf.md).
 #include <fstream>
 #include <iostream>
@@ -53,11 +53,13 @@ void registerConvertUrdf(CLI::App& convert) {
   auto opts = std::make_shared<ConvertUrdfOptions>();
   auto* cmd = convert.add_subcommand("urdf", "A URDF robot with its cable sidecar (YAML) -> YAML");
   cmd->add_option("urdf", opts->urdf, "URDF file")->required();
-  cmd->add_option("--cables", opts->cables, "The sidecar: cables, active joints, initial state (docs/urdf.md)")->required();
+  cmd->add_option("--cables", opts->cables,
+                  "The sidecar: cables, active joints, initial state (docs/urdf.md; default: the URDF's path with .cables.yaml)");
   cmd->add_option("-o,--output", opts->output, "Output YAML file (default: standard output)");
   cmd->callback([opts] {
-    const Model model = loadUrdfModel(opts->urdf, opts->cables);
-    emit(opts->output, "# Converted by 'trispace convert urdf' from:\n#   " + opts->urdf + "\n#   " + opts->cables + "\n" +
+    const std::string cables = opts->cables.empty() ? urdfSidecarPath(opts->urdf) : opts->cables;
+    const Model model = loadUrdfModel(opts->urdf, cables);
+    emit(opts->output, "# Converted by 'trispace convert urdf' from:\n#   " + opts->urdf + "\n#   " + cables + "\n" +
                            modelToYaml(model));
   });
 }

@@ -276,6 +276,10 @@ TEST(Urdf, ExportUrdfWritesTheUrdfAndTheSidecar) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const Model back = loadUrdfModel(dir + "/bmarm.urdf", dir + "/bmarm.cables.yaml");
   EXPECT_LE(largestDifference(loadModelYaml(test::shippedModelPath("bmarm")), back, 4, 9), 1e-12);
+  // convert urdf finds the sidecar where export-urdf put it.
+  const test::CliResult c = test::runCli({"convert", "urdf", dir + "/bmarm.urdf", "-o", dir + "/back.yaml"}, dir);
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_LE(largestDifference(loadModelYaml(test::shippedModelPath("bmarm")), loadModelYaml(dir + "/back.yaml"), 4, 9), 1e-12);
 }
 
 // liburdfdom's warnings (it says "material undefined" twice) come through UrdfOptions::warn once,
