@@ -109,7 +109,9 @@ TEST(BadInputs, EveryCaseFailsWithOneClearMessage) {
       EXPECT_EQ(r.err.find(bad), std::string::npos) << r.err;
     // The case file is named, unless the error lies in a file it refers to: the expected text
     // then starts with that file's name.
-    const std::string named = c.file == "-" ? "" : fs::path(c.file).filename().string();
+    // ("model/-" names no file: its filename "-" was looked for, and found in any path with a dash.)
+    const std::string name = fs::path(c.file).filename().string();
+    const std::string named = name == "-" ? "" : name;
     const std::string leading = c.expected.substr(0, c.expected.find(':'));
     const bool refersElsewhere = leading != named && (leading.ends_with(".yaml") || leading.ends_with(".xml"));
     if (!named.empty() && !refersElsewhere)
