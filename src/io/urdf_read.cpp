@@ -88,6 +88,9 @@ void requireFile(const std::string& path, const std::string& role) {
                      (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "no such file or directory") +
                          " (" + role + ")");
   if (std::filesystem::is_directory(status)) throw ModelError(SourceLocation{path, 0, 0, ""}, "is a directory, expected " + role);
+  // A device or a pipe may never end.
+  if (!std::filesystem::is_regular_file(status))
+    throw ModelError(SourceLocation{path, 0, 0, ""}, "is not a regular file, expected " + role);
 }
 
 YamlNode loadSidecar(const std::string& urdfPath, const std::string& sidecarPath) {
