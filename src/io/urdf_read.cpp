@@ -157,24 +157,7 @@ class UrdfReader {
       : path_(urdfPath), sidecar_(loadSidecar(urdfPath, sidecarPath)), warn_(options.warn) {
     if (!warn_) warn_ = [](const std::string& m) { std::cerr << "trispace: warning: " << m << "\n"; };
     const io::XmlDocument doc(urdfPath);  // malformed XML: a located error
-    const io::XmlElement root = doc.root("robot", "is this a URDF file?");
-    std::vector<io::XmlElement> joints;
-    std::vector<std::string> links;
-    for (const io::XmlElement& e : root.children()) {
-      if (e.name() != "joint" && e.name() != "link") continue;
-      const std::optional<std::string> name = e.optionalAttribute("name");
-      if (!name) fail(e.line(), "<" + e.name() + ">", "a " + e.name() + " needs a name");
-      std::map<std::string, int>& lines = e.name() == "joint" ? jointLines_ : linkLines_;
-      if (const auto [first, added] = lines.emplace(*name, e.line()); !added)
-        fail(e.line(), e.name() + " '" + *name + "'", "defined twice (first on line " + std::to_string(first->second) + ")");
-      if (e.name() == "joint") {
-        jointOrder_.push_back(*name);
-        joints.push_back(e);
-      } else {
-        links.push_back(*name);
-      }
-    }
-    checkTree(joints, links);
+    readLines(doc.root("robot", "is this a URDF file?"));
     std::vector<std::string> warnings;
     {
       UrdfdomMessages messages;
@@ -238,6 +221,28 @@ class UrdfReader {
     const auto it = linkLines_.find(link);
     fail(it == linkLines_.end() ? 0 : it->second, "link '" + link + "'", message);
   }
+  // The line of each link and joint (liburdfdom keeps none), the joints in file order, and the
+  // tree checked.
+  void readLines(const io::XmlElement& robot) {
+    std::vector<io::XmlElement> joints;
+    std::vector<std::string> links;
+    for (const io::XmlElement& e : robot.children()) {
+      if (e.name() != "joint" && e.name() != "link") continue;
+      const std::optional<std::string> name = e.optionalAttribute("name");
+      if (!name) fail(e.line(), "<" + e.name() + ">", "a " + e.name() + " needs a name");
+      std::map<std::string, int>& lines = e.name() == "joint" ? jointLines_ : linkLines_;
+      if (const auto [first, added] = lines.emplace(*name, e.line()); !added)
+        fail(e.line(), e.name() + " '" + *name + "'", "defined twice (first on line " + std::to_string(first->second) + ")");
+      if (e.name() == "joint") {
+        jointOrder_.push_back(*name);
+        joints.push_back(e);
+      } else {
+        links.push_back(*name);
+      }
+    }
+    checkTree(joints, links);
+  }
+
   // The tree's faults, checked here where the lines are known: liburdfdom says only that the
   // tree cannot be built, or that it has two roots (or none).
   void checkTree(const std::vector<io::XmlElement>& joints, const std::vector<std::string>& links) const {
