@@ -8,17 +8,31 @@
 // export-urdf writes a multi-dof joint) becomes the joint type whose motions it makes.
 #include "trispace/io/urdf.hpp"
 
+#include <filesystem>
+
+namespace trispace {
+
+std::string urdfSidecarPath(const std::string& urdfPath) {
+  return std::filesystem::path(urdfPath).replace_extension(".cables.yaml").string();
+}
+
+}  // namespace trispace
+
 #ifdef TRISPACE_HAVE_URDFDOM
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
+#include <set>
 
 #include "caspr_xml.hpp"
 #include "model_yaml.hpp"
@@ -64,25 +78,97 @@ int coordinateAxis(const Vec3& v) {
   return -1;
 }
 
+// A missing input said plainly (the readers' "cannot open file" does not say why), and which
+// input it is: for a sidecar found by its default name, the user learns the name looked for.
+void requireFile(const std::string& path, const std::string& role) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw ModelError(SourceLocation{path, 0, 0, ""},
+                     (ec && ec != std::errc::no_such_file_or_directory ? ec.message() : "no such file or directory") +
+                         " (" + role + ")");
+  if (std::filesystem::is_directory(status)) throw ModelError(SourceLocation{path, 0, 0, ""}, "is a directory, expected " + role);
+  // A device or a pipe may never end.
+  if (!std::filesystem::is_regular_file(status))
+    throw ModelError(SourceLocation{path, 0, 0, ""}, "is not a regular file, expected " + role);
+}
+
+YamlNode loadSidecar(const std::string& urdfPath, const std::string& sidecarPath) {
+  requireFile(urdfPath, "the URDF");  // first: a missing URDF is the error to report
+  requireFile(sidecarPath, "the URDF's cable sidecar, docs/urdf.md");
+  return YamlNode::loadFile(sidecarPath, io::ErrorKind::Model);
+}
+
+// liburdfdom reports through console_bridge, by default to standard error and apart from its
+// verdict (it may even log an error and go on, dropping an <inertial> whose mass is not a
+// number). Its messages are collected instead while it parses, so that a refusal is one located
+// error of ours and a warning goes where UrdfOptions says. console_bridge's handler and level
+// are global: one parse at a time, at the level that passes warnings and errors (a program that
+// silenced console_bridge would otherwise have its refusals go unseen).
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  UrdfdomMessages()
+      : lock_(mutex()), previous_(console_bridge::getOutputHandler()), previousLevel_(console_bridge::getLogLevel()) {
+    console_bridge::useOutputHandler(this);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_WARN);
+  }
+  ~UrdfdomMessages() override {
+    console_bridge::setLogLevel(previousLevel_);
+    console_bridge::useOutputHandler(previous_);
+  }
+  UrdfdomMessages(const UrdfdomMessages&) = delete;
+  UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    std::string line = text;
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR ? errors : warnings).push_back(line);
+  }
+
+  std::vector<std::string> errors, warnings;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  console_bridge::OutputHandler* previous_;
+  console_bridge::LogLevel previousLevel_;
+};
+
+// The name in "... joint [elbow] ..." or "link 'upper' ..." (kind "joint" or "link", any case),
+// as liburdfdom names an element.
+std::optional<std::string> namedIn(const std::string& message, const std::string& kind) {
+  std::string lower = message;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const auto& [open, close] : {std::pair{'[', ']'}, std::pair{'\'', '\''}}) {
+    const size_t at = lower.find(kind + " " + open);
+    if (at == std::string::npos) continue;
+    const size_t begin = at + kind.size() + 2, end = message.find(close, begin);
+    if (end != std::string::npos) return message.substr(begin, end - begin);
+  }
+  return std::nullopt;
+}
+
 class UrdfReader {
  public:
   UrdfReader(const std::string& urdfPath, const std::string& sidecarPath, const UrdfOptions& options)
-      : path_(urdfPath), sidecar_(YamlNode::loadFile(sidecarPath, io::ErrorKind::Model)), warn_(options.warn) {
+      : path_(urdfPath), sidecar_(loadSidecar(urdfPath, sidecarPath)), warn_(options.warn) {
     if (!warn_) warn_ = [](const std::string& m) { std::cerr << "trispace: warning: " << m << "\n"; };
     const io::XmlDocument doc(urdfPath);  // malformed XML: a located error
-    const io::XmlElement root = doc.root("robot");
-    for (const io::XmlElement& e : root.children()) {
-      const std::optional<std::string> name = e.optionalAttribute("name");
-      if (!name) continue;
-      if (e.name() == "joint") {
-        jointLines_[*name] = e.line();
-        jointOrder_.push_back(*name);
-      } else if (e.name() == "link") {
-        linkLines_[*name] = e.line();
-      }
+    readLines(doc.root("robot", "is this a URDF file?"));
+    std::vector<std::string> warnings;
+    {
+      UrdfdomMessages messages;
+      urdf_ = urdf::parseURDFFile(urdfPath);
+      if (!urdf_ || !messages.errors.empty()) failUrdfdom(messages.errors);
+      warnings = messages.warnings;
     }
-    urdf_ = urdf::parseURDFFile(urdfPath);
-    if (!urdf_) fail(0, "", "liburdfdom cannot read this URDF (its reason is printed above)");
+    // liburdfdom may say one thing twice (an undefined material: once per pass over the links).
+    for (size_t k = 0; k < warnings.size(); ++k)
+      if (std::find(warnings.begin(), warnings.begin() + k, warnings[k]) == warnings.begin() + k)
+        warn_(subject(warnings[k]).str() + ": liburdfdom: " + warnings[k]);
   }
 
   Model read() {
@@ -100,10 +186,11 @@ class UrdfReader {
     for (size_t k = 0; k < building_.size(); ++k) model.links.push_back(makeLink(building_[k]));
     readEnds(model);
     readJointSettings(model);
-    const io::FrameLookup lookup = [this](const std::string& name) -> std::optional<LinkFrame> {
+    const io::FrameLookup lookup = [this](const std::string& name, std::string& whyNot) -> std::optional<LinkFrame> {
       const auto it = frames_.find(name);
-      if (it == frames_.end()) return std::nullopt;
-      return it->second;
+      if (it != frames_.end()) return it->second;
+      if (insideChain_.count(name)) whyNot = insideChainReason();
+      return std::nullopt;
     };
     io::readCablesAndOperationalSpaces(sidecar_, model, lookup);
     try {
@@ -119,6 +206,10 @@ class UrdfReader {
     const auto it = lines.find(name);
     return SourceLocation{path_, it == lines.end() ? 0 : it->second, 0, what}.str();
   }
+  static std::string insideChainReason() {
+    return "a massless link inside a chain of joints, which moves with part of the joint only and so has no frame of "
+           "trispace's (docs/urdf.md): use the link at the chain's end, or give this one a mass";
+  }
   [[noreturn]] void fail(int line, const std::string& what, const std::string& message) const {
     throw ModelError(SourceLocation{path_, line, 0, what}, message);
   }
@@ -129,6 +220,85 @@ class UrdfReader {
   [[noreturn]] void failLink(const std::string& link, const std::string& message) const {
     const auto it = linkLines_.find(link);
     fail(it == linkLines_.end() ? 0 : it->second, "link '" + link + "'", message);
+  }
+  // The line of each link and joint (liburdfdom keeps none), the joints in file order, and the
+  // tree checked.
+  void readLines(const io::XmlElement& robot) {
+    std::vector<io::XmlElement> joints;
+    std::vector<std::string> links;
+    for (const io::XmlElement& e : robot.children()) {
+      if (e.name() != "joint" && e.name() != "link") continue;
+      const std::optional<std::string> name = e.optionalAttribute("name");
+      if (!name) fail(e.line(), "<" + e.name() + ">", "a " + e.name() + " needs a name");
+      std::map<std::string, int>& lines = e.name() == "joint" ? jointLines_ : linkLines_;
+      if (const auto [first, added] = lines.emplace(*name, e.line()); !added)
+        fail(e.line(), e.name() + " '" + *name + "'", "defined twice (first on line " + std::to_string(first->second) + ")");
+      if (e.name() == "joint") {
+        jointOrder_.push_back(*name);
+        joints.push_back(e);
+      } else {
+        links.push_back(*name);
+      }
+    }
+    checkTree(joints, links);
+  }
+
+  // The tree's faults, checked here where the lines are known: liburdfdom says only that the
+  // tree cannot be built, or that it has two roots (or none).
+  void checkTree(const std::vector<io::XmlElement>& joints, const std::vector<std::string>& links) const {
+    std::map<std::string, std::string> parentJoint;  // link -> the joint it is the child of
+    std::map<std::string, std::string> parentLink;   // joint -> its parent link
+    for (size_t k = 0; k < joints.size(); ++k) {
+      const std::string& joint = jointOrder_[k];
+      std::string ends[2];
+      for (int i = 0; i < 2; ++i) {
+        const char* end = i == 0 ? "parent" : "child";
+        const std::optional<io::XmlElement> e = joints[k].optionalChild(end);
+        const std::optional<std::string> link = e ? e->optionalAttribute("link") : std::nullopt;
+        if (!link) continue;  // liburdfdom says it is missing
+        if (!linkLines_.count(*link))
+          fail(e->line(), "joint '" + joint + "'", std::string("its ") + end + " link '" + *link + "' is not a <link> of this file");
+        ends[i] = *link;
+      }
+      parentLink[joint] = ends[0];
+      if (ends[1].empty()) continue;
+      if (ends[0] == ends[1]) failJoint(joint, "its parent and child are the same link '" + ends[0] + "'");
+      if (const auto [other, added] = parentJoint.emplace(ends[1], joint); !added)
+        failJoint(joint, "link '" + ends[1] + "' is already the child of joint '" + other->second + "' (line " +
+                             std::to_string(jointLines_.at(other->second)) + "): a link has one parent joint");
+    }
+    std::optional<std::string> root;
+    for (const std::string& link : links) {
+      if (parentJoint.count(link)) continue;
+      if (root)
+        failLink(link, "neither it nor link '" + *root + "' (line " + std::to_string(linkLines_.at(*root)) +
+                           ") is any joint's child: a URDF has one root link, and every other link is some joint's child");
+      root = link;
+    }
+    // With one parent joint each, a link whose parents do not end at a root hangs from a loop.
+    for (const std::string& link : links) {
+      std::set<std::string> seen;
+      for (std::string at = link; parentJoint.count(at); at = parentLink.at(parentJoint.at(at)))
+        if (!seen.insert(at).second)
+          failJoint(parentJoint.at(at), "its links form a loop (through link '" + at + "'): a URDF's links form a tree");
+    }
+  }
+
+  // The joint or link a liburdfdom message names, with its line (the file alone when none).
+  SourceLocation subject(const std::string& message) const {
+    for (const auto& [kind, lines] : {std::pair{"joint", &jointLines_}, std::pair{"link", &linkLines_}})
+      if (const std::optional<std::string> name = namedIn(message, kind); name && lines->count(*name))
+        return SourceLocation{path_, lines->at(*name), 0, std::string(kind) + " '" + *name + "'"};
+    return SourceLocation{path_, 0, 0, ""};
+  }
+  // liburdfdom's refusal in its own words, at the line of the first joint or link it names.
+  [[noreturn]] void failUrdfdom(const std::vector<std::string>& errors) const {
+    std::string text;
+    for (const std::string& e : errors) text += (text.empty() ? "" : "; ") + e;
+    const std::string message = "liburdfdom cannot read this URDF" + (text.empty() ? std::string() : ": " + text);
+    for (const std::string& e : errors)
+      if (const SourceLocation at = subject(e); at.line > 0) throw ModelError(at, message);
+    fail(0, "", message);
   }
 
   // The joints in file order, each once its parent link is placed.
@@ -148,10 +318,17 @@ class UrdfReader {
   }
 
   void addBody(Building& b, const urdf::Link& link, const LinkFrame& frame) {
-    if (!link.inertial || !(link.inertial->mass > 0.0)) return;
+    if (!link.inertial) return;
     const urdf::Inertial& in = *link.inertial;
+    // liburdfdom takes any number; a negative or non-finite one would otherwise be dropped here
+    // and reported as a missing mass.
+    if (!std::isfinite(in.mass) || in.mass < 0.0)
+      failLink(link.name, "the <inertial>'s mass must be a finite number >= 0, got " + std::to_string(in.mass));
+    if (in.mass == 0.0) return;
     Mat3 inertia;
     inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!inertia.allFinite() || !inertiaIsPositiveSemiDefinite(inertia))
+      failLink(link.name, "the <inertia> (ixx ... izz) must be finite and positive semi-definite: no negative principal moment");
     const Mat3 r = frame.rotation * rotation(in.origin.rotation);
     const Vec3 com = frame.origin + frame.rotation * vector(in.origin.position);
     b.mass += in.mass;
@@ -180,6 +357,9 @@ class UrdfReader {
       if (joint.limits && joint.type != urdf::Joint::CONTINUOUS) {
         p.lower = joint.limits->lower <= -kNoLimit ? -INFINITY : joint.limits->lower;
         p.upper = joint.limits->upper >= kNoLimit ? INFINITY : joint.limits->upper;
+        if (!(p.lower <= p.upper))
+          failJoint(joint.name, "<limit> lower = " + std::to_string(joint.limits->lower) + " is above upper = " +
+                                    std::to_string(joint.limits->upper));
       }
       if (joint.limits) p.effort = joint.limits->effort;
       return p;
@@ -231,7 +411,10 @@ class UrdfReader {
     b.name = child->name;
     frames_[child->name] = LinkFrame{index, Vec3::Zero(), turn};
     // The massless link inside a chain moves with part of the joint only: no frame of ours.
-    if (goesOn) frames_.erase(joint.parent_link_name);
+    if (goesOn) {
+      frames_.erase(joint.parent_link_name);
+      insideChain_.insert(joint.parent_link_name);
+    }
     addBody(b, *child, frames_[child->name]);
     b.open = b.mass == 0.0 && child->child_joints.size() == 1;
   }
@@ -303,6 +486,7 @@ class UrdfReader {
       const YamlNode node = links[name];
       node.allowKeys({"end"});
       const auto it = frames_.find(name);
+      if (insideChain_.count(name)) node.fail("link '" + name + "' is " + insideChainReason());
       if (it == frames_.end() || it->second.link == 0) node.fail("no moving URDF link '" + name + "'");
       Link& link = model.links[it->second.link - 1];
       link.end = it->second.origin + it->second.rotation * node["end"].asVec3();
@@ -366,6 +550,7 @@ class UrdfReader {
   std::vector<std::string> jointOrder_;
   std::string rootName_;
   std::map<std::string, LinkFrame> frames_;
+  std::set<std::string> insideChain_;  // URDF links inside a chain read as one joint: no frame of ours
   std::vector<Building> building_;
   std::map<std::string, std::vector<std::pair<int, int>>> coordinates_;  // URDF joint -> (link index, coordinate)
 };
