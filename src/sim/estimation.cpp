@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "trispace/dynamics/dynamics.hpp"
 
@@ -19,7 +20,73 @@ ForwardKinematicsSolver::ForwardKinematicsSolver(const Model& model, const Forwa
       grad_(static_cast<int>(passive_.size())),
       qTrial_(model.n),
       lTrial_(model.m),
-      llt_(static_cast<int>(passive_.size())) {}
+      llt_(static_cast<int>(passive_.size())),
+      eig_(static_cast<int>(passive_.size())),
+      G_(static_cast<int>(passive_.size()), model.m),
+      GLa_(static_cast<int>(passive_.size()), model.p),
+      covariance_(model.n, model.n) {}
+
+const char* fkStatusName(FkStatus status) {
+  switch (status) {
+    case FkStatus::Converged: return "converged";
+    case FkStatus::NotConverged: return "not converged";
+    case FkStatus::InconsistentLengths: return "inconsistent lengths";
+    case FkStatus::NotObservable: return "not observable";
+  }
+  return "unknown";
+}
+
+const FkUncertainty& ForwardKinematicsSolver::analyse(const VecX& lengths, const VecX& q, const FkResult& result,
+                                                      const FkNoise& noise, const FkAnalysisSettings& settings) noexcept {
+  FkUncertainty& u = uncertainty_;
+  const int np = static_cast<int>(passive_.size());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  updateCableKinematics(model_, data_, q);
+  const double cost = (data_.l - lengths).squaredNorm();
+  const int redundancy = model_.m - np;
+  const double var = noise.lengthStd * noise.lengthStd;
+  u.normalisedResidual = redundancy > 0 && var > 0.0 ? cost / (var * redundancy) : nan;
+  covariance_.setConstant(nan);
+  if (np == 0) {
+    u.reciprocalCondition = 1.0;
+  } else {
+    for (int j = 0; j < np; ++j) Jp_.col(j) = data_.L.col(passive_[j]);
+    JtJ_.noalias() = Jp_.transpose().lazyProduct(Jp_);
+    eig_.compute(JtJ_, Eigen::EigenvaluesOnly);
+    const double lmax = eig_.info() == Eigen::Success ? eig_.eigenvalues()[np - 1] : 0.0;
+    const double lmin = eig_.info() == Eigen::Success ? eig_.eigenvalues()[0] : 0.0;
+    u.reciprocalCondition = lmax > 0.0 ? std::max(lmin, 0.0) / lmax : 0.0;
+  }
+  if (!(u.reciprocalCondition >= settings.minReciprocalCondition)) {
+    u.status = FkStatus::NotObservable;
+    return u;
+  }
+  if (np > 0) {
+    llt_.compute(JtJ_);
+    if (llt_.info() != Eigen::Success) {
+      u.status = FkStatus::NotObservable;
+      return u;
+    }
+    G_ = Jp_.transpose();
+    llt_.solveInPlace(G_);  // G = (Jp^T Jp)^-1 Jp^T
+  }
+  // dq_p = G (dl - La dq_a): the passive block from both noises, the active one the encoders'.
+  const double evar = noise.encoderStd * noise.encoderStd;
+  for (int j = 0; j < model_.p; ++j) GLa_.col(j).noalias() = G_ * data_.L.col(model_.activeDofs[j]);
+  for (int a = 0; a < np; ++a)
+    for (int b = 0; b < np; ++b)
+      covariance_(passive_[a], passive_[b]) = var * G_.row(a).dot(G_.row(b)) + evar * GLa_.row(a).dot(GLa_.row(b));
+  for (int i = 0; i < model_.p; ++i) {
+    for (int j = 0; j < model_.p; ++j) covariance_(model_.activeDofs[i], model_.activeDofs[j]) = i == j ? evar : 0.0;
+    for (int a = 0; a < np; ++a)
+      covariance_(passive_[a], model_.activeDofs[i]) = covariance_(model_.activeDofs[i], passive_[a]) =
+          -evar * GLa_(a, i);
+  }
+  if (!result.converged) u.status = FkStatus::NotConverged;
+  else if (u.normalisedResidual > settings.maxNormalisedResidual) u.status = FkStatus::InconsistentLengths;
+  else u.status = FkStatus::Converged;
+  return u;
+}
 
 FkResult ForwardKinematicsSolver::solve(const VecX& lengths, const VecX& activeValues, VecX& q) noexcept {
   FkResult result;

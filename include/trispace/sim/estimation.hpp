@@ -4,6 +4,7 @@
 // velocity estimate. All allocation-free after construction.
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cstdint>
 #include <random>
 
@@ -24,12 +25,55 @@ struct FkResult {
   double residual = 0.0;  // ||s1(q) - l|| at the returned q
 };
 
+// What forward kinematics can say about the pose it returned, judged against the sensors' noise.
+enum class FkStatus {
+  Converged,            // a least-squares pose, its residual what the noise explains
+  NotConverged,         // the iteration stopped without reaching a minimum
+  InconsistentLengths,  // a minimum, but its residual far above what the noise explains
+  NotObservable,        // the passive joints' cable Jacobian is (numerically) rank-deficient
+};
+const char* fkStatusName(FkStatus status);
+
+// The noise forward kinematics is judged against: the std of each cable length and of each active
+// joint's encoder (the active joints are set to their encoder values).
+struct FkNoise {
+  double lengthStd = 0.0;   // m
+  double encoderStd = 0.0;  // rad or m
+};
+
+// The linearised uncertainty of a forward-kinematics pose (ForwardKinematicsSolver::analyse).
+struct FkUncertainty {
+  FkStatus status = FkStatus::NotConverged;
+  // lambda_min / lambda_max of Jp^T Jp (Jp: the passive columns of L); 1 with no passive dof.
+  double reciprocalCondition = 0.0;
+  // ||s1(q) - l||^2 / (sigma_l^2 (m - n_passive)): about 1 when the noise explains the residual
+  // (its chi-square mean); NaN with sigma_l = 0 or no redundancy.
+  double normalisedResidual = 0.0;
+};
+
+struct FkAnalysisSettings {
+  double minReciprocalCondition = 1e-12;  // below it: NotObservable
+  // Above this normalised residual: InconsistentLengths. With consistent lengths it is chi2(k)/k,
+  // k = m - n_passive, which passes 10 with probability 1.6e-3 at k = 1 and < 1e-9 at k >= 8.
+  double maxNormalisedResidual = 10.0;
+};
+
 // q from cable lengths: minimises ||s1(q) - l||^2 over the passive dofs (the active ones are
 // fixed to given values) by Levenberg-Marquardt, warm-started at the q passed in.
 class ForwardKinematicsSolver {
  public:
   ForwardKinematicsSolver(const Model& model, const ForwardKinematicsSettings& settings = {});
   FkResult solve(const VecX& lengths, const VecX& activeValues, VecX& q) noexcept;
+  // The pose q (a result of solve() from `lengths`) judged against the noise: its status and the
+  // covariance of q (covariance()), linearised at q. With dq_p = G (dl - La dq_a),
+  // G = (Jp^T Jp)^-1 Jp^T: cov(q_p) = G (sigma_l^2 I + sigma_e^2 La La^T) G^T = sigma_l^2
+  // (Jp^T Jp)^-1 + ..., which is (J^T R^-1 J)^-1 for the passive dofs when the encoders are exact;
+  // cov(q_a) = sigma_e^2 I; cov(q_p, q_a) = -sigma_e^2 G La. Allocation-free.
+  const FkUncertainty& analyse(const VecX& lengths, const VecX& q, const FkResult& result, const FkNoise& noise,
+                               const FkAnalysisSettings& settings = {}) noexcept;
+  // n x n, in the model's dof order; NaN where the pose is NotObservable.
+  const MatX& covariance() const { return covariance_; }
+  const FkUncertainty& uncertainty() const { return uncertainty_; }
   const std::vector<int>& passiveDofs() const { return passive_; }
 
  private:
@@ -40,6 +84,10 @@ class ForwardKinematicsSolver {
   MatX Jp_, JtJ_;
   VecX residual_, step_, grad_, qTrial_, lTrial_;
   Eigen::LLT<MatX> llt_;
+  // analyse()
+  Eigen::SelfAdjointEigenSolver<MatX> eig_;
+  MatX G_, GLa_, covariance_;
+  FkUncertainty uncertainty_;
 };
 
 struct SensingSettings {
