@@ -37,9 +37,26 @@ void readPlant(const YamlNode& node, Experiment& ex) {
 }
 
 void readSensing(const YamlNode& node, Experiment& ex) {
-  node.allowKeys({"perfect", "length_noise_std", "encoder_noise_std", "velocity_cutoff_hz", "fk"});
+  node.allowKeys({"perfect", "length_noise_std", "encoder_noise_std", "estimator", "velocity_cutoff_hz", "kalman", "fk"});
   SensingSettings& s = ex.sensing;
   if (node.has("perfect")) s.perfect = node["perfect"].asBool();
+  if (node.has("estimator")) {
+    const std::string type = node["estimator"].asString();
+    if (type == "finite_difference") s.estimator = EstimatorType::FiniteDifference;
+    else if (type == "kalman") s.estimator = EstimatorType::Kalman;
+    else node["estimator"].fail("unknown estimator '" + type + "' (expected finite_difference or kalman)");
+  }
+  // Each estimator's own keys, refused with the other (they would be silently ignored).
+  if (s.estimator == EstimatorType::Kalman && node.has("velocity_cutoff_hz"))
+    node["velocity_cutoff_hz"].fail("velocity_cutoff_hz has no effect with estimator: kalman (the filter's "
+                                    "velocity is smoothed by its process model; see kalman.acceleration_std)");
+  if (node.has("kalman")) {
+    const YamlNode k = node["kalman"];
+    if (s.estimator != EstimatorType::Kalman)
+      k.fail("the kalman section has no effect unless estimator: kalman");
+    k.allowKeys({"acceleration_std"});
+    if (k.has("acceleration_std")) s.kalman.accelerationStd = k["acceleration_std"].asPositive();
+  }
   if (node.has("length_noise_std")) s.lengthNoiseStd = node["length_noise_std"].asNonNegative();
   if (node.has("encoder_noise_std")) s.encoderNoiseStd = node["encoder_noise_std"].asNonNegative();
   if (node.has("velocity_cutoff_hz")) s.velocityCutoffHz = node["velocity_cutoff_hz"].asNonNegative();

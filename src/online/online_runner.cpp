@@ -155,7 +155,7 @@ class OnlineRunner::Loop {
     const double dt = haveValid_ && f.stamp > lastValidStamp_ ? f.stamp - lastValidStamp_ : Ts_;
     const bool converged = estimator.estimate(f.lengths, f.active, dt);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
-    if (!converged && failure_.empty()) failure_.set(kEstimationFailure);
+    if (!converged && failure_.empty()) failure_.set(estimator.failureReason());
     lastValid_ = f;
     lastValidStamp_ = f.stamp;
     lastValidArrival_ = f.arrival;

@@ -38,6 +38,7 @@ void ControlStep::reset(const VecX& q0, const VecX& qdot0) {
 const StepOutput& ControlStep::control(double t, const VecX& theta, double Ts) noexcept {
   trajectory_.evaluate(t, ref_.x, ref_.xd, ref_.xdd);
   controller_->step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
+  estimator_.setCommandedAcceleration(out_.qdd);  // the filter's process input until the next sample
   return out_;
 }
 

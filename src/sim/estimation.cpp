@@ -171,9 +171,14 @@ StateEstimator::StateEstimator(const Model& model, const SensingSettings& settin
       q_(model.qInitial),
       qdot_(VecX::Zero(model.n)),
       qPrev_(model.qInitial),
-      qBase_(model.qInitial) {}
+      qBase_(model.qInitial) {
+  if (settings.estimator == EstimatorType::Kalman && !settings.perfect)
+    kalman_ = std::make_unique<JointStateKalmanFilter>(model, settings.kalman, settings.lengthNoiseStd,
+                                                       settings.encoderNoiseStd);
+}
 
 void StateEstimator::reset(const VecX& q0, const VecX& qdot0) {
+  if (kalman_) kalman_->reset(q0, qdot0);
   q_ = q0;
   qPrev_ = q0;
   qBase_ = q0;
@@ -183,6 +188,7 @@ void StateEstimator::reset(const VecX& q0, const VecX& qdot0) {
 }
 
 void StateEstimator::setExact(const VecX& q, const VecX& qdot) {
+  if (kalman_) kalman_->reset(q, qdot);
   q_ = q;
   qBase_ = q;
   sinceBase_ = 0.0;
@@ -190,6 +196,12 @@ void StateEstimator::setExact(const VecX& q, const VecX& qdot) {
 }
 
 bool StateEstimator::estimate(const VecX& lengths, const VecX& active, double dt) noexcept {
+  if (kalman_) {
+    const bool ok = kalman_->step(lengths, active, dt);
+    q_ = kalman_->q();
+    qdot_ = kalman_->qdot();
+    return ok;
+  }
   qPrev_ = q_;
   fkResult_ = fk_.solve(lengths, active, q_);
   if (!q_.allFinite()) {

@@ -48,7 +48,7 @@ RunResult Simulation::run(const VecX& theta, std::uint64_t seed, RunRecorder* re
         estimator.setExact(plant_.q(), plant_.qdot());
       } else {
         sensor_.measure(plant_.q(), lengths_, active_);
-        if (!estimator.estimate(lengths_, active_, Ts)) failure.set(kEstimationFailure);
+        if (!estimator.estimate(lengths_, active_, Ts)) failure.set(estimator.failureReason());
       }
     }
     const StepOutput& out = step_.control(t, theta, Ts);

@@ -22,10 +22,6 @@ namespace trispace {
 void runFailure(const FailureSettings& settings, const VecX& q, const VecX& qdot, const VecX& e,
                 int consecutiveQpFailures, StepStatus status, Reason& why) noexcept;
 
-// The reason a run stops when the state estimate failed.
-inline constexpr const char* kEstimationFailure =
-    "state estimation: forward kinematics from the cable lengths did not converge";
-
 class ControlStep {
  public:
   // Keeps references to the setup's model and trajectory (they must outlive the step).

@@ -6,9 +6,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cstdint>
+#include <memory>
 #include <random>
 
 #include "trispace/model/data.hpp"
+#include "trispace/sim/kalman.hpp"
 
 namespace trispace {
 
@@ -90,8 +92,15 @@ class ForwardKinematicsSolver {
   FkUncertainty uncertainty_;
 };
 
+enum class EstimatorType {
+  FiniteDifference,  // q by forward kinematics, qdot by a backward difference (optionally low-passed)
+  Kalman,            // the extended Kalman filter over [q; qdot] (JointStateKalmanFilter)
+};
+
 struct SensingSettings {
   bool perfect = false;          // estimate = the true state (no sensing, no FK)
+  EstimatorType estimator = EstimatorType::FiniteDifference;
+  KalmanSettings kalman;         // with EstimatorType::Kalman
   double lengthNoiseStd = 0.0;   // m, additive white Gaussian noise on each cable length
   double encoderNoiseStd = 0.0;  // rad or m, on each active joint
   // Velocity: backward difference of the estimated q, low-pass filtered with this cut-off
@@ -117,19 +126,38 @@ class Sensor {
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
-// q from measured cable lengths and encoders (forward kinematics, warm-started at the last
-// estimate) and qdot by differencing, optionally low-pass filtered. The difference spans at
-// least minVelocityGap seconds (0 unless set): a sample that comes sooner after the last one the
-// velocity was taken from moves q only, since the sensors' noise divided by a short gap would
-// swamp the velocity (online, samples may come a millisecond apart).
+// Why a run stops when the state estimate failed (StateEstimator::failureReason()).
+inline constexpr const char* kForwardKinematicsFailure =
+    "state estimation: forward kinematics from the cable lengths did not converge";
+inline constexpr const char* kKalmanFailure =
+    "state estimation: the Kalman filter's update failed numerically (innovation covariance not positive "
+    "definite, or a non-finite state)";
+
+// The state estimate from measured cable lengths and encoders, by the estimator the settings name.
+// FiniteDifference: q by forward kinematics (warm-started at the last estimate) and qdot by
+// differencing, optionally low-pass filtered. The difference spans at least minVelocityGap
+// seconds (0 unless set): a sample that comes sooner after the last one the velocity was taken
+// from moves q only, since the sensors' noise divided by a short gap would swamp the velocity
+// (online, samples may come a millisecond apart).
+// Kalman: the filter predicts over each sample's own interval, which weighs a sample that comes
+// soon after the last as little as it deserves; the minimum gap plays no part.
 class StateEstimator {
  public:
   StateEstimator(const Model& model, const SensingSettings& settings);
   // Starts a run at the known initial state.
   void reset(const VecX& q0, const VecX& qdot0);
   // A new sample taken dt after the previous one. Returns false when forward kinematics did not
-  // converge (the estimate is then kept finite).
+  // converge, or the filter failed numerically (the estimate is then kept finite).
   bool estimate(const VecX& lengths, const VecX& active, double dt) noexcept;
+  // The controller's commanded acceleration, the Kalman filter's process input for the next
+  // sample (the finite difference ignores it).
+  void setCommandedAcceleration(const VecX& qdd) noexcept {
+    if (kalman_) kalman_->setInput(qdd);
+  }
+  // Why estimate() returned false, for the run's failure.
+  const char* failureReason() const { return kalman_ ? kKalmanFailure : kForwardKinematicsFailure; }
+  // The filter, with EstimatorType::Kalman (and not perfect sensing); else null.
+  const JointStateKalmanFilter* kalman() const { return kalman_.get(); }
   // Perfect sensing: the estimate is the true state.
   void setExact(const VecX& q, const VecX& qdot);
   void setMinVelocityGap(double seconds) { minVelocityGap_ = seconds; }
@@ -146,6 +174,7 @@ class StateEstimator {
   double sinceBase_ = 0.0;      // ...and the time since
   double minVelocityGap_ = 0.0;
   FkResult fkResult_;
+  std::unique_ptr<JointStateKalmanFilter> kalman_;
 };
 
 }  // namespace trispace
