@@ -333,6 +333,30 @@ TEST(ExperimentFile, PredictionStartIsRead) {
   EXPECT_NE(message.find("unknown prediction start 'banana'"), std::string::npos) << message;
 }
 
+TEST(ExperimentFile, EstimatorIsReadAndEachKeepsItsOwnKeys) {
+  // kGood with more keys in its sensing section.
+  auto sensing = [](const std::string& extra) {
+    int line = 0;
+    return mutate(kGood, "  length_noise_std: 1.0e-5\n", "  length_noise_std: 1.0e-5\n" + extra, line);
+  };
+  EXPECT_EQ(parseExperiment(kGood, kSource, baseDir()).sensing.estimator, EstimatorType::FiniteDifference);
+  const Experiment ex =
+      parseExperiment(sensing("  estimator: kalman\n  kalman:\n    acceleration_std: 3\n"), kSource, baseDir());
+  EXPECT_EQ(ex.sensing.estimator, EstimatorType::Kalman);
+  EXPECT_EQ(ex.sensing.kalman.accelerationStd, 3.0);
+  std::string message = parseError(sensing("  estimator: ukf\n"));
+  EXPECT_NE(message.find("unknown estimator 'ukf' (expected finite_difference or kalman)"), std::string::npos) << message;
+  message = parseError(sensing("  kalman:\n    acceleration_std: 3\n"));
+  EXPECT_NE(message.find("the kalman section has no effect unless estimator: kalman"), std::string::npos) << message;
+  EXPECT_NE(message.find("sensing.kalman"), std::string::npos) << message;
+  message = parseError(sensing("  estimator: kalman\n  velocity_cutoff_hz: 200\n"));
+  EXPECT_NE(message.find("velocity_cutoff_hz has no effect with estimator: kalman"), std::string::npos) << message;
+  message = parseError(sensing("  estimator: kalman\n  kalman:\n    acceleration_std: 0\n"));
+  EXPECT_NE(message.find("expected a positive number"), std::string::npos) << message;
+  message = parseError(sensing("  estimator: kalman\n  kalman:\n    accel_std: 1\n"));
+  EXPECT_NE(message.find("unknown key 'accel_std'"), std::string::npos) << message;
+}
+
 TEST(ExperimentOverrides, ErrorOutsideTheOverriddenPathKeepsItsFileLocation) {
   // A typo 'kpx' in the file is not blamed on --set control.kp (a key that merely starts alike).
   int line = 0;

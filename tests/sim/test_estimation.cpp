@@ -7,9 +7,9 @@
 #include "support/alloc_counter.hpp"
 #include "support/random_models.hpp"
 #include "trispace/dynamics/dynamics.hpp"
+#include "trispace/io/experiment_io.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/simulation.hpp"
-#include "trispace/trajectory/paper.hpp"
 
 namespace trispace {
 namespace {
@@ -267,6 +267,55 @@ TEST(KalmanFilter, EstimateAllocatesNothing) {
     const std::size_t allocations = test::threadAllocationCount() - before;
     EXPECT_TRUE(ok) << name;
     EXPECT_EQ(allocations, 0u) << name;
+  }
+}
+
+// The estimate's error against the plant's true state, accumulated over a run.
+struct EstimateError : RunRecorder {
+  double q2 = 0.0, qdot2 = 0.0;
+  long count = 0;
+  void record(const StepRecord& r) override {
+    q2 += (*r.qEst - *r.q).squaredNorm();
+    qdot2 += (*r.qdotEst - *r.qdot).squaredNorm();
+    ++count;
+  }
+  double qRmse() const { return std::sqrt(q2 / count); }
+  double qdotRmse() const { return std::sqrt(qdot2 / count); }
+};
+
+// Closed loop, the shipped experiments as they are (1e-5 m length noise; BMArm and SpiderArm in
+// the paper's length mode with the prediction from the estimate, the neck from the command, with
+// its 200 Hz velocity low-pass): the same seeds with the finite difference and with the filter.
+// The filter's velocity error must be the smaller one (RMSE over every step of every seed, all
+// dofs). The neck needs acceleration_std 30: at the default 1 the filter trusts qdd* more than
+// the neck's plant follows it and the run fails in 0.06 s (docs/estimation.md).
+TEST(KalmanFilter, VelocityErrorBelowTheFiniteDifferenceInClosedLoop) {
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"bmarm_star_row1", KalmanSettings{}.accelerationStd},
+      {"spiderarm_rose", KalmanSettings{}.accelerationStd},
+      {"neck_head", 30.0}};
+  for (const auto& [name, accelerationStd] : cases) {
+    Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+    ASSERT_EQ(ex.sensing.estimator, EstimatorType::FiniteDifference);
+    EstimateError fd, kf;
+    int fdSuccess = 0, kfSuccess = 0;
+    const int seeds = 3;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      Simulation a(ex);
+      fdSuccess += a.run(ex.theta0, seed, &fd).success;
+    }
+    ex.sensing.estimator = EstimatorType::Kalman;
+    ex.sensing.kalman.accelerationStd = accelerationStd;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      Simulation b(ex);
+      kfSuccess += b.run(ex.theta0, seed, &kf).success;
+    }
+    std::printf("%-16s finite difference: q RMSE %.3g, qdot RMSE %.3g (%d/%d runs succeed); "
+                "Kalman (acceleration_std %g): q RMSE %.3g, qdot RMSE %.3g (%d/%d)\n",
+                name.c_str(), fd.qRmse(), fd.qdotRmse(), fdSuccess, seeds, accelerationStd, kf.qRmse(), kf.qdotRmse(),
+                kfSuccess, seeds);
+    EXPECT_LT(kf.qdotRmse(), fd.qdotRmse()) << name;
+    EXPECT_EQ(kfSuccess, seeds) << name;
   }
 }
 
