@@ -323,36 +323,39 @@ TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
 }
 
 TEST(OnlineRunner, TheLoopAllocatesNothing) {
-  const Experiment ex = experiment("spiderarm_rose", {"duration=2"});
-  SimRobot robot(ex);
-  OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
-  RunLog log(ex.model->r, ex.model->n, ex.model->m + ex.model->p, 0);
-  (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
-  // The whole run, start to end, with a recorder that only counts, and the progress counter on.
-  std::atomic<int> periodsDone{0};
-  OnlineSettings settings = asFastAsPossible(&robot);
-  settings.periodsDone = &periodsDone;
-  OnlineRunner counted(ex, robot, settings);
-  struct Counter : RunRecorder {
-    void record(const StepRecord& step) override {
-      ++rows;
-      if (step.k == 10) at10 = scope->count();
-      if (step.k == 190) at190 = scope->count();
+  for (const EstimatorType estimator : {EstimatorType::FiniteDifference, EstimatorType::Kalman}) {
+    Experiment ex = experiment("spiderarm_rose", {"duration=2"});
+    ex.sensing.estimator = estimator;
+    const char* which = estimator == EstimatorType::Kalman ? "kalman" : "finite_difference";
+    SimRobot robot(ex);
+    OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
+    (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
+    // The whole run, start to end, with a recorder that only counts, and the progress counter on.
+    std::atomic<int> periodsDone{0};
+    OnlineSettings settings = asFastAsPossible(&robot);
+    settings.periodsDone = &periodsDone;
+    OnlineRunner counted(ex, robot, settings);
+    struct Counter : RunRecorder {
+      void record(const StepRecord& step) override {
+        ++rows;
+        if (step.k == 10) at10 = scope->count();
+        if (step.k == 190) at190 = scope->count();
+      }
+      const test::AllocationScope* scope = nullptr;
+      int rows = 0;
+      size_t at10 = 0, at190 = 0;
+    } counter;
+    robot.start(ex);
+    {
+      test::AllocationScope scope;
+      counter.scope = &scope;
+      const OnlineResult r = counted.run(ex.theta0, &counter);
+      EXPECT_TRUE(r.run.success) << which << ": " << r.run.failureReason;
     }
-    const test::AllocationScope* scope = nullptr;
-    int rows = 0;
-    size_t at10 = 0, at190 = 0;
-  } counter;
-  robot.start(ex);
-  {
-    test::AllocationScope scope;
-    counter.scope = &scope;
-    const OnlineResult r = counted.run(ex.theta0, &counter);
-    EXPECT_TRUE(r.run.success) << r.run.failureReason;
+    EXPECT_EQ(periodsDone.load(), 200) << which;
+    EXPECT_EQ(counter.rows, 200) << which;
+    EXPECT_EQ(counter.at190 - counter.at10, 0u) << which << ": allocations in 180 periods of the loop";
   }
-  EXPECT_EQ(periodsDone.load(), 200);
-  EXPECT_EQ(counter.rows, 200);
-  EXPECT_EQ(counter.at190 - counter.at10, 0u) << "allocations in 180 periods of the loop";
 }
 
 // Paced to the wall clock as `run --realtime` is, with the log written by its thread and a progress
