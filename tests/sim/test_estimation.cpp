@@ -1,0 +1,323 @@
+// State estimation against its own claims: forward kinematics' predicted covariance against the
+// sample covariance of FK solutions over noisy lengths (Monte Carlo), its status on inconsistent
+// lengths and unobservable poses, and allocation-free analysis; the Kalman filter's NEES and NIS
+// in their chi-square bands, its velocity error against the finite difference's in closed loop.
+#include <gtest/gtest.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/random_models.hpp"
+#include "trispace/dynamics/dynamics.hpp"
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/sim/estimation.hpp"
+#include "trispace/sim/simulation.hpp"
+
+namespace trispace {
+namespace {
+
+// Robots with passive dofs and redundant cables: three shipped ones and a generated chain.
+const std::vector<std::string>& estimationModels() {
+  static const std::vector<std::string> names = {"bmarm", "spiderarm", "neck_8s", "generated/chain_n8"};
+  return names;
+}
+
+VecX activeOf(const Model& model, const VecX& q) {
+  VecX a(model.p);
+  for (int j = 0; j < model.p; ++j) a[j] = q[model.activeDofs[j]];
+  return a;
+}
+
+// The covariance analyse() predicts against the sample covariance of N FK solutions from noisy
+// lengths and encoders. Compared whitened: with C the prediction and S the sample covariance,
+// the eigenvalues of C^-1/2 S C^-1/2 are near 1 (sampling spread about 2 sqrt(n/N)), and the mean
+// NEES e^T C^-1 e is n within its chi-square band (N samples: std sqrt(2n/N)).
+TEST(ForwardKinematicsUncertainty, PredictedCovarianceMatchesMonteCarlo) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const FkNoise noise{1e-5, 2e-4};
+  const int N = 3000;
+  for (const auto& name : estimationModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    ForwardKinematicsSolver fk(model);
+    Data data(model);
+    const VecX q = model.qInitial + test::randomVector(rng, model.n, 0.05);
+    updateCableKinematics(model, data, q);
+    const VecX l = data.l;
+    FkResult exact;
+    exact.converged = true;
+    fk.analyse(l, q, exact, noise);
+    ASSERT_EQ(fk.uncertainty().status, FkStatus::Converged) << name;
+    const MatX C = fk.covariance();
+    ASSERT_TRUE(C.allFinite()) << name;
+    MatX samples(model.n, N);
+    for (int s = 0; s < N; ++s) {
+      VecX ln = l, an = activeOf(model, q);
+      for (int c = 0; c < model.m; ++c) ln[c] += noise.lengthStd * normal(rng);
+      for (int j = 0; j < model.p; ++j) an[j] += noise.encoderStd * normal(rng);
+      VecX est = q;
+      const FkResult r = fk.solve(ln, an, est);
+      ASSERT_TRUE(r.converged) << name;
+      samples.col(s) = est - q;
+    }
+    const MatX S = samples * samples.transpose() / N;
+    Eigen::LLT<MatX> llt(C);
+    ASSERT_EQ(llt.info(), Eigen::Success) << name;
+    const MatX Linv = llt.matrixL().solve(MatX::Identity(model.n, model.n));
+    const VecX ev = Eigen::SelfAdjointEigenSolver<MatX>(Linv * S * Linv.transpose()).eigenvalues();
+    const double spread = 3.0 * 2.0 * std::sqrt(static_cast<double>(model.n) / N);
+    EXPECT_GT(ev.minCoeff(), 1.0 - spread) << name << ": " << ev.transpose();
+    EXPECT_LT(ev.maxCoeff(), 1.0 + spread) << name << ": " << ev.transpose();
+    const double nees = (Linv * samples).colwise().squaredNorm().mean();
+    EXPECT_NEAR(nees, model.n, 4.0 * std::sqrt(2.0 * model.n / N)) << name;
+    // The prediction is not the sample covariance of something else: a covariance twice too large
+    // or too small would fail the same test.
+    EXPECT_GT(std::abs(0.5 * nees - model.n), 4.0 * std::sqrt(2.0 * model.n / N)) << name;
+  }
+}
+
+TEST(ForwardKinematicsUncertainty, StatusSaysWhatWentWrong) {
+  const Model model = loadModelYaml(test::shippedModelPath("bmarm"));
+  ForwardKinematicsSolver fk(model);
+  Data data(model);
+  const FkNoise noise{1e-5, 0.0};
+  const VecX q = model.qInitial;
+  updateCableKinematics(model, data, q);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  VecX l = data.l;
+  for (int c = 0; c < model.m; ++c) l[c] += noise.lengthStd * normal(rng);
+  VecX est = q;
+  FkResult r = fk.solve(l, VecX(0), est);
+  EXPECT_EQ(fk.analyse(l, est, r, noise).status, FkStatus::Converged);
+  EXPECT_LT(fk.uncertainty().normalisedResidual, 10.0);
+  EXPECT_GT(fk.uncertainty().reciprocalCondition, 1e-6);
+  // One cable 1 mm off (100 sigma): no pose explains the lengths.
+  l[2] += 1e-3;
+  est = q;
+  r = fk.solve(l, VecX(0), est);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(fk.analyse(l, est, r, noise).status, FkStatus::InconsistentLengths);
+  // Stopped after one iteration far from the solution.
+  ForwardKinematicsSettings one;
+  one.maxIterations = 1;
+  ForwardKinematicsSolver fk1(model, one);
+  updateCableKinematics(model, data, q);
+  est = q + VecX::Constant(model.n, 0.2);
+  r = fk1.solve(data.l, VecX(0), est);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(fk1.analyse(data.l, est, r, noise).status, FkStatus::NotConverged);
+  // Three cables for four passive joints: the pose is not fixed by the lengths.
+  Model few;
+  few.name = "bmarm_three_cables";
+  few.links = model.links;
+  few.cables.assign(model.cables.begin(), model.cables.begin() + 3);
+  few.opSpaces = model.opSpaces;
+  few.finalize();
+  ForwardKinematicsSolver fk3(few);
+  Data d3(few);
+  updateCableKinematics(few, d3, few.qInitial);
+  est = few.qInitial;
+  r = fk3.solve(d3.l, VecX(0), est);
+  EXPECT_EQ(fk3.analyse(d3.l, est, r, noise).status, FkStatus::NotObservable);
+  EXPECT_LT(fk3.uncertainty().reciprocalCondition, 1e-12);
+}
+
+TEST(ForwardKinematicsUncertainty, AnalysisAllocatesNothing) {
+  const Model model = loadModelYaml(test::shippedModelPath("spiderarm"));
+  ForwardKinematicsSolver fk(model);
+  Data data(model);
+  updateCableKinematics(model, data, model.qInitial);
+  const VecX l = data.l, a = activeOf(model, model.qInitial);
+  VecX est = model.qInitial;
+  const FkResult r = fk.solve(l, a, est);
+  fk.analyse(l, est, r, {1e-5, 1e-4});
+  const std::size_t before = test::threadAllocationCount();
+  for (int k = 0; k < 10; ++k) fk.analyse(l, est, r, {1e-5, 1e-4});
+  EXPECT_EQ(test::threadAllocationCount() - before, 0u);
+}
+
+// The chi-square quantile by the Wilson-Hilferty approximation: k (1 - 2/(9k) + z sqrt(2/(9k)))^3,
+// z the normal quantile. Its relative error at the 2.5 % and 97.5 % points is under 1 % at k = 10
+// and 0.1 % at k = 100 (the test below); the bands here use k = 20 x dof >= 120.
+double chiSquareQuantile(double k, double z) {
+  const double c = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - c + z * std::sqrt(c), 3.0);
+}
+constexpr double kZ975 = 1.959963984540054;  // the standard normal's 0.975 quantile
+
+struct Consistency {
+  double meanNees = 0.0, meanNis = 0.0;        // over every step and run
+  double neesInBand = 0.0, nisInBand = 0.0;    // fraction of steps whose run-average is in its 95 % band
+  int neesDof = 0, nisDof = 0;
+};
+
+// M runs of K steps of a truth that follows the filter's process model (a piecewise-constant
+// acceleration: the commanded one plus white noise of std sigmaA), sensed with the filter's
+// noise; the truth starts drawn from the filter's initial covariance. The filter assumes
+// filterSigmaA. Bar-Shalom's test: at each step the NEES (and NIS) averaged over the M runs, times
+// M, is chi-square with M times the dimension's degrees of freedom; in a 95 % band at ~95 % of
+// the steps when the filter is consistent.
+Consistency kalmanConsistency(const Model& model, double sigmaA, double filterSigmaA, int M, int K) {
+  const double dt = 0.005, sl = 1e-5, se = 1e-4;
+  KalmanSettings ks;
+  ks.accelerationStd = filterSigmaA;
+  JointStateKalmanFilter kf(model, ks, sl, se);
+  Data data(model);
+  const int n = model.n, mz = model.m + model.p;
+  std::normal_distribution<double> normal(0.0, 1.0);
+  MatX nees = MatX::Zero(K, M), nis = MatX::Zero(K, M);
+  for (int run = 0; run < M; ++run) {
+    std::mt19937 rng(100 + run);
+    const VecX q0 = model.qInitial;
+    kf.reset(q0, VecX::Zero(n));
+    const MatX P0 = kf.covariance().topLeftCorner(n, n);
+    const MatX L0 = Eigen::LLT<MatX>(P0).matrixL();
+    VecX z0(n);
+    for (int i = 0; i < n; ++i) z0[i] = normal(rng);
+    VecX q = q0 + L0 * z0, qdot = VecX::Zero(n), u(n), lengths(model.m), active(model.p), err(2 * n);
+    for (int k = 0; k < K; ++k) {
+      // A commanded motion of a few centiradians about q0, at different rates per dof.
+      const double t = k * dt;
+      for (int i = 0; i < n; ++i) {
+        const double w = 2.0 + 0.7 * i;
+        u[i] = -0.03 * w * w * std::sin(w * t);
+      }
+      kf.setInput(u);
+      for (int i = 0; i < n; ++i) {
+        const double a = u[i] + sigmaA * normal(rng);
+        q[i] += dt * qdot[i] + 0.5 * dt * dt * a;
+        qdot[i] += dt * a;
+      }
+      updateCableKinematics(model, data, q);
+      for (int c = 0; c < model.m; ++c) lengths[c] = data.l[c] + sl * normal(rng);
+      for (int j = 0; j < model.p; ++j) active[j] = q[model.activeDofs[j]] + se * normal(rng);
+      EXPECT_TRUE(kf.step(lengths, active, dt));
+      err << q - kf.q(), qdot - kf.qdot();
+      nees(k, run) = err.dot(kf.covariance().ldlt().solve(err));
+      nis(k, run) = kf.nis();
+    }
+  }
+  Consistency c;
+  c.neesDof = 2 * n;
+  c.nisDof = mz;
+  c.meanNees = nees.mean();
+  c.meanNis = nis.mean();
+  auto inBand = [&](const MatX& e, int dof) {
+    const double lo = chiSquareQuantile(M * dof, -kZ975) / M, hi = chiSquareQuantile(M * dof, kZ975) / M;
+    int inside = 0;
+    for (int k = 0; k < K; ++k) {
+      const double avg = e.row(k).mean();
+      inside += avg >= lo && avg <= hi;
+    }
+    return static_cast<double>(inside) / K;
+  };
+  c.neesInBand = inBand(nees, c.neesDof);
+  c.nisInBand = inBand(nis, c.nisDof);
+  return c;
+}
+
+TEST(KalmanFilter, ChiSquareQuantileMatchesTabulatedValues) {
+  // chi2 0.025 / 0.975 quantiles (tables): k = 10: 3.247, 20.483; k = 100: 74.222, 129.561.
+  EXPECT_NEAR(chiSquareQuantile(10, -kZ975) / 3.247, 1.0, 0.01);
+  EXPECT_NEAR(chiSquareQuantile(10, kZ975) / 20.483, 1.0, 0.01);
+  EXPECT_NEAR(chiSquareQuantile(100, -kZ975) / 74.222, 1.0, 0.001);
+  EXPECT_NEAR(chiSquareQuantile(100, kZ975) / 129.561, 1.0, 0.001);
+}
+
+// NEES and NIS on three shipped robots and a generated chain; and the same test failing a filter
+// that assumes a process ten times quieter than it is (so the test can tell).
+TEST(KalmanFilter, NeesAndNisInTheirChiSquareBands) {
+  const double sigmaA = 2.0;
+  for (const auto& name : estimationModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    const Consistency c = kalmanConsistency(model, sigmaA, sigmaA, 20, 200);
+    std::printf("%-20s NEES %.2f (dof %d, %.0f %% of steps in band)  NIS %.2f (dof %d, %.0f %% in band)\n",
+                name.c_str(), c.meanNees, c.neesDof, 100 * c.neesInBand, c.meanNis, c.nisDof, 100 * c.nisInBand);
+    EXPECT_NEAR(c.meanNees / c.neesDof, 1.0, 0.1) << name;
+    EXPECT_NEAR(c.meanNis / c.nisDof, 1.0, 0.1) << name;
+    EXPECT_GE(c.neesInBand, 0.85) << name;
+    EXPECT_GE(c.nisInBand, 0.85) << name;
+  }
+  const Model model = loadModelYaml(test::shippedModelPath("bmarm"));
+  const Consistency bad = kalmanConsistency(model, sigmaA, 0.1 * sigmaA, 20, 200);
+  std::printf("bmarm, filter sigma_a 10x too small: NEES %.2f (dof %d, %.0f %% in band)  NIS %.2f (dof %d)\n",
+              bad.meanNees, bad.neesDof, 100 * bad.neesInBand, bad.meanNis, bad.nisDof);
+  EXPECT_LT(bad.neesInBand, 0.5);
+}
+
+TEST(KalmanFilter, EstimateAllocatesNothing) {
+  for (const std::string name : {"spiderarm", "neck_8s"}) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    SensingSettings sensing;
+    sensing.estimator = EstimatorType::Kalman;
+    sensing.lengthNoiseStd = 1e-5;
+    StateEstimator est(model, sensing);
+    ASSERT_NE(est.kalman(), nullptr);
+    Data data(model);
+    updateCableKinematics(model, data, model.qInitial);
+    const VecX l = data.l, a = activeOf(model, model.qInitial), qdd = VecX::Constant(model.n, 0.1);
+    const VecX zero = VecX::Zero(model.n);
+    est.reset(model.qInitial, zero);
+    const std::size_t before = test::threadAllocationCount();
+    bool ok = true;
+    for (int k = 0; k < 10; ++k) {
+      est.setCommandedAcceleration(qdd);
+      ok = est.estimate(l, a, 0.005) && ok;
+    }
+    est.setExact(model.qInitial, zero);  // online, on the first sample
+    const std::size_t allocations = test::threadAllocationCount() - before;
+    EXPECT_TRUE(ok) << name;
+    EXPECT_EQ(allocations, 0u) << name;
+  }
+}
+
+// The estimate's error against the plant's true state, accumulated over a run.
+struct EstimateError : RunRecorder {
+  double q2 = 0.0, qdot2 = 0.0;
+  long count = 0;
+  void record(const StepRecord& r) override {
+    q2 += (*r.qEst - *r.q).squaredNorm();
+    qdot2 += (*r.qdotEst - *r.qdot).squaredNorm();
+    ++count;
+  }
+  double qRmse() const { return std::sqrt(q2 / count); }
+  double qdotRmse() const { return std::sqrt(qdot2 / count); }
+};
+
+// Closed loop, the shipped experiments as they are (1e-5 m length noise; BMArm and SpiderArm in
+// the paper's length mode with the prediction from the estimate, the neck from the command, with
+// its 200 Hz velocity low-pass): the same seeds with the finite difference and with the filter.
+// The filter's velocity error must be the smaller one (RMSE over every step of every seed, all
+// dofs). The neck needs acceleration_std 30: at the default 1 the filter trusts qdd* more than
+// the neck's plant follows it and the run fails in 0.06 s (docs/estimation.md).
+TEST(KalmanFilter, VelocityErrorBelowTheFiniteDifferenceInClosedLoop) {
+  const std::vector<std::pair<std::string, double>> cases = {
+      {"bmarm_star_row1", KalmanSettings{}.accelerationStd},
+      {"spiderarm_rose", KalmanSettings{}.accelerationStd},
+      {"neck_head", 30.0}};
+  for (const auto& [name, accelerationStd] : cases) {
+    Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+    ASSERT_EQ(ex.sensing.estimator, EstimatorType::FiniteDifference);
+    EstimateError fd, kf;
+    int fdSuccess = 0, kfSuccess = 0;
+    const int seeds = 3;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      Simulation a(ex);
+      fdSuccess += a.run(ex.theta0, seed, &fd).success;
+    }
+    ex.sensing.estimator = EstimatorType::Kalman;
+    ex.sensing.kalman.accelerationStd = accelerationStd;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      Simulation b(ex);
+      kfSuccess += b.run(ex.theta0, seed, &kf).success;
+    }
+    std::printf("%-16s finite difference: q RMSE %.3g, qdot RMSE %.3g (%d/%d runs succeed); "
+                "Kalman (acceleration_std %g): q RMSE %.3g, qdot RMSE %.3g (%d/%d)\n",
+                name.c_str(), fd.qRmse(), fd.qdotRmse(), fdSuccess, seeds, accelerationStd, kf.qRmse(), kf.qdotRmse(),
+                kfSuccess, seeds);
+    EXPECT_LT(kf.qdotRmse(), fd.qdotRmse()) << name;
+    EXPECT_EQ(kfSuccess, seeds) << name;
+  }
+}
+
+}  // namespace
+}  // namespace trispace
