@@ -54,7 +54,38 @@ void readRobot(const YamlNode& node, Experiment& ex) {
   }
   if (node.has("winch")) {
     const YamlNode w = node["winch"];
-    w.allowKeys({"bandwidth_hz", "rate_limit", "tension_max", "force_feedforward"});
+    w.allowKeys({"bandwidth_hz", "rate_limit", "tension_max", "force_feedforward", "drive"});
+    if (w.has("drive")) {
+      const YamlNode d = w["drive"];
+      if (!d.isMap()) d.fail("drive: expected a mapping of the drive's numbers ({} for the defaults)");
+      d.allowKeys({"drum_radius", "rotor_inertia", "output_inertia", "gear_ratio", "efficiency", "torque_constant",
+                   "current_max", "viscous", "coulomb", "velocity_epsilon", "position_gain", "velocity_gain",
+                   "velocity_integral_gain", "velocity_feedforward"});
+      RobotDrive& v = r.winch.drive;
+      v.enabled = true;
+      if (d.has("drum_radius")) v.drumRadius = d["drum_radius"].asPositive();
+      if (d.has("rotor_inertia")) v.rotorInertia = d["rotor_inertia"].asPositive();
+      if (d.has("output_inertia")) v.outputInertia = d["output_inertia"].asNonNegative();
+      if (d.has("gear_ratio")) v.gearRatio = d["gear_ratio"].asPositive();
+      if (d.has("efficiency")) {
+        v.efficiency = d["efficiency"].asPositive();
+        if (v.efficiency > 1.0) d["efficiency"].fail("efficiency: expected a number in (0, 1]");
+      }
+      if (d.has("torque_constant")) v.torqueConstant = d["torque_constant"].asPositive();
+      if (d.has("current_max")) v.currentMax = d["current_max"].asPositive();
+      if (d.has("viscous")) v.viscous = d["viscous"].asNonNegative();
+      if (d.has("coulomb")) v.coulomb = d["coulomb"].asNonNegative();
+      if (d.has("velocity_epsilon")) v.velocityEpsilon = d["velocity_epsilon"].asPositive();
+      if (d.has("position_gain")) v.positionGain = d["position_gain"].asPositive();
+      if (d.has("velocity_gain")) v.velocityGain = d["velocity_gain"].asPositive();
+      if (d.has("velocity_integral_gain")) v.velocityIntegralGain = d["velocity_integral_gain"].asNonNegative();
+      if (d.has("velocity_feedforward")) v.velocityFeedforward = d["velocity_feedforward"].asBool();
+      // The drive's loop and current limit replace the first-order loop's bandwidth and limits.
+      for (const char* key : {"bandwidth_hz", "rate_limit", "tension_max"})
+        if (w.has(key))
+          w[key].fail(std::string(key) + " belongs to the first-order winch; with winch.drive the drive's loop "
+                      "gains and current limit set how the winch follows and yields");
+    }
     if (w.has("bandwidth_hz")) r.winch.bandwidthHz = w["bandwidth_hz"].asPositive();
     if (w.has("rate_limit")) r.winch.rateLimit = w["rate_limit"].asPositive();
     if (w.has("tension_max")) r.winch.tensionMax = w["tension_max"].asPositive();

@@ -32,6 +32,40 @@ Model robotTruthModel(const Model& model, const PlantSettings& plant, const Robo
   return truth;
 }
 
+WinchDrives::WinchDrives(const RobotDrive& drive, int cables)
+    : theta(VecX::Zero(cables)), omega(VecX::Zero(cables)), z(VecX::Zero(cables)), tau(VecX::Zero(cables)),
+      w0(VecX::Zero(cables)), d_(drive) {}
+
+void WinchDrives::reset(const VecX& w) noexcept {
+  w0 = w;
+  theta.setZero();
+  omega.setZero();
+  z.setZero();
+  tau.setZero();
+}
+
+void WinchDrives::lengths(const VecX& th, const VecX& om, VecX& w, VecX& wdot) const noexcept {
+  w = w0 - d_.drumRadius * th;
+  wdot = -d_.drumRadius * om;
+}
+
+double WinchDrives::torque(int i, double th, double om, double zi, double wRef, double wRefRate,
+                           double& dz) const noexcept {
+  const double r = d_.drumRadius;
+  const double thetaRef = (w0[i] - wRef) / r;
+  const double omegaRef = d_.positionGain * (thetaRef - th) + (d_.velocityFeedforward ? -wRefRate / r : 0.0);
+  const double e = omegaRef - om;
+  const double demand = d_.velocityGain * e + d_.velocityIntegralGain * zi;
+  const double limit = d_.torqueMax();
+  // Anti-windup: the integral stops growing while the limit holds the torque in its direction.
+  dz = (std::abs(demand) > limit && demand * e > 0.0) ? 0.0 : e;
+  return std::clamp(demand, -limit, limit);
+}
+
+double WinchDrives::acceleration(double t, double T, double om) const noexcept {
+  return (t - d_.drumRadius * T - d_.viscous * om - d_.coulomb * std::tanh(om / d_.velocityEpsilon)) / d_.inertia();
+}
+
 ElasticCableArm::ElasticCableArm(const Model& truth, const RobotSettings& settings)
     : truth_(truth),
       settings_(settings),
@@ -39,7 +73,16 @@ ElasticCableArm::ElasticCableArm(const Model& truth, const RobotSettings& settin
       f_(VecX::Zero(truth.m)),
       a_(VecX::Zero(truth.m + truth.p)),
       rk4_(truth.n),
-      ws_(truth.m) {}
+      ws_(truth.m),
+      y_(2 * truth.n + 3 * truth.m),
+      y0_(y_.size()),
+      k_{VecX(y_.size()), VecX(y_.size()), VecX(y_.size()), VecX(y_.size())},
+      ys_(y_.size()),
+      qs_(truth.n),
+      vs_(truth.n),
+      qdd_(truth.n),
+      wd_(truth.m),
+      wdotd_(truth.m) {}
 
 void ElasticCableArm::forces(const Data& data, const VecX& qdot, const VecX& w, const VecX& wdot, VecX& T,
                              VecX& f) const noexcept {
@@ -68,6 +111,58 @@ bool ElasticCableArm::step(Data& data, VecX& q, VecX& qdot, const VecX& w, const
   });
 }
 
+void ElasticCableArm::driven(Data& data, const WinchDrives& drives, const VecX& y, const VecX& wRef,
+                             const VecX& wRefRate, double t, VecX& dy) noexcept {
+  const int n = truth_.n, m = truth_.m;
+  qs_ = y.segment(0, n);
+  vs_ = y.segment(n, n);
+  for (int i = 0; i < m; ++i) {
+    wd_[i] = drives.w0[i] - drives.settings().drumRadius * y[2 * n + i];
+    wdotd_[i] = -drives.settings().drumRadius * y[2 * n + m + i];
+  }
+  updateDynamics(truth_, data, qs_, vs_);
+  forces(data, vs_, wd_, wdotd_, T_, f_);
+  a_.head(m) = f_;
+  forwardDynamics(truth_, data, a_, qdd_);
+  dy.segment(0, n) = vs_;
+  dy.segment(n, n) = qdd_;
+  for (int i = 0; i < m; ++i) {
+    const double th = y[2 * n + i], om = y[2 * n + m + i], zi = y[2 * n + 2 * m + i];
+    double dz = 0.0;
+    const double tau = drives.torque(i, th, om, zi, wRef[i] + t * wRefRate[i], wRefRate[i], dz);
+    dy[2 * n + i] = om;
+    dy[2 * n + m + i] = drives.acceleration(tau, T_[i], om);
+    dy[2 * n + 2 * m + i] = dz;
+  }
+}
+
+bool ElasticCableArm::step(Data& data, VecX& q, VecX& qdot, WinchDrives& drives, const VecX& wRef,
+                           const VecX& wRefRate, double h) noexcept {
+  const int n = truth_.n, m = truth_.m;
+  y0_ << q, qdot, drives.theta, drives.omega, drives.z;
+  driven(data, drives, y0_, wRef, wRefRate, 0.0, k_[0]);
+  ys_ = y0_ + 0.5 * h * k_[0];
+  driven(data, drives, ys_, wRef, wRefRate, 0.5 * h, k_[1]);
+  ys_ = y0_ + 0.5 * h * k_[1];
+  driven(data, drives, ys_, wRef, wRefRate, 0.5 * h, k_[2]);
+  ys_ = y0_ + h * k_[2];
+  driven(data, drives, ys_, wRef, wRefRate, h, k_[3]);
+  y_ = y0_ + (h / 6.0) * (k_[0] + 2.0 * k_[1] + 2.0 * k_[2] + k_[3]);
+  if (!y_.allFinite()) return false;
+  q = y_.segment(0, n);
+  qdot = y_.segment(n, n);
+  drives.theta = y_.segment(2 * n, m);
+  drives.omega = y_.segment(2 * n + m, m);
+  drives.z = y_.segment(2 * n + 2 * m, m);
+  // The torques at the new state (what the driver's current reads), against the reference at h.
+  for (int i = 0; i < m; ++i) {
+    double dz = 0.0;
+    drives.tau[i] = drives.torque(i, drives.theta[i], drives.omega[i], drives.z[i], wRef[i] + h * wRefRate[i],
+                                  wRefRate[i], dz);
+  }
+  return true;
+}
+
 int ElasticCableArm::stableSubsteps(Data& data, const VecX& q, double dt) const {
   updateDynamics(truth_, data, q, VecX::Zero(truth_.n));
   // The cables' stiffness seen by the joints: K = L M^-1 L^T (per unit of cable stiffness).
@@ -78,7 +173,16 @@ int ElasticCableArm::stableSubsteps(Data& data, const VecX& q, double dt) const 
   const double omega = std::sqrt(settings_.cables.stiffness * lambda);
   const double gamma = (settings_.cables.damping + fr.viscous + fr.coulomb / fr.velocityEpsilon) * lambda;
   // The pose changes the rates by a factor of a few over the workspace: a margin of 2.
-  const double rate = 2.0 * std::max(omega, gamma);
+  double rate = 2.0 * std::max(omega, gamma);
+  const RobotDrive& d = settings_.winch.drive;
+  if (d.enabled) {
+    // The drum's own modes: the cable's stiffness on it, its loop and the Coulomb term's slope.
+    const double J = d.inertia(), r = d.drumRadius;
+    const double drumSpring = std::sqrt((settings_.cables.stiffness * r * r + d.velocityIntegralGain) / J);
+    const double drumDamping = (d.velocityGain + d.viscous + d.coulomb / d.velocityEpsilon +
+                                settings_.cables.damping * r * r) / J + d.positionGain;
+    rate = std::max(rate, 2.0 * std::max(drumSpring, drumDamping));
+  }
   return std::max(1, static_cast<int>(std::ceil(rate * dt)));
 }
 

@@ -42,6 +42,7 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
       tension_(VecX::Zero(model.m)),
       armForce_(VecX::Zero(model.m)),
       winchTarget_(VecX::Zero(model.m)),
+      winchTargetRate_(VecX::Zero(model.m)),
       commandDelay_(robot.commandLatency, delayCapacity(robot.commandLatency, robot.rate), Command(model)),
       feedbackDelay_(robot.feedbackLatency, delayCapacity(robot.feedbackLatency, robot.rate), Feedback(model)),
       taken_(model),
@@ -53,6 +54,7 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
     if (model.p > 0)
       throw ConfigError("robot: elastic cables are modelled for robots without active joints (an MCDR)");
     elastic_ = std::make_unique<ElasticCableArm>(*truth_, robot_);
+    if (robot_.winch.drive.enabled) drives_ = std::make_unique<WinchDrives>(robot_.winch.drive, model.m);
   }
 }
 
@@ -81,6 +83,7 @@ void RobotPlant::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
     substeps_ = robot_.substeps > 0 ? robot_.substeps : elastic_->stableSubsteps(data_, q_, tickPeriod());
     w_ = lengthNow_;
     wdot_.setZero();
+    if (drives_) drives_->reset(w_);
     // The arm settles on its cables (it sags until they carry it), then the clock starts.
     const long long settleTicks = std::llround(robot_.settleTime * robot_.rate);
     for (long long k = 0; k < settleTicks; ++k) tickElastic();
@@ -127,7 +130,31 @@ void RobotPlant::segmentAt(Seconds t) noexcept {
   activeNow_ = activeStart_ + s * (activeTarget_ - activeStart_);
 }
 
+bool RobotPlant::tickDriven() noexcept {
+  const double h = tickPeriod() / substeps_;
+  const double k = robot_.cables.stiffness;
+  qPrev_ = q_;
+  for (int s = 0; s < substeps_; ++s) {
+    // The drive's reference: the driver's interpolated command, linear over the substep.
+    segmentAt(time_ + s * h);
+    winchTarget_ = lengthNow_;
+    segmentAt(time_ + (s + 1) * h);
+    winchTargetRate_ = (lengthNow_ - winchTarget_) / h;
+    if (robot_.winch.forceFeedforward && !hold_) winchTarget_ -= a_.head(model_.m) / k;
+    if (!elastic_->step(data_, q_, qdot_, *drives_, winchTarget_, winchTargetRate_, h)) {
+      q_ = qPrev_;
+      qdot_.setZero();
+      return false;
+    }
+  }
+  drives_->lengths(drives_->theta, drives_->omega, w_, wdot_);
+  updateCableKinematics(*truth_, data_, q_);
+  elastic_->forces(data_, qdot_, w_, wdot_, tension_, armForce_);
+  return true;
+}
+
 bool RobotPlant::tickElastic() noexcept {
+  if (drives_) return tickDriven();
   const double dt = tickPeriod(), h = dt / substeps_;
   const double k = robot_.cables.stiffness;
   const RobotWinch& winch = robot_.winch;

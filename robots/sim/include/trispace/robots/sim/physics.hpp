@@ -25,6 +25,30 @@ inline double routingFriction(const RobotFriction& f, double v) {
   return f.coulomb * std::tanh(v / f.velocityEpsilon) + f.viscous * v;
 }
 
+// The winches as drives (robot.winch.drive, settings.hpp has the equations): per winch the drum
+// angle theta, its rate and the velocity loop's integral. The drive loop's reference is the
+// driver's interpolated length command, linear over each substep.
+class WinchDrives {
+ public:
+  WinchDrives(const RobotDrive& drive, int cables);
+  // At rest holding the unstretched lengths w (theta = 0 there), the integrals empty.
+  void reset(const VecX& w) noexcept;
+  // The paid-out lengths w = w0 - r theta and their rates for drum angles theta moving at omega.
+  void lengths(const VecX& theta, const VecX& omega, VecX& w, VecX& wdot) const noexcept;
+  // The drive loop's torque at the drum (limited) for the reference length wRef moving at
+  // wRefRate; dz is the integral's rate (held while the limit acts in the error's direction).
+  double torque(int i, double theta, double omega, double z, double wRef, double wRefRate, double& dz) const noexcept;
+  // thetadd for torque tau against tension T.
+  double acceleration(double tau, double T, double omega) const noexcept;
+  const RobotDrive& settings() const { return d_; }
+  VecX theta, omega, z;  // the state, per winch
+  VecX tau;              // the motor torques at the drum at the state (after each step)
+  VecX w0;               // lengths at theta = 0
+
+ private:
+  RobotDrive d_;
+};
+
 // The arm on elastic cables (robot.cables.stiffness > 0). Cable i has unstretched length w_i
 // (set by its winch) and geometric length l_i(q) on the true model; its tension is
 // T_i = max(0, k (l_i - w_i) + c (ldot_i - wdot_i)) (only when taut); the routing friction of its
@@ -37,8 +61,13 @@ class ElasticCableArm {
   void forces(const Data& data, const VecX& qdot, const VecX& w, const VecX& wdot, VecX& T, VecX& f) const noexcept;
   // One RK4 step of length h with the winches moving at wdot from w (w advances with them).
   bool step(Data& data, VecX& q, VecX& qdot, const VecX& w, const VecX& wdot, double h) noexcept;
+  // One RK4 step of length h of the arm and the drives together (the cables couple them): the
+  // drives' reference lengths move from wRef at wRefRate. Writes the drives' torques at the end.
+  bool step(Data& data, VecX& q, VecX& qdot, WinchDrives& drives, const VecX& wRef, const VecX& wRefRate,
+            double h) noexcept;
   // Steps per period dt that keep RK4 stable and accurate at q: h times the fastest rate of the
-  // cables' stiffness and damping (friction's slope included) stays below 1.
+  // cables' stiffness and damping (friction's slope included) stays below 1; with drives, also
+  // the drums' own rates (their loop, friction and the cable's stiffness on the drum).
   int stableSubsteps(Data& data, const VecX& q, double dt) const;
 
  private:
@@ -47,6 +76,10 @@ class ElasticCableArm {
   mutable VecX T_, f_, a_;
   Rk4Step rk4_;
   VecX ws_;
+  // The drives' step: y = [q; qdot; theta; omega; z] and RK4's stages.
+  VecX y_, y0_, k_[4], ys_, qs_, vs_, qdd_, wd_, wdotd_;
+  void driven(Data& data, const WinchDrives& drives, const VecX& y, const VecX& wRef, const VecX& wRefRate, double t,
+              VecX& dy) noexcept;
   // The arm's acceleration at (q, v) with the winches at w, moving at wdot.
   void acceleration(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot, VecX& qdd) noexcept;
 };

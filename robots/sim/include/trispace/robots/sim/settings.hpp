@@ -28,11 +28,39 @@ struct RobotFriction {            // routing friction on each cable's motion thr
   double velocityEpsilon = 1e-3;  // m/s: Coulomb term Fc tanh(v / eps)
 };
 
+// robot.winch.drive: each winch as a motor, gearbox and drum loaded by its cable (instead of the
+// first-order loop below). Drum angle theta counts reeling in: the cable paid out is
+// w = w0 - r theta, and J thetadd = tau - r T - b thetad - tau_c tanh(thetad / eps), every torque at
+// the drum (output) shaft. The drive loop is a cascade: velocity demand
+// omega* = Kp (theta* - theta) [+ thetad*], torque tau = Kv (omega* - thetad) + Ki int(omega* - thetad),
+// limited to +-K_t I_max G eta. Defaults: a Maxon RE 25 (20 W) on a GP 32 C 33:1 planetary with a
+// 1 cm drum, on an ESCON-class 2 A driver (docs/experiment-format.md says why each number).
+struct RobotDrive {
+  bool enabled = false;
+  double drumRadius = 0.01;         // m: r
+  double rotorInertia = 1.1e-6;     // kg m^2: motor rotor with the gearbox's input stage
+  double outputInertia = 2e-6;      // kg m^2: drum and shaft, at the output
+  double gearRatio = 33.0;          // G
+  double efficiency = 0.75;         // eta, of the gearbox
+  double torqueConstant = 0.0234;   // N m / A: K_t
+  double currentMax = 2.0;          // A: I_max, the driver's current limit
+  double viscous = 1e-3;            // N m s / rad at the drum: b
+  double coulomb = 0.05;            // N m at the drum: tau_c
+  double velocityEpsilon = 0.1;     // rad/s: eps of the Coulomb term
+  double positionGain = 62.8;       // 1/s: Kp
+  double velocityGain = 0.377;      // N m s / rad: Kv
+  double velocityIntegralGain = 29.6;  // N m / rad: Ki
+  bool velocityFeedforward = true;  // the interpolated command's rate is added to omega*
+  double inertia() const { return rotorInertia * gearRatio * gearRatio + outputInertia; }  // J at the drum
+  double torqueMax() const { return torqueConstant * currentMax * gearRatio * efficiency; }
+};
+
 struct RobotWinch {               // each winch's position loop (the motor driver)
   double bandwidthHz = 0.0;       // first-order loop bandwidth; 0: follows its target exactly
   double rateLimit = 0.0;         // m/s; 0: none
   double tensionMax = 0.0;        // N: the winch yields (current limit) above it; 0: none
   bool forceFeedforward = false;  // target = commanded length - commanded force / stiffness
+  RobotDrive drive;               // enabled: the drive replaces the first-order loop and its limits
 };
 
 struct RobotSensors {

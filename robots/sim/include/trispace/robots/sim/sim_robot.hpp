@@ -15,7 +15,8 @@
 // (robot.cables.stiffness > 0) the interpolated length command is the target of each winch's
 // position loop (bandwidth, rate and tension limits), the cables stretch between winch and
 // attachment and the arm moves by the true dynamics under their tensions and the routing
-// friction (hardware.hpp), integrated at substeps that keep it stable; the encoders then read
+// friction (physics.hpp), integrated at substeps that keep it stable (with robot.winch.drive,
+// each winch is instead a motor, gearbox and drum loaded by its cable, integrated with the arm); the encoders then read
 // the winch, quantised and noisy, optional load cells the tension; feedback and commands may be
 // delayed.
 
@@ -58,6 +59,8 @@ class RobotPlant {
   const VecX& winchLengths() const { return w_; }
   const VecX& tensions() const { return tension_; }
   int substeps() const { return substeps_; }
+  // Drives (robot.winch.drive): their state and motor torques at the drum (nullptr without).
+  const WinchDrives* drives() const { return drives_.get(); }
 
  private:
   const Model& model_;
@@ -70,6 +73,7 @@ class RobotPlant {
   std::unique_ptr<ForwardKinematicsSolver> fk_;
   Sensor sensor_;
   std::unique_ptr<ElasticCableArm> elastic_;
+  std::unique_ptr<WinchDrives> drives_;
   int substeps_ = 1;
   long long ticks_ = 0;
   Seconds time_ = 0.0;
@@ -81,7 +85,7 @@ class RobotPlant {
   bool hold_ = false;
   VecX lengthsSample_, activeSample_;
   // Elastic cables: winch lengths and rates, tensions, arm-side forces, winch targets.
-  VecX w_, wdot_, tension_, armForce_, winchTarget_;
+  VecX w_, wdot_, tension_, armForce_, winchTarget_, winchTargetRate_;
   std::mt19937_64 hardwareRng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   DelayLine<Command> commandDelay_;
@@ -90,6 +94,7 @@ class RobotPlant {
   void apply(const Command& command, Seconds now) noexcept;
   void measure(Feedback& out) noexcept;
   bool tickElastic() noexcept;
+  bool tickDriven() noexcept;
   void segmentAt(Seconds t) noexcept;
 };
 
