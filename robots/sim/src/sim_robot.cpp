@@ -233,7 +233,9 @@ void RobotPlant::measure(Feedback& out) noexcept {
       out.lengths[i] = std::round(out.lengths[i] / s.encoderResolution) * s.encoderResolution;
   out.hasTensions = s.loadCells;
   if (s.loadCells) {
-    out.tensions = elastic_ ? tension_ : a_.head(model_.m);
+    // Two assignments, not a ?: whose two sides would meet in a temporary vector (an allocation).
+    if (elastic_) out.tensions = tension_;
+    else out.tensions = a_.head(model_.m);
     for (int i = 0; i < model_.m; ++i) out.tensions[i] += s.loadCellNoiseStd * normal_(hardwareRng_);
   }
   out.stamp = time_;
