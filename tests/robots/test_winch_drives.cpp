@@ -1,0 +1,242 @@
+// The winches as drives (robot.winch.drive, issue 26): a drive holds a cable's tension with the
+// torque r T, and the arm's mass, the routing friction and the cables' stiffness each reach the
+// winch encoders (they do not on the first-order winch, whose encoders only see the commands).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/online/online_runner.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
+#include "support/alloc_counter.hpp"
+
+using namespace trispace;
+
+namespace {
+
+const std::string kDrives = "/experiments/hardware/bmarm_helix_drives.yaml";
+const std::string kFirstOrder = "/experiments/hardware/bmarm_helix.yaml";
+
+Experiment helix(const std::string& file, std::vector<std::string> extra) {
+  // 2.5 s of the helix (a quarter of it), at one fixed substep count for every variant, so that
+  // no variant differs from another by its integration (the automatic count depends on k and friction).
+  std::vector<std::string> o = {"duration=2.5", "robot.substeps=40"};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return loadExperiment(paths::sourceDir() + file, o);
+}
+
+// The simulated robot, ticked one tick at a time so that every tick's winch tracking error (the
+// winch's paid-out length, what its encoder reads before its noise and quantisation, against the
+// driver's interpolated length command) is counted.
+class TrackedRobot : public SimulatedRobot {
+ public:
+  using SimulatedRobot::SimulatedRobot;
+  void advanceTo(Seconds now) noexcept override {
+    const double dt = plant().tickPeriod();
+    while (cursor_ + dt <= now + 1e-6 * dt) {
+      cursor_ += dt;
+      SimulatedRobot::advanceTo(cursor_);
+      const VecX& w = plant().winchLengths();
+      const VecX& l = plant().cableLengths();
+      for (int i = 0; i < w.size(); ++i) sum_ += (w[i] - l[i]) * (w[i] - l[i]);
+      count_ += w.size();
+    }
+  }
+  void setClockOrigin(Seconds origin) noexcept override {
+    SimulatedRobot::setClockOrigin(origin);
+    cursor_ = 0.0;
+    sum_ = 0.0;
+    count_ = 0;
+  }
+  double rms() const { return count_ ? std::sqrt(sum_ / count_) : 0.0; }
+
+ private:
+  double cursor_ = 0.0, sum_ = 0.0;
+  long long count_ = 0;
+};
+
+// The RMS winch tracking error of one run of the helix, m.
+double trackingError(const Experiment& ex, std::uint64_t seed) {
+  TrackedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
+  robot.reset(ex.run.q0, VecX::Zero(ex.model->n), seed);
+  OnlineSettings s;
+  s.realtime = false;
+  s.simulation = &robot;
+  OnlineRunner runner(ex, robot, s);
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  EXPECT_TRUE(r.run.success) << r.run.failureReason;
+  return robot.rms();
+}
+
+struct Spread {
+  double lo = 1e300, hi = -1e300, mean = 0.0;
+};
+
+// Over the sensor noise's seeds 1-4.
+Spread overSeeds(const Experiment& ex) {
+  Spread s;
+  const int seeds = 4;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const double e = trackingError(ex, seed);
+    s.lo = std::min(s.lo, e);
+    s.hi = std::max(s.hi, e);
+    s.mean += e / seeds;
+  }
+  return s;
+}
+
+// The effect changes the error by more than the run-to-run spread: every run with it lies on
+// the same side of every run without it.
+bool separated(const Spread& without, const Spread& with) { return with.lo > without.hi || with.hi < without.lo; }
+
+void report(const char* what, const Spread& a, const Spread& b) {
+  std::printf("%s: without %.4f um [%.4f, %.4f], with %.4f um [%.4f, %.4f]\n", what, a.mean * 1e6, a.lo * 1e6,
+              a.hi * 1e6, b.mean * 1e6, b.lo * 1e6, b.hi * 1e6);
+}
+
+// The three effects of the issue, as (without, with) overrides on either robot file.
+struct Effect {
+  const char* name;
+  std::vector<std::string> without, with;
+};
+
+std::vector<Effect> effects() {
+  return {
+      // The file's masses and inertias [1.1, 0.9] of the model's, and twice them.
+      {"arm twice as heavy", {}, {"robot.mismatch.mass_scale=[2.2, 1.8]", "robot.mismatch.inertia_scale=[2.2, 1.8]"}},
+      {"routing friction on", {"robot.friction.coulomb=0", "robot.friction.viscous=0"}, {}},
+      {"cable stiffness halved", {}, {"robot.cables.stiffness=10000"}},
+  };
+}
+
+}  // namespace
+
+TEST(WinchDrives, HoldingATensionTakesTheTorqueRT) {
+  // The arm hangs at rest on its cables from drives holding their lengths (10 s: the arm's own
+  // slowest swing, on either winch model, still moves at 4e-4 rad/s after 3 s): at rest the Coulomb
+  // term is zero, so each drum's torque balances its cable, tau = r T, and the velocity loop's
+  // integral has brought each winch back to its commanded length.
+  const Experiment ex = loadExperiment(paths::sourceDir() + kDrives, {"robot.settle_time=10", "robot.latency.command=0"});
+  RobotPlant plant(*ex.model, ex.plant, ex.sensing, ex.robot);
+  plant.reset(ex.run.q0, VecX::Zero(ex.model->n), 1);
+  const WinchDrives* drives = plant.drives();
+  ASSERT_NE(drives, nullptr);
+  const double r = ex.robot.winch.drive.drumRadius;
+  EXPECT_GT(plant.tensions().maxCoeff(), 5.0);  // the arm's weight is carried
+  for (int i = 0; i < ex.model->m; ++i) {
+    EXPECT_NEAR(drives->tau[i], r * plant.tensions()[i], 1e-3 * r * plant.tensions()[i] + 1e-5) << "cable " << i;
+    EXPECT_NEAR(plant.winchLengths()[i], plant.cableLengths()[i], 1e-7) << "cable " << i;
+  }
+  EXPECT_LT(plant.qdot().norm(), 1e-4);
+}
+
+TEST(WinchDrives, CurrentLimitMakesTheDriveYield) {
+  // Commanded 1 cm short of where the arm hangs (200 N of stretch if the drums held): the torque
+  // stays within K_t I_max G eta, and the tension it can hold at rest with it is that over r.
+  const Experiment ex = loadExperiment(paths::sourceDir() + kDrives, {"robot.latency.command=0"});
+  RobotPlant plant(*ex.model, ex.plant, ex.sensing, ex.robot);
+  plant.reset(ex.run.q0, VecX::Zero(ex.model->n), 1);
+  Command c(*ex.model);
+  c.lengths = plant.cableLengths().array() - 0.01;
+  c.period = 0.0;
+  plant.command(c, plant.time());
+  const double tauMax = ex.robot.winch.drive.torqueMax(), r = ex.robot.winch.drive.drumRadius;
+  double highest = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    ASSERT_TRUE(plant.tick());
+    EXPECT_LE(plant.drives()->tau.cwiseAbs().maxCoeff(), tauMax * (1 + 1e-12));
+    highest = std::max(highest, plant.drives()->tau.cwiseAbs().maxCoeff());
+  }
+  EXPECT_NEAR(highest, tauMax, 1e-9);  // the limit is reached
+  // Settled against the limit (friction then holds up to tau_c more): T r within tau_max +- tau_c.
+  for (int i = 0; i < ex.model->m; ++i)
+    EXPECT_LE(std::abs(plant.tensions()[i] * r - plant.drives()->tau[i]), ex.robot.winch.drive.coulomb + 1e-3) << i;
+}
+
+namespace {
+void expectReachesTheEncoders(const Effect& e) {
+  const Spread without = overSeeds(helix(kDrives, e.without)), with = overSeeds(helix(kDrives, e.with));
+  report(e.name, without, with);
+  EXPECT_TRUE(separated(without, with)) << e.name;
+}
+}  // namespace
+
+// Measured (2026-12-20): 28.885 um [28.876, 28.892] over seeds 1-4, 29.158 [29.145, 29.165] heavy.
+TEST(WinchDrives, AHeavierArmReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[0]); }
+
+// Measured (2026-12-20): without 10 kN/m 28.885 um, with 28.471 um [28.455, 28.479].
+TEST(WinchDrives, SofterCablesReachTheWinchEncoders) { expectReachesTheEncoders(effects()[2]); }
+
+// DISAGREES, so disabled rather than loosened (run it with --gtest_also_run_disabled_tests):
+// friction off 28.877 um [28.868, 28.882], on 28.885 um [28.876, 28.892]: the ranges overlap.
+// Nor is it in the signal: per tick, the winch errors with and without friction (same seed)
+// differ by 1.6 um RMS, as two seeds of the same robot do (1.7 um); a twice heavier arm moves
+// them by 3.1 um. The routing friction (1 N + 2 N s/m) acts at the arm; the drums see it only as
+// the change it makes in the tensions, which their loop (and their own 5 N of Coulomb) holds.
+// The arm does feel it (ground-truth RMSE x 3.494 -> 3.478 mm), the winch encoders do not.
+TEST(WinchDrives, DISABLED_RoutingFrictionReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[1]); }
+
+TEST(WinchDrives, FirstOrderWinchIsBlindToEachEffect) {
+  // The same runs on the first-order winch (bmarm_helix.yaml): its encoders see only the
+  // commands, so the assertion above fails there; the errors are the same with and without.
+  for (const Effect& e : effects()) {
+    const Spread without = overSeeds(helix(kFirstOrder, e.without)), with = overSeeds(helix(kFirstOrder, e.with));
+    report(e.name, without, with);
+    EXPECT_FALSE(separated(without, with)) << e.name;
+  }
+}
+
+TEST(WinchDrives, TicksAllocateNothing) {
+  // The real-time path: commands in, ticks with the drums integrated, samples out (the file's
+  // latencies on, so the delay lines are exercised too).
+  const Experiment ex = loadExperiment(paths::sourceDir() + kDrives, {"robot.settle_time=0.1"});
+  RobotPlant plant(*ex.model, ex.plant, ex.sensing, ex.robot);
+  plant.reset(ex.run.q0, VecX::Zero(ex.model->n), 1);
+  Command c(*ex.model);
+  Feedback fb(*ex.model);
+  const VecX l0 = plant.cableLengths();
+  c.period = 0.01;
+  std::size_t commands = 0, ticks = 0, samples = 0;
+  for (int k = 0; k < 200; ++k) {
+    c.lengths = l0.array() - 1e-5 * (k % 10);
+    std::size_t before = test::allocationCount();
+    if (k % 10 == 0) plant.command(c, plant.time());
+    commands += test::allocationCount() - before;
+    before = test::allocationCount();
+    const bool ok = plant.tick();
+    ticks += test::allocationCount() - before;
+    before = test::allocationCount();
+    plant.sample(fb);
+    samples += test::allocationCount() - before;
+    EXPECT_TRUE(ok);
+  }
+  EXPECT_EQ(commands, 0u);
+  EXPECT_EQ(ticks, 0u);
+  EXPECT_EQ(samples, 0u);
+}
+
+TEST(WinchDrives, DriveKeysAreReadAndChecked) {
+  const Experiment ex = loadExperiment(paths::sourceDir() + kDrives);
+  EXPECT_TRUE(ex.robot.winch.drive.enabled);
+  EXPECT_DOUBLE_EQ(ex.robot.winch.drive.gearRatio, 33.0);
+  // J = 1.1e-6 * 33^2 + 2e-6; tau_max = 0.0234 * 2 * 33 * 0.75.
+  EXPECT_NEAR(ex.robot.winch.drive.inertia(), 1.2e-3, 1e-6);
+  EXPECT_NEAR(ex.robot.winch.drive.torqueMax(), 1.1583, 1e-4);
+  // Without the key: the first-order winch, as before.
+  EXPECT_FALSE(loadExperiment(paths::sourceDir() + kFirstOrder).robot.winch.drive.enabled);
+  auto refused = [&](const std::string& file, const std::string& override, const std::string& says) {
+    try {
+      loadExperiment(paths::sourceDir() + file, {override});
+      ADD_FAILURE() << override << " was accepted";
+    } catch (const ConfigError& error) {
+      EXPECT_NE(std::string(error.what()).find(says), std::string::npos) << error.what();
+    }
+  };
+  refused(kDrives, "robot.winch.drive.gear_ratoi=10", "gear_ratoi");
+  refused(kDrives, "robot.winch.drive.current_max=lots", "current_max");
+  refused(kDrives, "robot.winch.drive.efficiency=1.5", "efficiency");
+  refused(kDrives, "robot.winch.drive=3", "mapping");
+  refused(kDrives, "robot.winch.tension_max=120", "tension_max");
+}
