@@ -1,6 +1,9 @@
 # Section IX on the hardware-like virtual robot of bmarm_helix.yaml, with each winch a drive
 # loaded by its cable (robot.winch.drive, issue 26) instead of a first-order position loop:
-# everything else is bmarm_helix.yaml's, so the two differ only in the winch.
+# everything else is bmarm_helix.yaml's, so the two differ only in the winch. Measured with these
+# numbers (set before any run): the 10 s helix fails on 2 of seeds 1-4 at about 6.5 s, a growing
+# twist oscillation (docs/reproduction.md, "Section IX with winches as drives").
+#
 # Section IX: the BMArm hardware experiment, on a virtual robot that behaves like hardware.
 # The helix: "rotated about the y-axis with a radius of 0.06 m, a thickness of 0.012 m, and center
 # at [0, 0.595, 0]", started at q = [0.08, 0, 0, -0.2] (tip at [0, 0.6071, 0.0003]). We read it
