@@ -25,9 +25,11 @@
 #include <set>
 #include <sstream>
 
+#include "support/files_and_cli.hpp"
 #include "support/random_models.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/mjcf.hpp"
+#include "trispace/io/urdf.hpp"
 #include "trispace/model/spatial.hpp"
 
 namespace trispace {
@@ -319,6 +321,23 @@ TEST(MujocoCheck, GeneratedChains) {
     const Model model = loadModelYaml(test::shippedModelPath(name));
     for (const Link& link : model.links) EXPECT_TRUE(physicalInertia(link.inertia)) << name;
     compareWithMujoco(model, name, rng);
+  }
+}
+
+// Robots that come in as URDF (issue 31): the BMArm written by hand as a ROS user would
+// (tests/fixtures/urdf: rotated joint frames, a fixed tool link, its own cable sidecar), and every
+// shipped robot exported to URDF and read back, against MuJoCo as our own models are.
+TEST(MujocoCheck, UrdfImportedRobots) {
+  if (!urdfReaderAvailable()) GTEST_SKIP() << "built without liburdfdom (Debian: liburdfdom-dev)";
+  std::mt19937 rng(9);
+  const std::string fixtures = paths::sourceDir() + "/tests/fixtures/urdf";
+  compareWithMujoco(loadUrdfModel(fixtures + "/bmarm.urdf", fixtures + "/bmarm.cables.yaml"), "bmarm (hand URDF)", rng);
+  for (const auto& name : test::shippedModels()) {
+    const std::string dir = test::scratchDir("mujoco_urdf_" + name);
+    const UrdfFiles files = modelToUrdf(loadModelYaml(test::shippedModelPath(name)), "robot.cables.yaml");
+    test::writeFile(dir + "/robot.urdf", files.urdf);
+    test::writeFile(dir + "/robot.cables.yaml", files.sidecar);
+    compareWithMujoco(loadUrdfModel(dir + "/robot.urdf", dir + "/robot.cables.yaml"), name + " (via URDF)", rng);
   }
 }
 
