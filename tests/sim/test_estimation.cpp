@@ -295,7 +295,9 @@ TEST(KalmanFilter, VelocityErrorBelowTheFiniteDifferenceInClosedLoop) {
       {"spiderarm_rose", KalmanSettings{}.accelerationStd},
       {"neck_head", 30.0}};
   for (const auto& [name, accelerationStd] : cases) {
-    Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+    // The first 3 s of each (the sanitized build runs this test about 18 times slower: the whole
+    // trajectories took 610 s of CI's hour there).
+    Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml", {"duration=3"});
     ASSERT_EQ(ex.sensing.estimator, EstimatorType::FiniteDifference);
     EstimateError fd, kf;
     int fdSuccess = 0, kfSuccess = 0;
