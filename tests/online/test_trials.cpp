@@ -71,44 +71,55 @@ TEST(Trials, AReturnMoveAbandonedWhenTheRobotFallsSilentEndsInAHold) {
   EXPECT_LT(robot.sent_, 60);  // stopped within the watchdog's limit, not at the move's end
 }
 
-// A robot that fails during a trial (here it stops taking commands) ends the session there: the
-// trial is not scored as the parameters' failure, and a resumed session runs it again.
-TEST(Trials, ARobotThatFailsDuringATrialInterruptsTheSessionInsteadOfScoringIt) {
+namespace {
+// Three trials of the short star, each after a 0.5 s move back and a 0.1 s settle (61 commands),
+// on a robot that stops taking commands after `disconnectAfter` of them.
+struct DisconnectedSession {
+  TrialSessionResult result;
+  int sent = 0;
+  bool lastHold = false;
+};
+DisconnectedSession sessionDisconnectedAfter(int disconnectAfter) {
   const Experiment ex = shortStar();
   auto inner = robotFor(ex);
   Unreliable robot(*inner);
+  robot.disconnectAfter_ = disconnectAfter;
   TrialSettings ts;
   ts.trials = 3;
   ts.returnDuration = 0.5;
   ts.settleDuration = 0.1;
-  // The return move and settle take 61 commands; the second trial's starts after 61 + 150 + 61.
-  robot.disconnectAfter_ = 61 + 150 + 61 + 50;
-  const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, fast(*inner), ts, {});
+  DisconnectedSession out;
+  out.result = runTrialSession(ex, ex.learning, robot, fast(*inner), ts, {});
+  out.sent = robot.sent_;
+  out.lastHold = robot.lastHold_;
+  return out;
+}
+}  // namespace
+
+// A robot that fails during a trial (here it stops taking commands) ends the session there: the
+// trial is not scored as the parameters' failure, and a resumed session runs it again.
+TEST(Trials, ARobotThatFailsDuringATrialInterruptsTheSessionInsteadOfScoringIt) {
+  // Trial 0 is 61 + 150 commands; trial 1's run starts after its own 61.
+  const DisconnectedSession s = sessionDisconnectedAfter(61 + 150 + 61 + 50);
+  const TrialSessionResult& r = s.result;
   EXPECT_TRUE(r.interrupted);
   EXPECT_NE(r.interruption.find("did not take the command"), std::string::npos) << r.interruption;
   ASSERT_EQ(r.trials.size(), 1u) << "the broken trial was scored";
   EXPECT_TRUE(r.trials[0].success);
-  EXPECT_TRUE(robot.lastHold_);
+  EXPECT_TRUE(s.lastHold);
 }
 
 // The robot dies during the move back to the start between two trials: the move is abandoned
 // with a hold, and the session stops saying where and why.
 TEST(Trials, ARobotThatDiesDuringTheReturnMoveBetweenTrialsStopsTheSession) {
-  const Experiment ex = shortStar();
-  auto inner = robotFor(ex);
-  Unreliable robot(*inner);
-  TrialSettings ts;
-  ts.trials = 3;
-  ts.returnDuration = 0.5;
-  ts.settleDuration = 0.1;
-  robot.disconnectAfter_ = 61 + 150 + 25;  // a quarter of a second into the second return move
-  const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, fast(*inner), ts, {});
+  const DisconnectedSession s = sessionDisconnectedAfter(61 + 150 + 25);  // a quarter second into the second move
+  const TrialSessionResult& r = s.result;
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.interruption.rfind("the move back to the start before trial 1 was abandoned", 0), 0u) << r.interruption;
   EXPECT_NE(r.interruption.find("did not take the command (disconnected)"), std::string::npos) << r.interruption;
   EXPECT_EQ(r.trials.size(), 1u);
-  EXPECT_TRUE(robot.lastHold_);
-  EXPECT_EQ(robot.sent_, 61 + 150 + 26 + 3) << "stopped at the first command not taken, then three holds";
+  EXPECT_TRUE(s.lastHold);
+  EXPECT_EQ(s.sent, 61 + 150 + 26 + 3) << "stopped at the first command not taken, then three holds";
 }
 
 TEST(Trials, ReturnMoveRestoresTheStartSoTheNextTrialRepeatsTheFirst) {
