@@ -27,6 +27,10 @@ nlohmann::json onlineRunSummary(const Experiment& experiment, const VecX& theta,
                    {"last_rejection", r.feedback.lastRejection == FeedbackVerdict::Valid
                                           ? nlohmann::json(nullptr)
                                           : nlohmann::json(feedbackVerdictName(r.feedback.lastRejection))}};
+  nlohmann::json by = nlohmann::json::object();  // the verdicts that rejected any sample
+  for (int v = 1; v < kFeedbackVerdicts; ++v)
+    if (r.feedback.rejectedBy[v] > 0) by[feedbackVerdictName(static_cast<FeedbackVerdict>(v))] = r.feedback.rejectedBy[v];
+  s["feedback"]["rejected_by"] = by;
   s["safe_stop"] = {{"triggered", r.safeStop.triggered},
                     {"reason", r.safeStop.triggered ? nlohmann::json(r.safeStop.reason) : nlohmann::json(nullptr)},
                     {"time", r.safeStop.triggered ? toJson(r.safeStop.time) : nlohmann::json(nullptr)},

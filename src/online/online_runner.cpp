@@ -147,6 +147,7 @@ class OnlineRunner::Loop {
       const FeedbackVerdict verdict = watchdog_.admit(feedback_);
       if (verdict != FeedbackVerdict::Valid) {
         ++result_.feedback.rejected;
+        ++result_.feedback.rejectedBy[static_cast<int>(verdict)];
         result_.feedback.lastRejection = verdict;
         continue;
       }

@@ -7,6 +7,7 @@
 // and active joints for the robot, when the feedback is lost, the run fails (tracking error
 // bound, QP failures, estimation), or a stop is requested (SIGINT, SIGTERM).
 
+#include <array>
 #include <atomic>
 #include <string>
 
@@ -49,6 +50,7 @@ struct FeedbackStats {
   long long rejected = 0;  // refused by the watchdog
   int staleEvents = 0;     // times the newest valid sample became older than the limit
   FeedbackVerdict lastRejection = FeedbackVerdict::Valid;  // Valid: none rejected
+  std::array<long long, kFeedbackVerdicts> rejectedBy{};   // per verdict (Valid's stays 0)
 };
 
 struct SafeStopInfo {

@@ -39,6 +39,7 @@ enum class FeedbackVerdict {
   ImpossibleJump,        // a cable length moved faster than maxCableSpeed since the last sample
   ClockJump,             // arrival - stamp fell below the smallest seen by more than maxClockJump
 };
+inline constexpr int kFeedbackVerdicts = static_cast<int>(FeedbackVerdict::ClockJump) + 1;
 const char* feedbackVerdictName(FeedbackVerdict verdict);
 
 // A reading that stopped changing while its command moved, or every reading while the reference

@@ -142,6 +142,7 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
   stats.realtimeScheduling = rt.realtimeScheduling;
   const double dt = plant.tickPeriod();
   const Seconds start = monotonicNow();
+  const ros::Time rosStart = ros::Time::now();
   for (long long k = 0;; ++k) {
     const Seconds deadline = start + static_cast<double>(k) * dt;
     sleepUntil(deadline);
@@ -180,7 +181,11 @@ VirtualRobotStats runVirtualRobot(const Experiment& ex, const VirtualRobotOption
     }
     ++stats.ticks;
     plant.sample(sample);
-    const ros::Time now = ros::Time::now();
+    // Stamped with the time the sample stands for, the tick's, not when it is published: after a
+    // freeze the loop runs its missed ticks back to back, and stamped on publishing their lengths
+    // moved 1 ms of motion in microseconds of stamps, which the runner rightly rejects as
+    // impossible jumps (a `make test` run on 2026-12-20 rejected 2 that way).
+    const ros::Time now = rosStart + ros::Duration(static_cast<double>(k) * dt);
     cableMsg.header.stamp = now;
     for (int i = 0; i < model.m; ++i) cableMsg.position[i] = sample.lengths[i];
     // Load cells (robot.load_cells): the measured tensions as effort.
