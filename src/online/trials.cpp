@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "trispace/dynamics/dynamics.hpp"
+#include "trispace/qp/qp.hpp"
 #include "trispace/sim/estimation.hpp"
 
 namespace trispace {
@@ -75,12 +77,73 @@ bool sameTheta(const VecX& a, const VecX& b) {
   return true;
 }
 
-// Minimum jerk: s in [0, 1] -> (sigma, dsigma/ds).
-void minimumJerk(double s, double& sigma, double& dsigma) {
+// Minimum jerk: s in [0, 1] -> (sigma, dsigma/ds, d2sigma/ds2).
+void minimumJerk(double s, double& sigma, double& dsigma, double& ddsigma) {
   s = std::clamp(s, 0.0, 1.0);
   sigma = s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
   dsigma = 30.0 * s * s * (1.0 - s) * (1.0 - s);
+  ddsigma = 60.0 * s * (1.0 - s) * (1.0 - 2.0 * s);
 }
+
+// The return move on a force-controlled robot (plant.mode: force), where lengths are not
+// commands: joint-space computed torque around the same minimum-jerk path,
+//   qdd_d = qdd_c + Kd (qdot_c - qdot) + Kp (q_c - q),   w = M qdd_d + C + G,
+// with the joint baseline's gains (control.computed_torque.joint_kp, joint_kd; docs/baselines.md),
+// the estimate from the feedback's forward kinematics and its difference over the period. The
+// actuation is the least-squares one within the bounds, min ||B a - w||^2 + eps ||a||^2 over
+// a_min <= a <= a_max, which always has an answer: where no actuation gives w exactly (an HCDR far
+// from its start) the path is followed as closely as the bounds allow, and the watchdog's checks
+// and the final error say whether it got there. Every trial's controller is free to end anywhere
+// (a failed one with its self-motion astray), hence a law on every joint rather than the
+// experiment's own controller, which tracks the operational pose only.
+class ForceReturnLaw {
+ public:
+  ForceReturnLaw(const Model& model, const ControllerSettings& settings)
+      : model_(model),
+        data_(model),
+        kp_(settings.computedTorque.jointKp.size() == model.n ? settings.computedTorque.jointKp
+                                                                : VecX::Constant(model.n, 200.0)),
+        kd_(settings.computedTorque.jointKd.size() == model.n ? settings.computedTorque.jointKd
+                                                                : VecX::Constant(model.n, 28.0)),
+        solver_(model.m + model.p, 0, 0),
+        problem_(solver_.makeProblem()),
+        result_(solver_.makeResult()),
+        qdd_(model.n),
+        w_(model.n),
+        a_(model.aMin.cwiseMax(0.0).cwiseMin(model.aMax)) {
+    problem_.lb = model.aMin;
+    problem_.ub = model.aMax;
+  }
+  // The actuation for estimate (q, qdot) and path point (qc, qdc, qddc); false (a keeps the last
+  // answer) when the model or the QP gave none.
+  bool step(const VecX& q, const VecX& qdot, const VecX& qc, const VecX& qdc, const VecX& qddc) noexcept {
+    updateDynamics(model_, data_, q, qdot);
+    qdd_ = qddc;
+    qdd_ += kd_.cwiseProduct(qdc - qdot);
+    qdd_ += kp_.cwiseProduct(qc - q);
+    w_.noalias() = data_.M * qdd_;
+    w_ += data_.C;
+    w_ += data_.G;
+    if (!w_.allFinite() || !data_.B.allFinite()) return false;
+    problem_.H.noalias() = data_.B.transpose() * data_.B;
+    const double eps = 1e-9 * std::max(1.0, problem_.H.diagonal().maxCoeff());
+    problem_.H.diagonal().array() += eps;
+    problem_.c.noalias() = -data_.B.transpose() * w_;
+    if (solver_.solve(problem_, result_, true) != qp::Status::Optimal || !result_.z.allFinite()) return false;
+    a_ = result_.z;
+    return true;
+  }
+  const VecX& actuation() const { return a_; }
+
+ private:
+  const Model& model_;
+  Data data_;
+  VecX kp_, kd_;
+  qp::Solver solver_;
+  qp::Problem problem_;
+  qp::Result result_;
+  VecX qdd_, w_, a_;
+};
 
 }  // namespace
 
@@ -168,7 +231,12 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
     return abandon("the start's forward kinematics did not converge");
   const double maxAge = online.watchdog.maxAgePeriods * Ts;
   Seconds lastArrival = now(0.0);
-  VecX qc(model.n), qdc(model.n);
+  VecX qc(model.n), qdc(model.n), qddc(model.n);
+  const bool forceMode = setup.plant.mode == ActuationMode::Force;
+  std::unique_ptr<ForceReturnLaw> law;
+  VecX qEst = qStart, qPrev = qStart, qdEst = VecX::Zero(model.n);
+  double estimateStamp = valid.sourceStamp;
+  if (forceMode) law = std::make_unique<ForceReturnLaw>(model, setup.controller);
   const int steps = static_cast<int>(std::ceil((duration + settle) / Ts));
   for (int k = 0; k <= steps; ++k) {
     const double t = k * Ts;
@@ -180,20 +248,44 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
     if (takeValid()) lastArrival = wake;
     if (wake - lastArrival > maxAge + 1e-9)  // the robot is gone: stop commanding it
       return abandon("no valid feedback for " + std::to_string(std::lround((wake - lastArrival) * 1e3)) + " ms");
-    // The lengths are for the end of this period.
-    double sigma = 1.0, dsigma = 0.0;
-    if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma);
-    qc = qStart + sigma * (q - qStart);
-    qdc = (duration > 0.0 ? dsigma / duration : 0.0) * (q - qStart);
-    updateCableKinematics(model, data, qc);
     c.stamp = wake;
-    c.lengths = data.l;
-    c.rates.noalias() = data.L * qdc;
-    for (int j = 0; j < model.p; ++j) {
-      c.activePositions[j] = qc[model.activeDofs[j]];
-      c.activeRates[j] = qdc[model.activeDofs[j]];
+    double sigma = 1.0, dsigma = 0.0, ddsigma = 0.0;
+    if (forceMode) {
+      // The path where the robot is now; the actuation acts from now until the next command.
+      if (duration > 0.0) minimumJerk(t / duration, sigma, dsigma, ddsigma);
+      qc = qStart + sigma * (q - qStart);
+      qdc = (duration > 0.0 ? dsigma / duration : 0.0) * (q - qStart);
+      qddc = (duration > 0.0 ? ddsigma / (duration * duration) : 0.0) * (q - qStart);
+      if (valid.sourceStamp != estimateStamp) {  // a new sample: the estimate moves on
+        qPrev = qEst;
+        if (!fk.solve(valid.lengths, valid.active, qEst).converged || !qEst.allFinite())
+          return abandon("the forward kinematics of the feedback did not converge");
+        const double dt = valid.sourceStamp - estimateStamp;
+        if (std::isfinite(dt) && dt > 0.0) qdEst = (qEst - qPrev) / dt;
+        estimateStamp = valid.sourceStamp;
+      }
+      law->step(qEst, qdEst, qc, qdc, qddc);  // on a failed step the last actuation stays
+      c.forces = law->actuation().head(model.m);
+      c.activeEfforts = law->actuation().tail(model.p);
+      c.lengths = valid.lengths;  // where it is, for the robot's own checks (as the trials send)
+      c.rates.setZero();
+      c.activePositions = valid.active;
+      c.activeRates.setZero();
+      c.qEstimate = qEst;
+    } else {
+      // The lengths are for the end of this period.
+      if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma, ddsigma);
+      qc = qStart + sigma * (q - qStart);
+      qdc = (duration > 0.0 ? dsigma / duration : 0.0) * (q - qStart);
+      updateCableKinematics(model, data, qc);
+      c.lengths = data.l;
+      c.rates.noalias() = data.L * qdc;
+      for (int j = 0; j < model.p; ++j) {
+        c.activePositions[j] = qc[model.activeDofs[j]];
+        c.activeRates[j] = qdc[model.activeDofs[j]];
+      }
+      c.qEstimate = qc;
     }
-    c.qEstimate = qc;
     c.feedbackSourceStamp = valid.sourceStamp;
     const SendStatus sent = robot.send(c);
     if (sent != SendStatus::Sent)

@@ -141,6 +141,40 @@ TEST(Trials, ReturnMoveRestoresTheStartSoTheNextTrialRepeatsTheFirst) {
   }
 }
 
+// A force-controlled robot (plant.mode: force) takes forces and efforts, not lengths: the move
+// back tracks the joint path with computed torque. Started 5 cm and 0.1 rad away and moving, the
+// arm ends at the start; commanded by lengths only, it would fall on its pretension.
+TEST(Trials, ReturnMoveBringsAForceControlledRobotBackToTheStart) {
+  const Experiment ex = shortStar({"plant.mode=force"});
+  auto robot = robotFor(ex);
+  VecX away = ex.run.q0;
+  for (int i = 0; i < ex.model->n; ++i) away[i] += (i % 2 ? -0.05 : 0.05);
+  robot->reset(away, VecX::Constant(ex.model->n, 0.02), ex.seed);
+  const ReturnMove back = returnToStart(ex, *robot, fast(*robot), ex.run.q0, 1.0, 0.5);
+  ASSERT_TRUE(back.done()) << back.abandoned;
+  EXPECT_LT(back.errorNorm, 1e-3);
+  VecX q(ex.model->n), qdot(ex.model->n);
+  robot->groundTruth(q, qdot);
+  EXPECT_LT((q - ex.run.q0).norm(), 1e-3) << "the true arm is elsewhere";
+  EXPECT_LT(qdot.norm(), 1e-2) << "and still moving";
+}
+
+// Then a session runs there as in length mode: every trial begins alike.
+TEST(Trials, ForceModeSessionRepeatsTheFirstTrial) {
+  const Experiment ex = shortStar({"plant.mode=force"});
+  auto robot = robotFor(ex);
+  TrialSettings ts;
+  ts.trials = 2;
+  ts.returnDuration = 1.0;
+  ts.settleDuration = 0.5;
+  const TrialSessionResult r = runTrialSession(ex, ex.learning, *robot, fast(*robot), ts, {});
+  ASSERT_FALSE(r.interrupted) << r.interruption;
+  ASSERT_EQ(r.trials.size(), 2u);
+  for (const auto& t : r.trials) EXPECT_TRUE(t.success) << t.failureReason;
+  EXPECT_LT(r.trials[1].returnErrorNorm, 1e-3);
+  EXPECT_NEAR(r.trials[1].PE, r.trials[0].PE, 0.02 * r.trials[0].PE);
+}
+
 TEST(Trials, LearningLowersPAndAResumedSessionContinuesTheSameSearch) {
   const Experiment ex = shortStar({"learning.method=pso", "learning.particles=3", "learning.iterations=2"});
   TrialSettings ts;

@@ -90,7 +90,10 @@ struct ReturnMove {
 };
 
 // Moves the robot from where its feedback says it is to q over `duration` (a minimum-jerk
-// joint-space path, as cable-length commands at the control rate), then holds for `settle`.
+// joint-space path, as cable-length commands at the control rate), then holds for `settle`. A
+// force-controlled robot (setup.plant.mode Force) is driven along the same path by joint-space
+// computed torque (the joint baseline's gains, control.computed_torque.joint_kp / joint_kd) and
+// the least-squares actuation within the bounds, from the feedback's forward kinematics.
 // Abandoned, after sending a hold three times, when the feedback is lost (no valid sample for the
 // watchdog's limit), the start's forward kinematics does not converge, a command is not taken or
 // a stop is requested.
