@@ -36,6 +36,13 @@ control:
     lambda_w: 20
     k1: 0.01
 plant: {mode: force, substeps: 2}
+# Forward kinematics: 100 iterations rather than 30. With the +-2 mm offsets below the lengths are
+# inconsistent, and from a warm start a few mm off (after a trial, or during the move back to the
+# start between trials) Levenberg-Marquardt can need more than 30 iterations near the start (why
+# it converges slowly there we did not look into); a run stops at the first sample whose forward
+# kinematics does not converge. A 4-trial session at theta0: with 30, trial 1 stopped so at its
+# start; with 100 or 300 all 4 finished alike.
+sensing: {fk: {max_iterations: 100}}
 failure: {max_error: 0.3}
 robot:
   rate: 1000

@@ -109,6 +109,7 @@ class ForceReturnLaw {
         problem_(solver_.makeProblem()),
         result_(solver_.makeResult()),
         qdd_(model.n),
+        qddModel_(VecX::Zero(model.n)),
         w_(model.n),
         a_(model.aMin.cwiseMax(0.0).cwiseMin(model.aMax)) {
     problem_.lb = model.aMin;
@@ -131,9 +132,12 @@ class ForceReturnLaw {
     problem_.c.noalias() = -data_.B.transpose() * w_;
     if (solver_.solve(problem_, result_, true) != qp::Status::Optimal || !result_.z.allFinite()) return false;
     a_ = result_.z;
+    forwardDynamics(model_, data_, a_, qddModel_);
     return true;
   }
   const VecX& actuation() const { return a_; }
+  // The model's acceleration under that actuation (the Kalman filter's process input).
+  const VecX& acceleration() const { return qddModel_; }
 
  private:
   const Model& model_;
@@ -142,7 +146,7 @@ class ForceReturnLaw {
   qp::Solver solver_;
   qp::Problem problem_;
   qp::Result result_;
-  VecX qdd_, w_, a_;
+  VecX qdd_, qddModel_, w_, a_;
 };
 
 }  // namespace
@@ -234,8 +238,11 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
   VecX qc(model.n), qdc(model.n), qddc(model.n);
   const bool forceMode = setup.plant.mode == ActuationMode::Force;
   std::unique_ptr<ForceReturnLaw> law;
-  VecX qEst = qStart, qPrev = qStart, qdEst = VecX::Zero(model.n);
-  double estimateStamp = valid.sourceStamp;
+  // The trials' own estimator (the experiment's sensing: forward kinematics, then its finite
+  // difference or Kalman filter), from the start's pose at rest.
+  StateEstimator estimator(model, setup.sensing);
+  estimator.reset(qStart, VecX::Zero(model.n));
+  double sampleStamp = valid.sourceStamp;
   if (forceMode) law = std::make_unique<ForceReturnLaw>(model, setup.controller);
   const int steps = static_cast<int>(std::ceil((duration + settle) / Ts));
   for (int k = 0; k <= steps; ++k) {
@@ -256,22 +263,26 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
       qc = qStart + sigma * (q - qStart);
       qdc = (duration > 0.0 ? dsigma / duration : 0.0) * (q - qStart);
       qddc = (duration > 0.0 ? ddsigma / (duration * duration) : 0.0) * (q - qStart);
-      if (valid.sourceStamp != estimateStamp) {  // a new sample: the estimate moves on
-        qPrev = qEst;
-        if (!fk.solve(valid.lengths, valid.active, qEst).converged || !qEst.allFinite())
-          return abandon("the forward kinematics of the feedback did not converge");
-        const double dt = valid.sourceStamp - estimateStamp;
-        if (std::isfinite(dt) && dt > 0.0) qdEst = (qEst - qPrev) / dt;
-        estimateStamp = valid.sourceStamp;
+      if (valid.sourceStamp != sampleStamp) {  // a new sample: the estimate moves on
+        const double dt = valid.sourceStamp - sampleStamp;
+        sampleStamp = valid.sourceStamp;
+        // A sample whose forward kinematics stopped at its iteration limit still moves the
+        // estimate (Levenberg-Marquardt only takes steps that lower the residual): as in a trial,
+        // where the runner fails the run on it, this move goes on, and the trial that follows
+        // says whether the pose is one it can start from.
+        estimator.estimate(valid.lengths, valid.active, std::isfinite(dt) && dt > 0.0 ? dt : Ts);
+        if (!estimator.q().allFinite() || !estimator.qdot().allFinite())
+          return abandon("the estimate from the feedback is not finite");
       }
-      law->step(qEst, qdEst, qc, qdc, qddc);  // on a failed step the last actuation stays
+      law->step(estimator.q(), estimator.qdot(), qc, qdc, qddc);  // on a failed step the last actuation stays
+      estimator.setCommandedAcceleration(law->acceleration());
       c.forces = law->actuation().head(model.m);
       c.activeEfforts = law->actuation().tail(model.p);
       c.lengths = valid.lengths;  // where it is, for the robot's own checks (as the trials send)
       c.rates.setZero();
       c.activePositions = valid.active;
       c.activeRates.setZero();
-      c.qEstimate = qEst;
+      c.qEstimate = estimator.q();
     } else {
       // The lengths are for the end of this period.
       if (duration > 0.0) minimumJerk((t + Ts) / duration, sigma, dsigma, ddsigma);
@@ -293,6 +304,10 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
                      (robot.faultDetail() ? std::string(": ") + robot.faultDetail() : std::string()) + ")");
   }
   result.time = now(0.0);
+  if (forceMode) {  // the estimate the law drove to q (its forward kinematics may stop at its limit)
+    result.errorNorm = (estimator.q() - q).norm();
+    return result;
+  }
   VecX qEnd = q;
   if (!fk.solve(valid.lengths, valid.active, qEnd).converged) {
     result.abandoned = "the end's forward kinematics did not converge";
