@@ -230,9 +230,20 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
     sleepUntil(monotonicNow() + 1e-3);
     advanceRobot(now(0.0));
   }
-  VecX qStart = q;  // warm start: the trials end near where they begin
-  if (!fk.solve(valid.lengths, valid.active, qStart).converged || !qStart.allFinite())
-    return abandon("the start's forward kinematics did not converge");
+  // Warm-started at q: the trials end near where they begin, but a failed one may end far off,
+  // where Levenberg-Marquardt needs more than one solve's iterations: it goes on from where it
+  // stopped, up to 20 solves, and a residual that no longer falls from one solve to the next
+  // (relative change below 1e-9) is taken as its minimum: the noisy, inconsistent lengths of a
+  // real robot can leave a valley along which the iteration creeps without meeting its step test.
+  VecX qStart = q;
+  bool startConverged = false;
+  double lastResidual = std::numeric_limits<double>::infinity();
+  for (int attempt = 0; attempt < 20 && !startConverged && qStart.allFinite(); ++attempt) {
+    const FkResult r = fk.solve(valid.lengths, valid.active, qStart);
+    startConverged = r.converged || std::abs(lastResidual - r.residual) <= 1e-9 * r.residual;
+    lastResidual = r.residual;
+  }
+  if (!startConverged || !qStart.allFinite()) return abandon("the start's forward kinematics did not converge");
   const double maxAge = online.watchdog.maxAgePeriods * Ts;
   Seconds lastArrival = now(0.0);
   VecX qc(model.n), qdc(model.n), qddc(model.n);
