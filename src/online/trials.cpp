@@ -89,7 +89,7 @@ void minimumJerk(double s, double& sigma, double& dsigma, double& ddsigma) {
 // commands: joint-space computed torque around the same minimum-jerk path,
 //   qdd_d = qdd_c + Kd (qdot_c - qdot) + Kp (q_c - q),   w = M qdd_d + C + G,
 // with the joint baseline's gains (control.computed_torque.joint_kp, joint_kd; docs/baselines.md),
-// the estimate from the feedback's forward kinematics and its difference over the period. The
+// the estimate from the trials' own estimator (the experiment's sensing) on the feedback. The
 // actuation is the least-squares one within the bounds, min ||B a - w||^2 + eps ||a||^2 over
 // a_min <= a <= a_max, which always has an answer: where no actuation gives w exactly (an HCDR far
 // from its start) the path is followed as closely as the bounds allow, and the watchdog's checks
