@@ -24,6 +24,8 @@ struct CalibrateOptions {
   double maxSigma = 5e-4;
   double minTension = 1.0;
   double lengthStd = 0.0, mocapStd = 0.0;
+  double buildTolerance = 0.0, homingTolerance = 0.0;
+  int considerDraws = 30;
 };
 
 void printReport(const Model& model, const CalibrationResult& r) {
@@ -38,6 +40,9 @@ void printReport(const Model& model, const CalibrationResult& r) {
     std::cout << "  " << std::left << std::setw(32) << p.name << std::right << std::setw(10)
               << (p.estimate - p.prior) * 1e3 << std::setw(12) << p.sigma * 1e3 << (p.identifiable ? "" : "   (partly held)")
               << "\n";
+  if (!r.held.empty() && r.covariance.isApprox(r.noiseCovariance))
+    std::cout << "  (sigmas are the noise's, with the " << r.held.size()
+              << " held directions taken as exactly at the prior; give --build-tolerance to take their error in)\n";
   std::cout << "  length residual rms per cable (um), before -> after:";
   for (int i = 0; i < model.m; ++i) std::cout << " " << r.lengthRmsBefore[i] * 1e6 << "->" << r.lengthRms[i] * 1e6;
   std::cout << "\n";
@@ -65,6 +70,14 @@ void registerCalibrate(CLI::App& app) {
   cmd->add_option("--length-std", opts->lengthStd,
                   "m: the encoders' noise (quantisation q: q / sqrt(12)); default: estimated from the residuals");
   cmd->add_option("--mocap-std", opts->mocapStd, "m: the motion capture's noise; default: estimated from the residuals");
+  cmd->add_option("--build-tolerance", opts->buildTolerance,
+                  "m: how far each attachment coordinate of the robot as built may be from the model (one standard "
+                  "deviation); the held directions keep it, and the covariance takes it in (docs/calibration.md)");
+  cmd->add_option("--homing-tolerance", opts->homingTolerance,
+                  "m: the same for each cable's length offset (default: the build tolerance)");
+  cmd->add_option("--consider-draws", opts->considerDraws,
+                  "Refits from the solution that draw the tolerance through the held directions")
+      ->capture_default_str();
   cmd->callback([opts] {
     const Model model = loadModelWith(opts->model, opts->modelOptions);
     CalibrationSettings settings;
@@ -77,6 +90,11 @@ void registerCalibrate(CLI::App& app) {
     settings.minTension = opts->minTension;
     settings.lengthStd = opts->lengthStd;
     settings.mocapStd = opts->mocapStd;
+    if (opts->buildTolerance < 0 || opts->homingTolerance < 0 || opts->considerDraws < 0)
+      throw ConfigError("--build-tolerance, --homing-tolerance and --consider-draws must not be negative");
+    settings.attachmentTolerance = opts->buildTolerance;
+    settings.offsetTolerance = opts->homingTolerance > 0 ? opts->homingTolerance : opts->buildTolerance;
+    settings.considerDraws = opts->considerDraws;
     const CalibrationSamples samples = readCalibrationLogs(opts->logs, model, opts->maxSamples);
     const CalibrationResult result = calibrate(model, samples, settings);
     printReport(model, result);

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "trispace/base/errors.hpp"
 #include "trispace/kinematics/kinematics.hpp"
@@ -308,6 +309,18 @@ int solve(Problem& pb, const MatX& V, const CalibrationSettings& settings, bool&
   return it;
 }
 
+// The fit with the held directions moved by `held` (in parameter space, along H): from the
+// solution, with the held part set and V fitted again. Returns the parameters it ends at.
+VecX heldShifted(Problem& pb, const MatX& V, const MatX& H, const VecX& solution, const MatX& qSolution,
+                 const VecX& held, const CalibrationSettings& settings) {
+  pb.delta() = solution + H * (H.transpose() * held);
+  pb.q() = qSolution;
+  pb.fitStates(pb.delta());
+  bool converged = false;
+  solve(pb, V, settings, converged);
+  return pb.delta();
+}
+
 }  // namespace
 
 CalibrationResult calibrate(const Model& model, const CalibrationSamples& samples, const CalibrationSettings& settings) {
@@ -389,10 +402,9 @@ CalibrationResult calibrate(const Model& model, const CalibrationSamples& sample
   pb.schur(0.0, S, g, a, b);
   const double dof = std::max(1.0, pb.redundancy() - static_cast<double>(V.cols()));
   const double s2 = 2.0 * pb.cost(pb.q(), pb.delta()) / dof;
-  const MatX Sr = V.transpose() * S * V;
-  res.covariance = s2 * V * Sr.ldlt().solve(MatX::Identity(V.cols(), V.cols())) * V.transpose();
   res.identified = V;
   res.varianceFactor = s2;
+  // The held directions: the eigenvectors at the prior outside V.
   const double top = std::max(eig.eigenvalues().maxCoeff(), 1e-300);
   for (int i = 0; i < P; ++i) {
     const VecX v = eig.eigenvectors().col(i);
@@ -404,11 +416,44 @@ CalibrationResult calibrate(const Model& model, const CalibrationSamples& sample
     d.vector = v;
     res.held.push_back(d);
   }
+  MatX H(P, static_cast<Eigen::Index>(res.held.size()));
+  for (size_t c = 0; c < res.held.size(); ++c) H.col(static_cast<Eigen::Index>(c)) = res.held[c].vector;
+  const MatX Sr = V.transpose() * S * V;
+  const Eigen::LDLT<MatX> SrLdlt(Sr);
+  res.noiseCovariance = s2 * V * SrLdlt.solve(MatX::Identity(V.cols(), V.cols())) * V.transpose();
+  // The consider part (docs/calibration.md). The held directions stay at the prior, while the
+  // robot as built is off it there by its build tolerance. At the prior H and V are S-orthogonal
+  // by construction, so that error reaches the identified estimate only at second order, through
+  // the coupling at the solution (the fit moved along V) and the curvature along H alike: a
+  // linear consider term explains part of it only. So it is drawn (a parametric bootstrap): each
+  // draw moves the held directions by an error from the tolerance and fits V again from the
+  // solution; the draws' second moment is the part the noise's covariance does not hold.
+  VecX tolerance(P);
+  for (int k = 0; k < P; ++k)
+    tolerance[k] = pb.params()[static_cast<size_t>(k)].attachment < 0 ? settings.offsetTolerance : settings.attachmentTolerance;
+  res.covariance = res.noiseCovariance;
+  if (H.cols() > 0 && tolerance.maxCoeff() > 0.0 && settings.considerDraws > 0) {
+    std::mt19937_64 rng(settings.considerSeed);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    const VecX solution = pb.delta();
+    const MatX qSolution = pb.q();
+    MatX moment = MatX::Zero(P, P);
+    for (int d = 0; d < settings.considerDraws; ++d) {
+      VecX e(P);
+      for (int k = 0; k < P; ++k) e[k] = tolerance[k] * normal(rng);
+      const VecX shift = heldShifted(pb, V, H, solution, qSolution, e, settings) - solution;
+      moment += shift * shift.transpose();
+    }
+    pb.delta() = solution;
+    pb.q() = qSolution;
+    res.covariance += moment / settings.considerDraws;
+  }
   auto& params = pb.params();
   for (int k = 0; k < P; ++k) {
     CalibrationParameter& p = params[static_cast<size_t>(k)];
     p.estimate = p.prior + pb.delta()[k];
     p.sigma = std::sqrt(std::max(0.0, res.covariance(k, k)));
+    p.noiseSigma = std::sqrt(std::max(0.0, res.noiseCovariance(k, k)));
     p.identifiable = (V.transpose() * VecX::Unit(P, k)).squaredNorm() > 0.999;
   }
   res.parameters = params;

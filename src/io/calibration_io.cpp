@@ -167,6 +167,7 @@ nlohmann::json calibrationJson(const Model& model, const CalibrationResult& r) {
                       {"estimate", p.estimate},
                       {"change", p.estimate - p.prior},
                       {"sigma", p.sigma},
+                      {"noise_sigma", p.noiseSigma},
                       {"identifiable", p.identifiable}});
   out["parameters"] = params;
   nlohmann::json held = nlohmann::json::array();

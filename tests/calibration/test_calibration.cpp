@@ -148,6 +148,9 @@ Recovery recover(bool mocap, const std::string& offset = "0.001") {
   const double res = ex.robot.sensors.encoderResolution, enc = ex.robot.sensors.encoderNoiseStd;
   settings.lengthStd = std::sqrt(res * res / 12 + enc * enc);
   settings.mocapStd = ex.robot.sensors.mocapNoiseStd;
+  // The build tolerance: the robot's attachment errors are U(-a, a) per coordinate, a standard
+  // deviation of a / sqrt(3); the homing offsets are given the same.
+  settings.attachmentTolerance = settings.offsetTolerance = std::stod(offset) / std::sqrt(3.0);
   Recovery r;
   r.result = calibrate(*ex.model, readCalibrationLogs({path}, *ex.model, 400), settings);
   const VecX t = truthOf(truth, r.result.parameters);
@@ -187,11 +190,37 @@ void expectIdentifiedRecovered(const Recovery& r, bool withinCovariance = true, 
 
 }  // namespace
 
-// With mocap: the directions the data fix to 0.1 mm are recovered (their error well below the
-// prior's), and some are.
-TEST(Recovery, WithMocapTheWellFixedDirectionsAreRecovered) {
+// The covariance, where the linearisation holds: with the robot built within 0.1 mm of its model,
+// every identified direction's error within 4 of its sigmas and the Mahalanobis d2 within
+// chi-square's k + 4 sqrt(2 k) (measured: 22.4 for k = 26 with mocap, 7.4 for k = 10 without; a
+// covariance too small by 2x in every direction gives d2 about 4 k and fails). Not asked: that
+// the directions end closer than the prior, which is itself within their sigmas here.
+TEST(Recovery, WithMocapTheCovarianceHoldsWithinTheLinearRange) { expectIdentifiedRecovered(recover(true, "0.0001"), true, false); }
+TEST(Recovery, SelfCalibrationTheCovarianceHoldsWithinTheLinearRange) {
+  expectIdentifiedRecovered(recover(false, "0.0001"), true, false);
+}
+
+// Beyond the linear range, with 1 mm errors: the noise's covariance alone is optimistic (the
+// identified error's d2 is about 100 for k = 24 with mocap and 500 for k = 11 without, and it does
+// not shrink with the sensors' noise: a bias). The held directions' error reaches the identified
+// ones at second order; the covariance with the build tolerance drawn through them (consider
+// draws, docs/calibration.md) holds: every direction within 4 sigma, d2 within chi-square's band.
+// The case is one that needs it: under the noise's covariance alone d2 is beyond that band.
+void expectTheNoiseAloneIsOptimistic(const Recovery& r) {
+  const MatX& V = r.result.identified;
+  const VecX z = V.transpose() * r.error;
+  const MatX Cn = V.transpose() * r.result.noiseCovariance * V;
+  const double k = static_cast<double>(z.size()), d2 = z.dot(Cn.ldlt().solve(z));
+  std::printf("under the noise's covariance alone: d2 %.1f (k = %.0f)\n", d2, k);
+  EXPECT_GT(d2, k + 4 * std::sqrt(2 * k)) << "no bias beyond the noise: the case no longer tests the consider draws";
+}
+
+// With mocap, 1 mm errors: the directions the data fix to 0.1 mm are recovered (their error
+// well below the prior's), some are, and the covariance holds.
+TEST(Recovery, WithMocapTheWellFixedDirectionsAreRecoveredWithinTheirCovariance) {
   const Recovery r = recover(true);
-  expectIdentifiedRecovered(r, false);
+  expectIdentifiedRecovered(r);
+  expectTheNoiseAloneIsOptimistic(r);
   const MatX Cz = r.result.identified.transpose() * r.result.covariance * r.result.identified;
   int claimed = 0;
   for (Eigen::Index i = 0; i < Cz.rows(); ++i)
@@ -200,34 +229,14 @@ TEST(Recovery, WithMocapTheWellFixedDirectionsAreRecovered) {
   std::printf("with mocap: %d directions with sigma < 0.1 mm; %zu held\n", claimed, r.result.held.size());
 }
 
-// The covariance, where the linearisation holds: with the robot built within 0.1 mm of its model,
-// every identified direction's error within 4 of its sigmas and the Mahalanobis d2 within
-// chi-square's k + 4 sqrt(2 k) (measured: 27.0 for k = 26 with mocap, 14.3 for k = 10 without; a
-// covariance too small by 2x in every direction gives d2 about 4 k and fails). Not asked: that
-// the directions end closer than the prior, which is itself within their sigmas here.
-TEST(Recovery, WithMocapTheCovarianceHoldsWithinTheLinearRange) { expectIdentifiedRecovered(recover(true, "0.0001"), true, false); }
-TEST(Recovery, SelfCalibrationTheCovarianceHoldsWithinTheLinearRange) {
-  expectIdentifiedRecovered(recover(false, "0.0001"), true, false);
-}
-
-// KNOWN FAILURES (docs/calibration.md, "Open"): with 1 mm errors the covariance is optimistic: the
-// identified error's Mahalanobis d2 is 100 for k = 24 directions with mocap, 489 for k = 11
-// without. The error does not shrink with the sensors' noise (a bias): the held directions' error
-// (the truth is millimetres from the prior there) reaches the identified ones at second order
-// (about delta^2 / L: (1 mm)^2 / 0.3 m = 3 um, against sigmas under 1 um). Kept, disabled, so
-// that a fix shows as these passing.
-TEST(Recovery, DISABLED_WithMocapEveryIdentifiedDirectionWithinFourSigma) { expectIdentifiedRecovered(recover(true)); }
-TEST(Recovery, DISABLED_SelfCalibrationEveryIdentifiedDirectionWithinFourSigma) {
-  expectIdentifiedRecovered(recover(false));
-}
-
 // Without mocap the cables alone cannot fix a rotation of every base point about the shoulder
 // (3) nor of the forearm's points about the elbow (1): q absorbs them. They are held, the rest
 // recovered: the directions fixed to 0.1 mm well closer to the truth than the prior.
-TEST(Recovery, SelfCalibrationHoldsTheGaugeAndRecoversTheRest) {
+TEST(Recovery, SelfCalibrationHoldsTheGaugeAndRecoversTheRestWithinTheirCovariance) {
   const Recovery r = recover(false);
   EXPECT_GE(r.result.held.size(), 4u);
-  expectIdentifiedRecovered(r, false);
+  expectIdentifiedRecovered(r);
+  expectTheNoiseAloneIsOptimistic(r);
   std::printf("without mocap: %ld of %zu directions identified, %zu held\n", static_cast<long>(r.result.identified.cols()),
               r.result.parameters.size(), r.result.held.size());
 }

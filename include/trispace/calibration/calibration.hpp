@@ -35,6 +35,14 @@ struct CalibrationSettings {
   // largest, or when the data would fix it no better than maxSigma (m).
   double relativeRank = 1e-7;
   double maxSigma = 5e-4;
+  // m: how far the robot as built may be from the model, per attachment coordinate and per length
+  // offset (one standard deviation: the build and homing tolerance). The held directions keep
+  // this uncertainty, and it reaches the identified ones at second order; the covariance takes
+  // it in by drawing it (considerDraws refits from the solution, seeded; docs/calibration.md).
+  // 0: the held directions are taken as exact, and the covariance is the noise's alone.
+  double attachmentTolerance = 0.0, offsetTolerance = 0.0;
+  int considerDraws = 30;
+  unsigned considerSeed = 1;
   int maxIterations = 50;
   double tolerance = 1e-10;    // relative change of the cost that ends the iterations
 };
@@ -43,6 +51,7 @@ struct CalibrationParameter {
   std::string name;            // "cable1.attachment0.x", "cable1.length_offset"
   int cable = 0, attachment = -1, axis = -1;  // attachment -1: the length offset
   double prior = 0.0, estimate = 0.0, sigma = 0.0;
+  double noiseSigma = 0.0;     // the noise's part of sigma alone (sigma also holds the build tolerance's, when given)
   bool identifiable = false;   // the parameter alone lies in the identified subspace
 };
 
@@ -56,7 +65,10 @@ struct CalibrationResult {
   std::vector<CalibrationParameter> parameters;
   std::vector<CalibrationDirection> held;
   MatX identified;             // P x k: orthonormal basis of the fitted subspace
-  MatX covariance;             // P x P (zero along held directions)
+  // P x P: the noise's (s^2 V (V^T S V)^-1 V^T), plus the build tolerance's through the held
+  // directions (along them and, at second order, in V), when the settings give one.
+  MatX covariance;
+  MatX noiseCovariance;        // P x P: the noise's part alone
   VecX lengthRms, mocapRms;    // residuals per cable and per mocap coordinate, m (after the fit)
   VecX lengthRmsBefore, mocapRmsBefore;  // at the prior, with q fitted to it
   double lengthSigma = 0.0, mocapSigma = 0.0;  // the residual standard deviations the fit found
