@@ -80,6 +80,7 @@ class OnlineRunner::Loop {
     feedbackAge_.clear();
     failure_.clear();
     robotFault_ = false;
+    refusedSinceValid_ = 0;
     lastValidStamp_ = lastValidArrival_ = kNoTime;
     haveValid_ = stale_ = false;
     periods_ = 0;
@@ -149,10 +150,12 @@ class OnlineRunner::Loop {
         ++result_.feedback.rejected;
         ++result_.feedback.rejectedBy[static_cast<int>(verdict)];
         result_.feedback.lastRejection = verdict;
+        ++refusedSinceValid_;
         continue;
       }
       candidate_ = feedback_;
       valid = true;
+      refusedSinceValid_ = 0;
     }
     if (!valid) return false;
     const Feedback& f = candidate_;
@@ -185,7 +188,15 @@ class OnlineRunner::Loop {
     stale_ = true;
     robotFault_ = true;
     // %g: as a stream prints it.
-    if (silent)
+    if (silent && refusedSinceValid_ > 0 && result_.feedback.lastRejection == FeedbackVerdict::JointOutOfRange) {
+      // Not silent: it goes on sending, from beyond an active joint's range (model limits plus the
+      // margin). The controller took it there, so this ends the run as its outcome (a trial is
+      // scored failed), not as a fault of the robot.
+      robotFault_ = false;
+      failure_.format("the robot is outside its joint range: %lld samples in %g ms refused (%s; the limit is %g periods)",
+                      refusedSinceValid_, age * 1e3, feedbackVerdictName(FeedbackVerdict::JointOutOfRange),
+                      settings_.watchdog.maxAgePeriods);
+    } else if (silent)
       failure_.format("no valid feedback for %g ms (the limit is %g periods, %g ms)", age * 1e3,
                       settings_.watchdog.maxAgePeriods, maxAge * 1e3);
     else
@@ -339,6 +350,7 @@ class OnlineRunner::Loop {
   // The robot or its sensors failed (lost, frozen, did not take a command), not the controller:
   // a trial session stops there rather than score the trial (trials.cpp).
   bool robotFault_ = false;
+  long long refusedSinceValid_ = 0;  // samples the watchdog refused since the last valid one
   bool realtime_ = false;
   RealtimeStatus rt_;
   Seconds origin_ = 0.0;

@@ -193,14 +193,28 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
   Feedback fb(model), valid(model);
   const Watchdog watchdog(model, online.watchdog);
   // The newest of what arrived that the watchdog accepts: a NaN or impossible sample is no sign of life.
+  FeedbackVerdict refused = FeedbackVerdict::Valid;  // the last refusal since the last valid sample
   auto takeValid = [&] {
     bool got = false;
-    while (robot.next(fb))
-      if (watchdog.check(fb) == FeedbackVerdict::Valid) {
+    while (robot.next(fb)) {
+      const FeedbackVerdict verdict = watchdog.check(fb);
+      if (verdict == FeedbackVerdict::Valid) {
         valid = fb;
         got = true;
+        refused = FeedbackVerdict::Valid;
+      } else {
+        refused = verdict;
       }
+    }
     return got;
+  };
+  // Why no valid sample came: the robot was silent, or what it sent was refused (then which check).
+  auto noValidFeedback = [&](const std::string& what) {
+    if (refused == FeedbackVerdict::Valid) return what;
+    std::string why = what + ": what the robot sends is refused (" + feedbackVerdictName(refused) + ")";
+    if (refused == FeedbackVerdict::JointOutOfRange)
+      why += "; the move back starts only within the joint range plus its margin (online.joint_margin): move it back by hand";
+    return why;
   };
   ForwardKinematicsSolver fk(model, setup.sensing.fk);
   Data data(model);
@@ -223,7 +237,7 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
   advanceRobot(now(0.0));
   while (!takeValid()) {
     if (!realtime || now(0.0) > online.watchdog.startupTimeout) {  // nothing to hold at
-      result.abandoned = "no valid feedback from the robot within the start-up timeout";
+      result.abandoned = noValidFeedback("no valid feedback from the robot within the start-up timeout");
       result.time = now(0.0);
       return result;
     }
@@ -265,7 +279,7 @@ ReturnMove returnToStart(const RunSetup& setup, Robot& robot, const OnlineSettin
       return abandon(online.stopSignal->load() == 15 ? "stopped by SIGTERM" : "stopped by SIGINT");
     if (takeValid()) lastArrival = wake;
     if (wake - lastArrival > maxAge + 1e-9)  // the robot is gone: stop commanding it
-      return abandon("no valid feedback for " + std::to_string(std::lround((wake - lastArrival) * 1e3)) + " ms");
+      return abandon(noValidFeedback("no valid feedback for " + std::to_string(std::lround((wake - lastArrival) * 1e3)) + " ms"));
     c.stamp = wake;
     double sigma = 1.0, dsigma = 0.0, ddsigma = 0.0;
     if (forceMode) {

@@ -70,6 +70,7 @@ class FaultyRobot : public Robot {
         case Fault::ClockJump: out.stamp += 1.0; break;
         case Fault::SequenceRepeats: out.sequence = frozen_.sequence; break;
         case Fault::NanBurst: out.lengths.setConstant(std::numeric_limits<double>::quiet_NaN()); break;
+        case Fault::JointOutOfRange: out.active[0] = 1e3; break;  // the robot reports a joint far past its range
         case Fault::None: break;
       }
     } else {
@@ -96,7 +97,8 @@ class FaultyRobot : public Robot {
   const char* faultDetail() const noexcept override { return detail_; }
   const char* detail_ = nullptr;  // what a fieldbus adapter would name (the drive, its code)
 
-  enum class Fault { None, StampsFrozen, StampsBackwards, ValuesFrozen, LengthJump, ClockJump, SequenceRepeats, NanBurst };
+  enum class Fault { None, StampsFrozen, StampsBackwards, ValuesFrozen, LengthJump, ClockJump, SequenceRepeats, NanBurst,
+                     JointOutOfRange };
   SimulatedRobot& inner_;
   Fault fault_ = Fault::None;
   long long faultFrom_ = 0;  // the first sample with the fault (sequence numbers count from 1)
@@ -257,6 +259,25 @@ TEST(OnlineFaults, ABurstOfNanIsRejectedAndTheRobotIsLost) {
 TEST(OnlineFaults, AClockThatJumpsAheadIsRejected) {
   expectSafeStop(FaultyRobot::Fault::ClockJump, "no valid feedback", 3);
 }
+// A robot that goes on sending from beyond an active joint's range is not lost: the run stops as
+// fast (the limit of 2 periods), saying so, and not as the robot's fault, since the controller
+// took it there (a trial session scores the trial failed instead of stopping; docs/online.md).
+TEST(OnlineFaults, ARobotBeyondItsJointRangeStopsTheRunAsItsOutcomeNotAsALostRobot) {
+  const Experiment ex = experiment("spiderarm_rose");
+  ASSERT_GT(ex.model->p, 0);
+  SimRobot inner(ex);
+  FaultyRobot robot(inner, *ex.model);
+  robot.fault_ = FaultyRobot::Fault::JointOutOfRange;
+  robot.faultFrom_ = 101;
+  OnlineRunner runner(ex, robot, asFastAsPossible(&inner));
+  const OnlineResult r = runner.run(ex.theta0, nullptr);
+  ASSERT_TRUE(r.safeStop.triggered);
+  EXPECT_EQ(r.safeStop.reason.rfind("the robot is outside its joint range", 0), 0u) << r.safeStop.reason;
+  EXPECT_FALSE(r.safeStop.robotFault);
+  EXPECT_LE((r.safeStop.time - 1.0) / 0.01, 3.0 + 1e-9) << r.safeStop.reason;
+  EXPECT_TRUE(robot.lastHold_);
+}
+
 // Frozen values with advancing stamps, the default 0.2 s, detected by the period after it has
 // passed. Predicting from the estimate (the default), each command starts from the frozen pose,
 // so the commands hardly move; but the reference does, and no reading changes.
