@@ -14,7 +14,7 @@ packages=(
   python3-matplotlib python3-numpy python3-yaml
   chromium
   pybind11-dev python3-dev python3-pytest
-  ros-core libroscpp-dev libsensor-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
+  ros-core libroscpp-dev libsensor-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev libtf2-msgs-dev
   python3-rospy python3-sensor-msgs
   cyclonedds-dev cyclonedds-tools
   clang-14 libclang-rt-14-dev libfuzzer-14-dev

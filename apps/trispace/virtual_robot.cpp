@@ -33,7 +33,7 @@ struct VirtualRobotCliOptions {
 std::unique_ptr<VirtualRobotTransport> makeTransport(const Experiment& ex, const VirtualRobotCliOptions& opts) {
   if (opts.transport == "ros") {
 #ifdef TRISPACE_WITH_ROS
-    return makeRosVirtualRobotTransport(*ex.model, opts.ns);
+    return makeRosVirtualRobotTransport(*ex.model, opts.ns, ex.robot.sensors);
 #else
     throw ConfigError("virtual-robot --transport ros: this trispace was built without ROS (install Debian's "
                       "ros-core, libroscpp-dev, libsensor-msgs-dev, libvisualization-msgs-dev and libtf2-msgs-dev, "

@@ -17,7 +17,7 @@ VecX readLinkScales(const YamlNode& node, int links) {
 // The hardware-like robot (docs/experiment-format.md, `robot:`); every effect is off by default.
 void readRobot(const YamlNode& node, Experiment& ex) {
   node.allowKeys({"rate", "physics_rate", "settle_time", "mismatch", "cables", "friction", "winch", "encoder",
-                  "load_cells", "latency", "mocap"});
+                  "load_cells", "latency", "mocap", "joint_encoders", "imu"});
   RobotSettings& r = ex.robot;
   const Model& model = *ex.model;
   if (node.has("rate")) r.rate = node["rate"].asPositive();
@@ -117,11 +117,88 @@ void readRobot(const YamlNode& node, Experiment& ex) {
     r.sensors.loadCells = true;
     if (l.has("noise_std")) r.sensors.loadCellNoiseStd = l["noise_std"].asNonNegative();
   }
+  // The arm's sensors (docs/experiment-format.md): each reaches the controller's Kalman filter,
+  // which fuses it with the noise given here (sensing.arm); the finite difference cannot.
+  ArmSensing& arm = ex.sensing.arm;
+  arm = ArmSensing{};
+  const bool kalman = ex.sensing.estimator == EstimatorType::Kalman && !ex.sensing.perfect;
+  auto needsKalman = [&](const YamlNode& n, const char* what) {
+    if (!kalman)
+      n.fail(std::string(what) + " is fused by the Kalman filter: give sensing.estimator: kalman (and the lengths' "
+             "noise the filter assumes, sensing.length_noise_std)");
+  };
   if (node.has("mocap")) {
     const YamlNode c = node["mocap"];
-    c.allowKeys({"noise_std"});
+    c.allowKeys({"noise_std", "rate", "latency", "dropout_probability", "fuse"});
     r.sensors.mocap = true;
     if (c.has("noise_std")) r.sensors.mocapNoiseStd = c["noise_std"].asNonNegative();
+    if (c.has("rate")) r.sensors.mocapRate = c["rate"].asPositive();
+    if (c.has("latency")) r.sensors.mocapLatency = c["latency"].asNonNegative();
+    if (c.has("dropout_probability")) {
+      r.sensors.mocapDropout = c["dropout_probability"].asNonNegative();
+      if (r.sensors.mocapDropout >= 1.0) c["dropout_probability"].fail("dropout_probability must lie in [0, 1)");
+    }
+    // Fused by the filter when it runs (a calibration experiment with the finite difference logs it only).
+    const bool fuse = c.has("fuse") ? c["fuse"].asBool() : kalman;
+    if (fuse && !kalman) needsKalman(c["fuse"], "mocap");
+    arm.mocap = fuse;
+    arm.mocapStd = r.sensors.mocapNoiseStd;
+  }
+  if (node.has("joint_encoders")) {
+    const YamlNode e = node["joint_encoders"];
+    e.allowKeys({"joints", "noise_std", "resolution", "fuse"});
+    const bool fuse = !e.has("fuse") || e["fuse"].asBool();
+    if (fuse) needsKalman(e, "joint_encoders");
+    // joints: all (every passive dof), or link names (every dof of that link's joint) or
+    // "<link>_<i>" (its i-th dof, 1-based), as the transports name active joints.
+    std::vector<int>& dofs = r.sensors.jointEncoderDofs;
+    const YamlNode j = e["joints"];
+    if (j.isScalar()) {
+      if (j.asString() != "all") j.fail("joints: expected all or a list of joint (link) names");
+      dofs = model.passiveDofs;
+    } else {
+      for (size_t i = 0; i < j.size(); ++i) {
+        const std::string name = j.at(i).asString();
+        bool found = false;
+        for (int k = 0; k < model.numLinks() && !found; ++k) {
+          const int first = model.linkFirstDof[k], count = model.linkNumDofs[k];
+          if (name == model.links[k].name) {
+            for (int d = 0; d < count; ++d) dofs.push_back(first + d);
+            found = true;
+          }
+          for (int d = 0; d < count && !found; ++d)
+            if (name == model.links[k].name + "_" + std::to_string(d + 1)) {
+              dofs.push_back(first + d);
+              found = true;
+            }
+        }
+        if (!found) j.at(i).fail("joints: no link (joint) named '" + name + "' in the model");
+      }
+    }
+    for (size_t a = 0; a < dofs.size(); ++a)
+      for (size_t b = 0; b < a; ++b)
+        if (dofs[a] == dofs[b]) j.fail("joints: a dof is named twice");
+    if (e.has("noise_std")) r.sensors.jointEncoderNoiseStd = e["noise_std"].asNonNegative();
+    if (e.has("resolution")) r.sensors.jointEncoderResolution = e["resolution"].asPositive();
+    if (fuse) arm.jointDofs = dofs;
+    // Quantisation adds a uniform error of variance resolution^2 / 12.
+    const double res = r.sensors.jointEncoderResolution;
+    arm.jointStd = std::sqrt(r.sensors.jointEncoderNoiseStd * r.sensors.jointEncoderNoiseStd + res * res / 12.0);
+  }
+  if (node.has("imu")) {
+    const YamlNode u = node["imu"];
+    u.allowKeys({"link", "rate", "gyro_noise_std", "gyro_bias_walk", "fuse"});
+    const bool fuse = !u.has("fuse") || u["fuse"].asBool();
+    if (fuse) needsKalman(u, "imu");
+    const std::string link = u["link"].asString();
+    for (int k = 0; k < model.numLinks(); ++k)
+      if (model.links[k].name == link) r.sensors.imuLink = k;
+    if (r.sensors.imuLink < 0) u["link"].fail("link: no link named '" + link + "' in the model");
+    if (u.has("rate")) r.sensors.imuRate = u["rate"].asPositive();
+    if (u.has("gyro_noise_std")) r.sensors.gyroNoiseStd = u["gyro_noise_std"].asNonNegative();
+    if (u.has("gyro_bias_walk")) r.sensors.gyroBiasWalk = u["gyro_bias_walk"].asNonNegative();
+    if (fuse) arm.imuLink = r.sensors.imuLink;
+    arm.gyroStd = r.sensors.gyroNoiseStd;
   }
   if (node.has("latency")) {
     const YamlNode l = node["latency"];
@@ -155,7 +232,8 @@ void readRobot(const YamlNode& node, Experiment& ex) {
 
 void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
   node.allowKeys({"max_feedback_age_periods", "startup_timeout", "length_min", "length_max", "joint_margin",
-                  "max_cable_speed", "clock_drift", "max_clock_jump", "frozen_sensor_time", "frozen_sensor_motion"});
+                  "max_cable_speed", "clock_drift", "max_clock_jump", "frozen_sensor_time", "frozen_sensor_motion",
+                  "arm_max_age"});
   WatchdogSettings& w = ex.watchdog;
   if (node.has("max_feedback_age_periods")) w.maxAgePeriods = node["max_feedback_age_periods"].asPositive();
   if (node.has("startup_timeout")) w.startupTimeout = node["startup_timeout"].asPositive();
@@ -171,6 +249,7 @@ void readOnline(const YamlNode& node, const Model& model, Experiment& ex) {
   if (node.has("max_clock_jump")) w.maxClockJump = node["max_clock_jump"].asPositive();
   if (node.has("frozen_sensor_time")) w.frozenSensorTime = node["frozen_sensor_time"].asNonNegative();
   if (node.has("frozen_sensor_motion")) w.frozenSensorMotion = node["frozen_sensor_motion"].asPositive();
+  if (node.has("arm_max_age")) w.armMaxAge = node["arm_max_age"].asPositive();
 }
 
 }  // namespace trispace::io

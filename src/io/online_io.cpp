@@ -31,6 +31,11 @@ nlohmann::json onlineRunSummary(const Experiment& experiment, const VecX& theta,
   for (int v = 1; v < kFeedbackVerdicts; ++v)
     if (r.feedback.rejectedBy[v] > 0) by[feedbackVerdictName(static_cast<FeedbackVerdict>(v))] = r.feedback.rejectedBy[v];
   s["feedback"]["rejected_by"] = by;
+  s["feedback"]["mocap_fused"] = r.feedback.mocapFused;
+  s["feedback"]["mocap_stale"] = r.feedback.mocapStale;
+  s["feedback"]["mocap_gaps"] = r.feedback.mocapGaps;
+  s["feedback"]["imu_fused"] = r.feedback.imuFused;
+  s["feedback"]["imu_stale"] = r.feedback.imuStale;
   s["safe_stop"] = {{"triggered", r.safeStop.triggered},
                     {"reason", r.safeStop.triggered ? nlohmann::json(r.safeStop.reason) : nlohmann::json(nullptr)},
                     {"time", r.safeStop.triggered ? toJson(r.safeStop.time) : nlohmann::json(nullptr)},

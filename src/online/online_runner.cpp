@@ -31,6 +31,7 @@ class OnlineRunner::Loop {
         feedback_(model_),
         candidate_(model_),
         lastValid_(model_),
+        mocapPending_(VecX::Zero(model_.r)),
         command_(model_),
         qTrue_(VecX::Zero(model_.n)),
         qdotTrue_(VecX::Zero(model_.n)) {}
@@ -82,6 +83,8 @@ class OnlineRunner::Loop {
     robotFault_ = false;
     lastValidStamp_ = lastValidArrival_ = kNoTime;
     haveValid_ = stale_ = false;
+    hasMocapPending_ = hasGyroPending_ = mocapGap_ = false;
+    mocapPendingStamp_ = lastMocapStamp_ = kNoTime;
     periods_ = 0;
     if (recorder) recorder->begin(steps_);
 
@@ -152,13 +155,51 @@ class OnlineRunner::Loop {
         continue;
       }
       candidate_ = feedback_;
+      // A motion-capture frame or IMU reading in a sample older than the newest is still fused
+      // (once, with the newest): they come at their own rates, not with every sample.
+      // Each judged on its own age (watchdog.armMaxAge), never stopping the run.
+      const double armMaxAge = settings_.watchdog.armMaxAge;
+      if (feedback_.hasMocap && fusesMocap_) {
+        if (feedback_.mocap.allFinite() && feedback_.stamp - feedback_.mocapStamp <= armMaxAge) {
+          mocapPending_ = feedback_.mocap;
+          hasMocapPending_ = true;
+          mocapPendingStamp_ = feedback_.mocapStamp;
+        } else {
+          ++result_.feedback.mocapStale;
+        }
+      }
+      if (feedback_.hasImu && fusesImu_) {
+        if (feedback_.gyro.allFinite() && feedback_.stamp - feedback_.imuStamp <= armMaxAge) {
+          gyroPending_ = feedback_.gyro;
+          hasGyroPending_ = true;
+        } else {
+          ++result_.feedback.imuStale;
+        }
+      }
       valid = true;
     }
     if (!valid) return false;
     const Feedback& f = candidate_;
     StateEstimator& estimator = step_.estimator();
     const double dt = haveValid_ && f.stamp > lastValidStamp_ ? f.stamp - lastValidStamp_ : Ts_;
-    const bool converged = estimator.estimate(f.lengths, f.active, dt);
+    // The arm's sensors, fused on arrival; a late frame against the state extrapolated back to when
+    // it was taken (not by re-running the filter from then: docs/estimation.md).
+    ArmSample arm;
+    arm.joints = f.hasJoints ? &f.joints : nullptr;
+    arm.mocap = hasMocapPending_ ? &mocapPending_ : nullptr;
+    arm.mocapAge = hasMocapPending_ ? std::max(f.stamp - mocapPendingStamp_, 0.0) : 0.0;
+    arm.gyro = hasGyroPending_ ? &gyroPending_ : nullptr;
+    if (hasMocapPending_) {
+      ++result_.feedback.mocapFused;
+      lastMocapStamp_ = mocapPendingStamp_;
+      mocapGap_ = false;
+    } else if (lastMocapStamp_ != kNoTime && !mocapGap_ && f.stamp - lastMocapStamp_ > settings_.watchdog.armMaxAge) {
+      ++result_.feedback.mocapGaps;
+      mocapGap_ = true;
+    }
+    if (hasGyroPending_) ++result_.feedback.imuFused;
+    hasMocapPending_ = hasGyroPending_ = false;
+    const bool converged = estimator.estimate(f.lengths, f.active, dt, arm);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
     if (!converged && failure_.empty()) failure_.set(estimator.failureReason());
     lastValid_ = f;
@@ -328,6 +369,14 @@ class OnlineRunner::Loop {
   LengthCommander commander_;
   Watchdog watchdog_;
   Feedback feedback_, candidate_, lastValid_;
+  VecX mocapPending_;
+  Vec3 gyroPending_ = Vec3::Zero();
+  bool hasMocapPending_ = false, hasGyroPending_ = false, mocapGap_ = false;
+  // Whether the estimator takes frames and readings (the Kalman filter given them): only then are
+  // they judged and counted.
+  const bool fusesMocap_ = step_.estimator().kalman() && step_.estimator().kalman()->armSensing().mocap;
+  const bool fusesImu_ = step_.estimator().kalman() && step_.estimator().kalman()->armSensing().imuLink >= 0;
+  Seconds mocapPendingStamp_ = kNoTime, lastMocapStamp_ = kNoTime;
   Command command_;
   VecX qTrue_, qdotTrue_;
   LatencyHistogram jitter_, feedbackAge_;

@@ -6,6 +6,7 @@ Feedback::Feedback(const Model& model)
     : lengths(VecX::Zero(model.m)),
       tensions(VecX::Constant(model.m, std::numeric_limits<double>::quiet_NaN())),
       active(VecX::Zero(model.p)),
+      joints(VecX::Constant(model.n, std::numeric_limits<double>::quiet_NaN())),
       mocap(VecX::Constant(model.r, std::numeric_limits<double>::quiet_NaN())) {}
 
 Command::Command(const Model& model)

@@ -174,7 +174,7 @@ StateEstimator::StateEstimator(const Model& model, const SensingSettings& settin
       qBase_(model.qInitial) {
   if (settings.estimator == EstimatorType::Kalman && !settings.perfect)
     kalman_ = std::make_unique<JointStateKalmanFilter>(model, settings.kalman, settings.lengthNoiseStd,
-                                                       settings.encoderNoiseStd);
+                                                       settings.encoderNoiseStd, settings.arm);
 }
 
 void StateEstimator::reset(const VecX& q0, const VecX& qdot0) {
@@ -195,9 +195,9 @@ void StateEstimator::setExact(const VecX& q, const VecX& qdot) {
   qdot_ = qdot;
 }
 
-bool StateEstimator::estimate(const VecX& lengths, const VecX& active, double dt) noexcept {
+bool StateEstimator::estimate(const VecX& lengths, const VecX& active, double dt, const ArmSample& arm) noexcept {
   if (kalman_) {
-    const bool ok = kalman_->step(lengths, active, dt);
+    const bool ok = kalman_->step(lengths, active, dt, arm);
     q_ = kalman_->q();
     qdot_ = kalman_->qdot();
     return ok;

@@ -2,45 +2,174 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "trispace/base/errors.hpp"
+#include "trispace/kinematics/kinematics.hpp"
 
 #include "trispace/dynamics/dynamics.hpp"
 
 namespace trispace {
 
+namespace {
+
+int armRowCount(const Model& model, const ArmSensing& arm) {
+  return static_cast<int>(arm.jointDofs.size()) + (arm.mocap ? model.r : 0) + (arm.imuLink >= 0 ? 3 : 0);
+}
+
+double variance(double std) {
+  const double s = std::max(std, kMinMeasurementStd);
+  return s * s;
+}
+
+}  // namespace
+
 JointStateKalmanFilter::JointStateKalmanFilter(const Model& model, const KalmanSettings& settings, double lengthStd,
-                                               double encoderStd)
+                                               double encoderStd, const ArmSensing& arm)
     : model_(model),
       settings_(settings),
+      arm_(arm),
       n_(model.n),
-      mz_(model.m + model.p),
-      rDiag_(model.m + model.p),
-      rInv_(model.m + model.p),
+      mz_(model.m + model.p + armRowCount(model, arm)),
+      rDiag_(VecX::Ones(mz_)),
+      rInv_(VecX::Ones(mz_)),
       data_(model),
       x_(VecX::Zero(2 * model.n)),
       xSaved_(2 * model.n),
       u_(VecX::Zero(model.n)),
-      nu_(VecX::Zero(model.m + model.p)),
-      w_(model.m + model.p),
+      nu_(VecX::Zero(mz_)),
+      w_(mz_),
       P_(MatX::Zero(2 * model.n, 2 * model.n)),
       PSaved_(2 * model.n, 2 * model.n),
-      Hq_(MatX::Zero(model.m + model.p, model.n)),
-      PHt_(2 * model.n, model.m + model.p),
-      S_(model.m + model.p, model.m + model.p),
-      Kt_(model.m + model.p, 2 * model.n),
+      Hq_(MatX::Zero(mz_, model.n)),
+      PHt_(2 * model.n, mz_),
+      S_(mz_, mz_),
+      Kt_(mz_, 2 * model.n),
       info_(model.n, model.n),
       Pq0_(model.n, model.n),
-      lltS_(model.m + model.p),
-      lltInfo_(model.n) {
-  const double sl = std::max(lengthStd, kMinMeasurementStd), se = std::max(encoderStd, kMinMeasurementStd);
-  rDiag_.head(model.m).setConstant(sl * sl);
-  rDiag_.tail(model.p).setConstant(se * se);
+      lltS_(mz_),
+      lltInfo_(model.n),
+      Hv_(MatX::Zero(mz_, model.n)),
+      gyroData_(model),
+      qPert_(model.n),
+      backData_(model) {
+  for (int dof : arm_.jointDofs)
+    if (dof < 0 || dof >= model.n) throw ConfigError("kalman: a joint encoder's dof is outside the model");
+  if (arm_.imuLink >= model.numLinks()) throw ConfigError("kalman: the IMU's link is outside the model");
+  rDiag_.head(model.m).setConstant(variance(lengthStd));
+  rDiag_.segment(model.m, model.p).setConstant(variance(encoderStd));
   rInv_ = rDiag_.cwiseInverse();
   for (int j = 0; j < model.p; ++j) Hq_(model.m + j, model.activeDofs[j]) = 1.0;
+  jointRow_ = model.m + model.p;
+  mocapRow_ = jointRow_ + static_cast<int>(arm_.jointDofs.size());
+  gyroRow_ = mocapRow_ + (arm_.mocap ? model.r : 0);
+  jointVar_ = variance(arm_.jointStd);
+  mocapVar_ = variance(arm_.mocapStd);
+  gyroVar_ = variance(arm_.gyroStd);
+  angleRow_.assign(static_cast<size_t>(model.r), 0);
+  for (size_t s = 0; s < model.opSpaces.size(); ++s) {
+    const OperationalSpace& op = model.opSpaces[s];
+    if (op.kind == OpSpaceKind::Position) continue;
+    const int first = model.opRowStart[s] + op.dim() - 3;  // the Euler angles come last
+    for (int a = 0; a < 3; ++a) angleRow_[static_cast<size_t>(first + a)] = 1;
+  }
 }
 
 void JointStateKalmanFilter::measurementJacobian() noexcept {
   updateCableKinematics(model_, data_, x_.head(n_));
   Hq_.topRows(model_.m) = data_.L;
+}
+
+// R_k(q)^T sum_i S_w,i(q) qdot_i over the dofs that move link k: the link's angular rate in its frame.
+void JointStateKalmanFilter::gyroAt(const VecX& q, ConstVecRef qdot, Vec3& omega, Data& data) const noexcept {
+  linkPoses(model_, data, q);
+  const int k = arm_.imuLink;
+  Vec3 w = Vec3::Zero();
+  for (int i : model_.linkSupport[k]) w += data.S.col(i).head<3>() * qdot[i];
+  omega = data.R[k].transpose() * w;
+}
+
+void JointStateKalmanFilter::armRows(const ArmSample& arm) noexcept {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (size_t k = 0; k < arm_.jointDofs.size(); ++k) {
+    const int row = jointRow_ + static_cast<int>(k), dof = arm_.jointDofs[k];
+    const double z = arm.joints ? (*arm.joints)[dof] : nan;
+    Hq_.row(row).setZero();
+    if (std::isfinite(z)) {
+      Hq_(row, dof) = 1.0;
+      nu_[row] = z - x_[dof];
+      rDiag_[row] = jointVar_;
+      ++rows_;
+    } else {
+      nu_[row] = 0.0;
+      rDiag_[row] = 1.0;
+    }
+  }
+  hvUsed_ = false;
+  if (arm_.mocap) {
+    const int r = model_.r;
+    Hv_.middleRows(mocapRow_, r).setZero();
+    if (arm.mocap && arm.mocap->allFinite()) {
+      // The pose when the frame was taken: q - tau qdot (constant velocity back over its age).
+      const double tau = std::max(arm.mocapAge, 0.0);
+      qPert_ = x_.head(n_) - tau * x_.tail(n_);
+      linkPoses(model_, backData_, qPert_);
+      operationalPose(model_, backData_);
+      operationalJacobian(model_, backData_);
+      Hq_.middleRows(mocapRow_, r) = backData_.J;
+      const double grow = 0.5 * tau * tau * std::sqrt(sigma2_);  // the extrapolation's error per dof
+      for (int i = 0; i < r; ++i) {
+        double d = (*arm.mocap)[i] - backData_.x[i];
+        if (angleRow_[static_cast<size_t>(i)]) d = std::atan2(std::sin(d), std::cos(d));
+        nu_[mocapRow_ + i] = d;
+        rDiag_[mocapRow_ + i] = mocapVar_ + grow * grow * backData_.J.row(i).squaredNorm();
+      }
+      if (tau > 0.0) {
+        Hv_.middleRows(mocapRow_, r) = -tau * backData_.J;
+        hvUsed_ = true;
+      }
+      rows_ += r;
+    } else {
+      Hq_.middleRows(mocapRow_, r).setZero();
+      nu_.segment(mocapRow_, r).setZero();
+      rDiag_.segment(mocapRow_, r).setOnes();
+    }
+  }
+  if (arm_.imuLink >= 0) {
+    Hq_.middleRows(gyroRow_, 3).setZero();
+    Hv_.middleRows(gyroRow_, 3).setZero();
+    if (arm.gyro && arm.gyro->allFinite()) {
+      const int k = arm_.imuLink;
+      const auto q = x_.head(n_);
+      const auto qdot = x_.tail(n_);
+      const Mat3 Rt = data_.R[k].transpose();
+      Vec3 omega = Vec3::Zero();
+      for (int i : model_.linkSupport[k]) {
+        const Vec3 axis = Rt * data_.S.col(i).head<3>();
+        Hv_.block<3, 1>(gyroRow_, i) = axis;
+        omega += axis * qdot[i];
+      }
+      // dh/dq by central differences over the dofs that move the link.
+      const double eps = 1e-6;
+      Vec3 plus, minus;
+      qPert_ = q;
+      for (int i : model_.linkSupport[k]) {
+        qPert_[i] = q[i] + eps;
+        gyroAt(qPert_, qdot, plus, gyroData_);
+        qPert_[i] = q[i] - eps;
+        gyroAt(qPert_, qdot, minus, gyroData_);
+        qPert_[i] = q[i];
+        Hq_.block<3, 1>(gyroRow_, i) = (plus - minus) / (2.0 * eps);
+      }
+      nu_.segment<3>(gyroRow_) = *arm.gyro - omega;
+      rDiag_.segment<3>(gyroRow_).setConstant(gyroVar_);
+      rows_ += 3;
+      hvUsed_ = true;
+    } else {
+      nu_.segment<3>(gyroRow_).setZero();
+      rDiag_.segment<3>(gyroRow_).setOnes();
+    }
+  }
 }
 
 void JointStateKalmanFilter::reset(const VecX& q, const VecX& qdot) noexcept {
@@ -49,8 +178,20 @@ void JointStateKalmanFilter::reset(const VecX& q, const VecX& qdot) noexcept {
   u_.setZero();
   nis_ = 0.0;
   nu_.setZero();
+  rows_ = 0;
   sigma2_ = settings_.accelerationStd * settings_.accelerationStd;
   measurementJacobian();
+  // The start's covariance from what every sample carries: the lengths and the encoders (the
+  // motion capture and the gyro come at their own rates; they are left out).
+  for (size_t k = 0; k < arm_.jointDofs.size(); ++k) {
+    const int row = jointRow_ + static_cast<int>(k);
+    Hq_.row(row).setZero();
+    Hq_(row, arm_.jointDofs[k]) = 1.0;
+    rDiag_[row] = jointVar_;
+  }
+  Hq_.bottomRows(mz_ - mocapRow_).setZero();
+  rDiag_.tail(mz_ - mocapRow_).setOnes();
+  rInv_ = rDiag_.cwiseInverse();
   auto HtRinv = PHt_.topRows(n_);  // scratch
   HtRinv = Hq_.transpose() * rInv_.asDiagonal();
   info_.noalias() = HtRinv * Hq_;
@@ -85,14 +226,20 @@ void JointStateKalmanFilter::predict(double dt) noexcept {
   Pvv.diagonal().array() += s2 * dt * dt;
 }
 
-bool JointStateKalmanFilter::update(const VecX& lengths, const VecX& active, double dt) noexcept {
+bool JointStateKalmanFilter::update(const VecX& lengths, const VecX& active, double dt,
+                                    const ArmSample& arm) noexcept {
   const int m = model_.m;
   measurementJacobian();
   nu_.head(m) = lengths - data_.l;
   for (int j = 0; j < model_.p; ++j) nu_[m + j] = active[j] - x_[model_.activeDofs[j]];
-  // H = [Hq 0]: P H^T = P.leftCols(n) Hq^T, S = Hq P_qq Hq^T + R.
+  rows_ = m + model_.p;
+  if (arm_.any()) armRows(arm);
+  // H = [Hq Hv] (Hv = 0 but for the gyro): P H^T = P.leftCols(n) Hq^T + P.rightCols(n) Hv^T,
+  // S = H P H^T + R.
   PHt_.noalias() = P_.leftCols(n_) * Hq_.transpose();
+  if (hvUsed_) PHt_.noalias() += P_.rightCols(n_) * Hv_.transpose();
   S_.noalias() = Hq_ * PHt_.topRows(n_);
+  if (hvUsed_) S_.noalias() += Hv_ * PHt_.bottomRows(n_);
   S_.diagonal() += rDiag_;
   lltS_.compute(S_);
   if (lltS_.info() != Eigen::Success) return false;
@@ -116,19 +263,19 @@ bool JointStateKalmanFilter::update(const VecX& lengths, const VecX& active, dou
 // at most in proportion to sigma_a^2. The ratio is capped at 10 so one outlier moves sigma_a^2 by
 // at most e^(9 / W); sigma_a stays within its bounds.
 void JointStateKalmanFilter::adapt() noexcept {
-  const double ratio = std::min(nis_ / mz_, 10.0);
+  const double ratio = std::min(nis_ / std::max(rows_, 1), 10.0);
   const double lo = settings_.accelerationStdMin * settings_.accelerationStdMin;
   const double hi = settings_.accelerationStdMax * settings_.accelerationStdMax;
   const double next = sigma2_ * std::exp((ratio - 1.0) / settings_.adaptationWindow);
   if (std::isfinite(next)) sigma2_ = std::clamp(next, lo, hi);
 }
 
-bool JointStateKalmanFilter::step(const VecX& lengths, const VecX& active, double dt) noexcept {
+bool JointStateKalmanFilter::step(const VecX& lengths, const VecX& active, double dt, const ArmSample& arm) noexcept {
   xSaved_ = x_;
   PSaved_ = P_;
   sigma2Saved_ = sigma2_;
   if (dt > 0.0) predict(dt);
-  if (update(lengths, active, dt)) return true;
+  if (update(lengths, active, dt, arm)) return true;
   x_ = xSaved_;
   P_ = PSaved_;
   sigma2_ = sigma2Saved_;

@@ -651,6 +651,132 @@ TEST(AsyncRecorder, AnUnpacedRunWaitsForTheWriterAndLosesNoStep) {
   EXPECT_TRUE(std::is_sorted(slow.t.begin(), slow.t.end()));
 }
 
+// The estimate's q error against the simulated robot's true state, over a run.
+struct QError : RunRecorder {
+  double q2 = 0.0, qdot2 = 0.0;
+  long count = 0;
+  void record(const StepRecord& r) override {
+    q2 += (*r.qEst - *r.q).squaredNorm();
+    qdot2 += (*r.qdotEst - *r.qdot).squaredNorm();
+    ++count;
+  }
+  double rmse(bool velocity) const {
+    return std::sqrt((velocity ? qdot2 : q2) / static_cast<double>(std::max(count, 1L)));
+  }
+};
+
+// Seeds 1-3 of one configuration: the q (or qdot) RMSE of each.
+std::vector<double> onlineQRmse(Experiment ex, const char* what, bool velocity = false) {
+  std::vector<double> out;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    ex.seed = seed;
+    SimRobot robot(ex);
+    OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
+    QError e;
+    const OnlineResult r = runner.run(ex.theta0, &e);
+    EXPECT_TRUE(r.run.success) << what << " seed " << seed << ": " << r.run.failureReason;
+    out.push_back(e.rmse(velocity));
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+double spread(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end()) - *std::min_element(v.begin(), v.end());
+}
+
+// SpiderArm's rose with lengths ten times noisier than shipped (1e-4 m: the lengths then leave
+// the arm's pose uncertain to ~3e-4 rad), the Kalman filter told so: passive-joint encoders
+// (1e-4 rad) and, separately, a 50 Hz motion capture of the tip (0.1 mm, 10 ms late, 10 % of the
+// frames lost) each lower the q RMSE against the robot's true state by more than the seeds'
+// spread, against the same robot whose filter fuses nothing (sensing.arm empty: the rows
+// removed). 2 s, seeds 1-3.
+Experiment noisySpiderArm() {
+  Experiment ex = experiment("spiderarm_rose", {"duration=2", "sensing.length_noise_std=1e-4"});
+  EXPECT_EQ(ex.sensing.estimator, EstimatorType::Kalman);
+  return ex;
+}
+
+TEST(OnlineRunner, ArmSensorsLowerTheEstimatesErrorWhereTheLengthsLeaveItUncertain) {
+  const Experiment base = noisySpiderArm();
+  const Model& model = *base.model;
+  Experiment encoders = base;
+  encoders.robot.sensors.jointEncoderDofs = model.passiveDofs;
+  encoders.robot.sensors.jointEncoderNoiseStd = 1e-4;
+  encoders.sensing.arm.jointDofs = model.passiveDofs;
+  encoders.sensing.arm.jointStd = 1e-4;
+  Experiment mocap = base;
+  mocap.robot.sensors.mocap = true;
+  mocap.robot.sensors.mocapNoiseStd = 1e-4;
+  mocap.robot.sensors.mocapRate = 50;
+  mocap.robot.sensors.mocapLatency = 0.01;
+  mocap.robot.sensors.mocapDropout = 0.1;
+  mocap.sensing.arm.mocap = true;
+  mocap.sensing.arm.mocapStd = 1e-4;
+  Experiment encodersUnfused = encoders, mocapUnfused = mocap;
+  encodersUnfused.sensing.arm = ArmSensing{};
+  mocapUnfused.sensing.arm = ArmSensing{};
+  const std::vector<double> e0 = onlineQRmse(encodersUnfused, "encoders unfused"), e1 = onlineQRmse(encoders, "encoders");
+  const std::vector<double> m0 = onlineQRmse(mocapUnfused, "mocap unfused"), m1 = onlineQRmse(mocap, "mocap");
+  std::printf("q RMSE (rad), seeds 1-3: lengths only %.3g %.3g %.3g | + joint encoders %.3g %.3g %.3g | lengths only "
+              "(mocap stream) %.3g %.3g %.3g | + mocap %.3g %.3g %.3g\n",
+              e0[0], e0[1], e0[2], e1[0], e1[1], e1[2], m0[0], m0[1], m0[2], m1[0], m1[1], m1[2]);
+  EXPECT_GT(mean(e0) - mean(e1), std::max(spread(e0), spread(e1)));
+  EXPECT_GT(mean(m0) - mean(m1), std::max(spread(m0), spread(m1)));
+}
+
+// The same arm with a gyro on its last link (0.01 rad/s white noise, a 1e-3 rad/s/sqrt(s) bias
+// walk the filter does not model): the qdot RMSE against the fused-nothing filter's, lower by more
+// than the seeds' spread.
+TEST(OnlineRunner, AGyroLowersTheVelocityErrorWhereTheLengthsLeaveItUncertain) {
+  Experiment imu = noisySpiderArm();
+  const int link = imu.model->numLinks() - 1;
+  imu.robot.sensors.imuLink = link;
+  imu.robot.sensors.gyroNoiseStd = 0.01;
+  imu.robot.sensors.gyroBiasWalk = 1e-3;
+  Experiment unfused = imu;
+  imu.sensing.arm.imuLink = link;
+  imu.sensing.arm.gyroStd = 0.01;
+  const std::vector<double> v0 = onlineQRmse(unfused, "gyro unfused", true), v1 = onlineQRmse(imu, "gyro", true);
+  std::printf("qdot RMSE (rad/s), seeds 1-3: lengths only %.3g %.3g %.3g | + gyro %.3g %.3g %.3g\n", v0[0], v0[1],
+              v0[2], v1[0], v1[1], v1[2]);
+  EXPECT_GT(mean(v0) - mean(v1), std::max(spread(v0), spread(v1)));
+}
+
+// The tracker's age is judged apart from the lengths: frames 0.2 s late (older than
+// online.arm_max_age, 0.1 s) are counted and not fused, and the run goes on as with the lengths
+// only; at 10 ms they are fused, dropouts and all.
+TEST(OnlineRunner, LateMotionCaptureFramesAreNotFusedAndStopNothing) {
+  Experiment ex = experiment("spiderarm_rose", {"duration=1"});
+  ex.robot.sensors.mocap = true;
+  ex.robot.sensors.mocapNoiseStd = 1e-4;
+  ex.robot.sensors.mocapRate = 50;
+  ex.robot.sensors.mocapDropout = 0.1;
+  ex.sensing.arm.mocap = true;
+  ex.sensing.arm.mocapStd = 1e-4;
+  for (const double latency : {0.01, 0.2}) {
+    ex.robot.sensors.mocapLatency = latency;
+    SimRobot robot(ex);
+    OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
+    const OnlineResult r = runner.run(ex.theta0, nullptr);
+    std::printf("mocap %g s late: %lld fused, %lld stale, %d gaps\n", latency, r.feedback.mocapFused,
+                r.feedback.mocapStale, r.feedback.mocapGaps);
+    EXPECT_TRUE(r.run.success) << latency << ": " << r.run.failureReason;
+    EXPECT_FALSE(r.safeStop.triggered);
+    if (latency < 0.1) {
+      EXPECT_GT(r.feedback.mocapFused, 30);  // 50 frames less 10 % and the first 10 ms
+      EXPECT_EQ(r.feedback.mocapStale, 0);
+    } else {
+      EXPECT_EQ(r.feedback.mocapFused, 0);
+      EXPECT_GT(r.feedback.mocapStale, 20);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace trispace
 

@@ -379,3 +379,74 @@ TEST(HardwarePlant, SpiderArmAndFastkitFilesReachTheFeedback) {
     EXPECT_NEAR(hw.truth().links[0].mass, 1.1 * model.links[0].mass, 1e-12);
   }
 }
+
+// The arm's sensors (robot.joint_encoders, mocap with a rate, latency and dropouts, imu) on the
+// ideal BMArm moved through a slow sinusoid for 2 s: encoders are multiples of their resolution
+// within half a count of the true q; frames arrive at the tracker's rate less the dropouts, each
+// carrying the true pose of when it was taken, `latency` before the sample it comes with; the
+// gyro (noise-free) matches the link's angular rate from its rotation's finite difference.
+TEST(HardwarePlant, ArmSensorsReadTheTrueStateAtTheirRatesLateAndWithDropouts) {
+  const Model& model = *bmarm();
+  RobotSettings r;
+  r.sensors.jointEncoderDofs = model.passiveDofs;
+  r.sensors.jointEncoderResolution = 1e-3;
+  r.sensors.mocap = true;
+  r.sensors.mocapRate = 100.0;
+  r.sensors.mocapLatency = 0.02;
+  r.sensors.mocapDropout = 0.25;
+  r.sensors.imuLink = 1;
+  RobotPlant plant(model, lengthMode(), SensingSettings{}, r);
+  plant.reset(q0(), VecX::Zero(4), 3);
+  Feedback f(model);
+  Data d(model);
+  std::vector<std::pair<double, VecX>> poses;  // the true x at each tick
+  Mat3 Rprev = Mat3::Identity();
+  int frames = 0, checkedGyro = 0;
+  double worstGyro = 0.0;
+  const int ticks = 2000;
+  for (int k = 0; k < ticks; ++k) {
+    const double t = plant.time();
+    VecX q = q0();
+    for (int i = 0; i < 4; ++i) q[i] += 0.05 * std::sin(2.0 * (t + 0.001) + i);
+    plant.command(holdAt(model, lengthsAt(model, q), 0.001), t);
+    ASSERT_TRUE(plant.tick());
+    plant.sample(f);
+    linkPoses(model, d, plant.q());
+    operationalPose(model, d);
+    poses.emplace_back(plant.time(), d.x);
+    // Encoders.
+    ASSERT_TRUE(f.hasJoints);
+    for (int dof : model.passiveDofs) {
+      EXPECT_NEAR(f.joints[dof], plant.q()[dof], 0.5e-3 + 1e-12);
+      EXPECT_NEAR(std::remainder(f.joints[dof], 1e-3), 0.0, 1e-12);
+    }
+    // Gyro: omega_body = vee(R_prev^T R - I) / dt to first order, against the reading between.
+    const Mat3 R = d.R[1];
+    if (k > 0) {
+      const Mat3 dR = Rprev.transpose() * R;
+      const Vec3 w(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
+      ASSERT_TRUE(f.hasImu);
+      worstGyro = std::max(worstGyro, (0.5 * w / plant.tickPeriod() - f.gyro).norm());
+      ++checkedGyro;
+    }
+    Rprev = R;
+    // Motion capture.
+    if (!f.hasMocap) continue;
+    ++frames;
+    EXPECT_NEAR(f.stamp - f.mocapStamp, 0.02, 1e-9);
+    bool found = false;
+    for (const auto& [when, x] : poses)
+      if (std::abs(when - f.mocapStamp) < 1e-9) {
+        EXPECT_LT((f.mocap - x).norm(), 1e-12);
+        found = true;
+      }
+    EXPECT_TRUE(found) << "no pose at the frame's stamp " << f.mocapStamp;
+  }
+  // 200 frames taken, the last two still in flight; 75 % arrive: 148.5, binomial std 6.1.
+  EXPECT_NEAR(frames, 0.75 * 198, 4 * 6.1);
+  EXPECT_LT(frames, 198);
+  // The finite difference stands for the rate half a tick earlier: within the motion's
+  // curvature over a tick (the sinusoid's 0.2 rad/s^2 x 1 ms).
+  EXPECT_LT(worstGyro, 1e-3);
+  EXPECT_EQ(checkedGyro, ticks - 1);
+}

@@ -6,13 +6,14 @@ Run by ctest (tests/ros/CMakeLists.txt) with TRISPACE_CLI and TRISPACE_SOURCE_DI
 """
 import json
 import math
+import os
 import signal
 import subprocess
 import time
 
 import pytest
 
-from ros_common import CLI, LIMIT, STAR, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: F401
+from ros_common import CLI, LIMIT, SOURCE, STAR, TRANSPORT, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: F401
 
 
 # One star (5 s), not two. Online, row 3's manipulability K(q) comes lower than in simulate
@@ -185,3 +186,78 @@ def test_sigint_stops_cleanly_with_the_log_flushed(ros_env, tmp_path):
     times = [float(r["t"]) for r in rows]
     assert all(b > a for a, b in zip(times, times[1:]))
     assert abs(times[-1] - summary["safe_stop"]["time"]) <= 0.011
+
+
+def arm_sensors_experiment(tmp_path, fuse):
+    """The Section IX helix (experiments/hardware/bmarm_helix.yaml, its first 3 s) with passive-joint
+    encoders and a 50 Hz motion capture (10 ms late, 10 % of frames lost) on the robot, fused by the
+    Kalman filter or not (fuse: false: the robot still publishes them, the filter uses the lengths
+    only)."""
+    import yaml
+    src = os.path.join(SOURCE, "experiments", "hardware", "bmarm_helix.yaml")
+    ex = yaml.safe_load(open(src))
+    ex["model"] = os.path.join(SOURCE, "models", "bmarm.yaml")
+    ex["sensing"] = {"estimator": "kalman", "length_noise_std": 1.0e-3}
+    ex["robot"]["mocap"] = {"noise_std": 1.0e-4, "rate": 50, "latency": 0.01, "dropout_probability": 0.1,
+                            "fuse": fuse}
+    ex["robot"]["joint_encoders"] = {"joints": "all", "noise_std": 1.0e-4, "fuse": fuse}
+    ex.pop("learning", None)
+    path = tmp_path / f"arm_sensors_{'fused' if fuse else 'lengths'}.yaml"
+    path.write_text(yaml.safe_dump(ex))
+    return str(path)
+
+
+def tracking_by_mocap(rows):
+    """The tracking error's RMSE (m) as the motion capture sees it, over the rows a frame came with:
+    the robot's true pose to 0.1 mm, whatever the estimate believed. A frame is 10 ms late, one
+    period: it is compared with the reference of the row before."""
+    err = []
+    for prev, r in zip(rows, rows[1:]):
+        if r["mocap_x"] in ("", "nan"):
+            continue
+        m = [float(r[f"mocap_{a}"]) for a in "xyz"]
+        if not all(math.isfinite(v) for v in m):
+            continue
+        err.append(sum((m[i] - float(prev[f"xd_{a}"])) ** 2 for i, a in enumerate("xyz")))
+    return math.sqrt(sum(err) / len(err)), len(err)
+
+
+def test_arm_sensors_reach_the_filter_through_ros_and_make_tracking_no_worse(ros_env, tmp_path):
+    # The encoders ride in joint_states, the frames in mocap (PoseStamped, stamped when taken);
+    # the runner fuses them, and judges the frames' age apart from the lengths: the dropouts and
+    # the latency stop nothing. Tracking as the motion capture measures it must be at least as good
+    # fused as with the lengths only (it is better: the lengths see the arm through 1 mm
+    # attachment offsets and stretched cables).
+    result = {}
+    for fuse in (False, True):
+        path = arm_sensors_experiment(tmp_path, fuse)
+        out_dir = tmp_path / ("fused" if fuse else "lengths")
+        stats = os.path.join(ros_env["TRISPACE_TEST_HOME"], f"vr_{fuse}.json")
+        transport = ["--transport", TRANSPORT] if TRANSPORT != "ros" else []
+        robot = subprocess.Popen([CLI, "virtual-robot", path, *transport, "--stats", stats], env=ros_env,
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        line = robot.stdout.readline()
+        assert "virtual-robot" in line, line
+        time.sleep(0.5)
+        try:
+            run = subprocess.Popen([CLI, "run", path, "--robot", TRANSPORT, "-o", str(out_dir), "-q",
+                                    "--max-feedback-age", LIMIT, "--duration", "3"], env=ros_env,
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            out, err = run.communicate(timeout=120)
+        finally:
+            stop(robot)
+        assert run.returncode == 0, out + err
+        summary = json.load(open(out_dir / "summary.json"))
+        assert summary["success"] and not summary["safe_stop"]["triggered"], summary
+        fb = summary["feedback"]
+        print("fused" if fuse else "lengths only", "feedback:", fb)
+        if fuse:
+            # 150 frames in 3 s, 10 % lost: about 135 reach the filter (a CPU freeze may age a few).
+            assert 90 <= fb["mocap_fused"] <= 150, fb
+        else:
+            assert fb["mocap_fused"] == 0, fb
+        result[fuse] = tracking_by_mocap(read_log(out_dir / "log.csv"))
+    print(f"tracking RMSE by motion capture: lengths only {result[False][0]:.4e} m over {result[False][1]} frames,"
+          f" fused {result[True][0]:.4e} m over {result[True][1]} frames")
+    assert result[True][1] > 60 and result[False][1] > 60
+    assert result[True][0] <= result[False][0], result

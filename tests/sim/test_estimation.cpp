@@ -4,10 +4,13 @@
 // in their chi-square bands, its velocity error against the finite difference's in closed loop.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "support/alloc_counter.hpp"
 #include "support/random_models.hpp"
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/experiment_io.hpp"
+#include "trispace/kinematics/kinematics.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/simulation.hpp"
 
@@ -147,7 +150,8 @@ constexpr double kZ975 = 1.959963984540054;  // the standard normal's 0.975 quan
 struct Consistency {
   double meanNees = 0.0, meanNis = 0.0;        // over every step and run
   double neesInBand = 0.0, nisInBand = 0.0;    // fraction of steps whose run-average is in its 95 % band
-  int neesDof = 0, nisDof = 0;
+  int neesDof = 0;
+  double nisDof = 0;  // the rows fused per step, on average over the steps counted
   double finalAccelerationStd = 0.0;  // the filter's at the end of the last run
 };
 
@@ -164,11 +168,18 @@ KalmanSettings fixedProcessNoise(double sigmaA) {
 // filterSigmaA. Bar-Shalom's test: at each step the NEES (and NIS) averaged over the M runs, times
 // M, is chi-square with M times the dimension's degrees of freedom; in a 95 % band at ~95 % of
 // the steps when the filter is consistent. The statistics are over steps from..K-1.
-Consistency kalmanConsistency(const Model& model, double sigmaA, const KalmanSettings& ks, int M, int K, int from = 0) {
+// With `arm`, the arm's sensors too, drawn with the stds the filter assumes times `armNoiseScale`:
+// the joint encoders with every sample, the motion capture every mocapEvery-th, the gyro with every
+// sample (no bias).
+Consistency kalmanConsistency(const Model& model, double sigmaA, const KalmanSettings& ks, int M, int K, int from = 0,
+                              const ArmSensing& arm = {}, int mocapEvery = 1, double armNoiseScale = 1.0) {
   const double dt = 0.005, sl = 1e-5, se = 1e-4;
-  JointStateKalmanFilter kf(model, ks, sl, se);
+  JointStateKalmanFilter kf(model, ks, sl, se, arm);
   Data data(model);
-  const int n = model.n, mz = model.m + model.p;
+  const int n = model.n;
+  std::vector<int> rowsAt(static_cast<size_t>(K), 0);  // the rows fused at each step (the same in every run)
+  VecX joints = VecX::Constant(n, std::numeric_limits<double>::quiet_NaN()), mocap(model.r);
+  Vec3 gyro;
   std::normal_distribution<double> normal(0.0, 1.0);
   MatX nees = MatX::Zero(K, M), nis = MatX::Zero(K, M);
   for (int run = 0; run < M; ++run) {
@@ -196,7 +207,25 @@ Consistency kalmanConsistency(const Model& model, double sigmaA, const KalmanSet
       updateCableKinematics(model, data, q);
       for (int c = 0; c < model.m; ++c) lengths[c] = data.l[c] + sl * normal(rng);
       for (int j = 0; j < model.p; ++j) active[j] = q[model.activeDofs[j]] + se * normal(rng);
-      EXPECT_TRUE(kf.step(lengths, active, dt));
+      ArmSample sample;
+      for (int dof : arm.jointDofs) joints[dof] = q[dof] + armNoiseScale * arm.jointStd * normal(rng);
+      if (!arm.jointDofs.empty()) sample.joints = &joints;
+      if (arm.mocap && k % mocapEvery == 0) {
+        linkPoses(model, data, q);
+        operationalPose(model, data);
+        for (int i = 0; i < model.r; ++i) mocap[i] = data.x[i] + armNoiseScale * arm.mocapStd * normal(rng);
+        sample.mocap = &mocap;
+      }
+      if (arm.imuLink >= 0) {
+        linkPoses(model, data, q);
+        Vec3 w = Vec3::Zero();
+        for (int i : model.linkSupport[arm.imuLink]) w += data.S.col(i).head<3>() * qdot[i];
+        gyro = data.R[arm.imuLink].transpose() * w;
+        for (int a = 0; a < 3; ++a) gyro[a] += armNoiseScale * arm.gyroStd * normal(rng);
+        sample.gyro = &gyro;
+      }
+      EXPECT_TRUE(kf.step(lengths, active, dt, sample));
+      rowsAt[static_cast<size_t>(k)] = kf.rowsFused();
       err << q - kf.q(), qdot - kf.qdot();
       nees(k, run) = err.dot(kf.covariance().ldlt().solve(err));
       nis(k, run) = kf.nis();
@@ -205,7 +234,9 @@ Consistency kalmanConsistency(const Model& model, double sigmaA, const KalmanSet
   Consistency c;
   c.finalAccelerationStd = kf.accelerationStd();
   c.neesDof = 2 * n;
-  c.nisDof = mz;
+  double rowsSum = 0.0;
+  for (int k = from; k < K; ++k) rowsSum += rowsAt[static_cast<size_t>(k)];
+  c.nisDof = rowsSum / (K - from);
   c.meanNees = nees.bottomRows(K - from).mean();
   c.meanNis = nis.bottomRows(K - from).mean();
   auto inBand = [&](const MatX& e, int dof) {
@@ -218,7 +249,14 @@ Consistency kalmanConsistency(const Model& model, double sigmaA, const KalmanSet
     return static_cast<double>(inside) / (K - from);
   };
   c.neesInBand = inBand(nees, c.neesDof);
-  c.nisInBand = inBand(nis, c.nisDof);
+  int nisInside = 0;
+  for (int k = from; k < K; ++k) {
+    const int dof = rowsAt[static_cast<size_t>(k)];
+    const double lo = chiSquareQuantile(M * dof, -kZ975) / M, hi = chiSquareQuantile(M * dof, kZ975) / M;
+    const double avg = nis.row(k).mean();
+    nisInside += avg >= lo && avg <= hi;
+  }
+  c.nisInBand = static_cast<double>(nisInside) / (K - from);
   return c;
 }
 
@@ -237,7 +275,7 @@ TEST(KalmanFilter, NeesAndNisInTheirChiSquareBands) {
   for (const auto& name : estimationModels()) {
     const Model model = loadModelYaml(test::shippedModelPath(name));
     const Consistency c = kalmanConsistency(model, sigmaA, fixedProcessNoise(sigmaA), 20, 200);
-    std::printf("%-20s NEES %.2f (dof %d, %.0f %% of steps in band)  NIS %.2f (dof %d, %.0f %% in band)\n",
+    std::printf("%-20s NEES %.2f (dof %d, %.0f %% of steps in band)  NIS %.2f (dof %.1f, %.0f %% in band)\n",
                 name.c_str(), c.meanNees, c.neesDof, 100 * c.neesInBand, c.meanNis, c.nisDof, 100 * c.nisInBand);
     EXPECT_NEAR(c.meanNees / c.neesDof, 1.0, 0.1) << name;
     EXPECT_NEAR(c.meanNis / c.nisDof, 1.0, 0.1) << name;
@@ -246,7 +284,7 @@ TEST(KalmanFilter, NeesAndNisInTheirChiSquareBands) {
   }
   const Model model = loadModelYaml(test::shippedModelPath("bmarm"));
   const Consistency bad = kalmanConsistency(model, sigmaA, fixedProcessNoise(0.1 * sigmaA), 20, 200);
-  std::printf("bmarm, filter sigma_a 10x too small: NEES %.2f (dof %d, %.0f %% in band)  NIS %.2f (dof %d)\n",
+  std::printf("bmarm, filter sigma_a 10x too small: NEES %.2f (dof %d, %.0f %% in band)  NIS %.2f (dof %.1f)\n",
               bad.meanNees, bad.neesDof, 100 * bad.neesInBand, bad.meanNis, bad.nisDof);
   EXPECT_LT(bad.neesInBand, 0.5);
 }
@@ -264,7 +302,7 @@ TEST(KalmanFilter, AdaptiveProcessNoiseFindsTheTruthsAndIsConsistent) {
       ASSERT_TRUE(ks.adaptive);
       const Consistency c = kalmanConsistency(model, sigmaA, ks, 20, 400, 200);
       std::printf("%-20s adaptive from %4.1f: sigma_a %.2f at the end; steps 200-399: NEES %.2f (dof %d, %.0f %% of "
-                  "steps in band)  NIS %.2f (dof %d, %.0f %% in band)\n",
+                  "steps in band)  NIS %.2f (dof %.1f, %.0f %% in band)\n",
                   name.c_str(), start, c.finalAccelerationStd, c.meanNees, c.neesDof, 100 * c.neesInBand, c.meanNis,
                   c.nisDof, 100 * c.nisInBand);
       EXPECT_NEAR(c.finalAccelerationStd / sigmaA, 1.0, 0.5) << name << " from " << start;
@@ -277,12 +315,62 @@ TEST(KalmanFilter, AdaptiveProcessNoiseFindsTheTruthsAndIsConsistent) {
   }
 }
 
-TEST(KalmanFilter, EstimateAllocatesNothing) {
-  for (const std::string name : {"spiderarm", "neck_8s"}) {
+// The arm's sensors as extra rows: passive-joint encoders with every sample, motion capture every
+// fourth, a gyro on the last link with every sample. The filter stays consistent (NEES over the
+// whole state, NIS over the rows each sample carried, which must be the rows given); and on the
+// BMArm the same sensors three times noisier than the filter assumes push the NIS out of its band
+// (the test tells a wrong R).
+TEST(KalmanFilter, ArmSensorsKeepNeesAndNisInTheirBands) {
+  const double sigmaA = 2.0;
+  for (const std::string name : {"bmarm", "spiderarm", "neck_8s"}) {
     const Model model = loadModelYaml(test::shippedModelPath(name));
+    ArmSensing arm;
+    arm.jointDofs = model.passiveDofs;
+    arm.jointStd = 2e-4;
+    arm.mocap = true;
+    arm.mocapStd = 1e-4;
+    arm.imuLink = model.numLinks() - 1;
+    arm.gyroStd = 5e-3;
+    const Consistency c = kalmanConsistency(model, sigmaA, fixedProcessNoise(sigmaA), 20, 200, 0, arm, 4);
+    std::printf("%-10s with arm sensors: NEES %.2f (dof %d, %.0f %% of steps in band)  NIS %.2f (dof %.1f, %.0f %% in "
+                "band)\n",
+                name.c_str(), c.meanNees, c.neesDof, 100 * c.neesInBand, c.meanNis, c.nisDof, 100 * c.nisInBand);
+    const int expectedRows = model.m + model.p + static_cast<int>(arm.jointDofs.size()) + 3;
+    EXPECT_NEAR(c.nisDof, expectedRows + model.r / 4.0, 1e-9) << name;
+    EXPECT_NEAR(c.meanNees / c.neesDof, 1.0, 0.1) << name;
+    EXPECT_NEAR(c.meanNis / c.nisDof, 1.0, 0.1) << name;
+    EXPECT_GE(c.neesInBand, 0.85) << name;
+    EXPECT_GE(c.nisInBand, 0.85) << name;
+    if (name != "bmarm") continue;  // the counter-check once (the neck's gyro rows cost 48 poses a step)
+    const Consistency noisy = kalmanConsistency(model, sigmaA, fixedProcessNoise(sigmaA), 20, 200, 0, arm, 4, 3.0);
+    std::printf("%-10s arm sensors 3x noisier than assumed: NIS %.2f (dof %.1f, %.0f %% in band)\n", name.c_str(),
+                noisy.meanNis, noisy.nisDof, 100 * noisy.nisInBand);
+    EXPECT_LT(noisy.nisInBand, 0.5) << name;
+  }
+}
+
+TEST(KalmanFilter, EstimateAllocatesNothing) {
+  for (const std::string name : {"spiderarm", "neck_8s", "spiderarm+arm sensors"}) {
+    const bool withArm = name.find('+') != std::string::npos;
+    const Model model = loadModelYaml(test::shippedModelPath(name.substr(0, name.find('+'))));
     SensingSettings sensing;
     sensing.estimator = EstimatorType::Kalman;
     sensing.lengthNoiseStd = 1e-5;
+    VecX joints = model.qInitial, mocap = VecX::Zero(model.r);
+    Vec3 gyro = Vec3::Zero();
+    ArmSample sample;
+    if (withArm) {
+      sensing.arm.jointDofs = model.passiveDofs;
+      sensing.arm.mocap = true;
+      sensing.arm.imuLink = model.numLinks() - 1;
+      Data d(model);
+      linkPoses(model, d, model.qInitial);
+      operationalPose(model, d);
+      mocap = d.x;
+      sample.joints = &joints;
+      sample.mocap = &mocap;
+      sample.gyro = &gyro;
+    }
     StateEstimator est(model, sensing);
     ASSERT_NE(est.kalman(), nullptr);
     Data data(model);
@@ -294,7 +382,7 @@ TEST(KalmanFilter, EstimateAllocatesNothing) {
     bool ok = true;
     for (int k = 0; k < 10; ++k) {
       est.setCommandedAcceleration(qdd);
-      ok = est.estimate(l, a, 0.005) && ok;
+      ok = est.estimate(l, a, 0.005, sample) && ok;
     }
     est.setExact(model.qInitial, zero);  // online, on the first sample
     const std::size_t allocations = test::threadAllocationCount() - before;

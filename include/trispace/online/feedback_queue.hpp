@@ -28,7 +28,11 @@ class FeedbackQueue {
     out = *sample;
     ring_.release();
     out.arrival -= origin_;
-    if (!(out.sourceStamp > 0.0)) out.stamp -= origin_;
+    if (!(out.sourceStamp > 0.0)) {
+      out.stamp -= origin_;
+      out.mocapStamp -= origin_;  // on the stamp's clock: the adapter gives them the same one
+      out.imuStamp -= origin_;
+    }
     out.activeStamp -= origin_;  // kNoTime stays kNoTime
     return true;
   }

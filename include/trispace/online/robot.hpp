@@ -31,9 +31,22 @@ struct Feedback {
   bool hasTensions = false;
   VecX active;     // p: active-joint positions, rad or m
   Seconds activeStamp = kNoTime;
-  // r: motion capture of the operational pose x, taken with the lengths (NaN without one).
+  // n: encoders a lab fitted on the arm's joints (passive ones too), per dof in the model's order:
+  // NaN on a dof without one; read with the lengths. docs/estimation.md, "Sensors on the arm".
+  VecX joints;
+  bool hasJoints = false;
+  // r: motion capture of the operational pose x (NaN without one). Only a sample that carries a
+  // new frame has hasMocap: a tracker runs at its own (lower) rate, late, and drops frames.
   VecX mocap;
   bool hasMocap = false;
+  Seconds mocapStamp = kNoTime;  // when the frame was taken (runner clock): its latency is stamp - mocapStamp
+  // An IMU on a link (the experiment names it): angular rate (rad/s) and specific force (m/s^2, the
+  // acceleration minus gravity), both in the link's frame; only a sample carrying a new reading
+  // has hasImu.
+  Vec3 gyro = Vec3::Zero();
+  Vec3 accel = Vec3::Zero();
+  bool hasImu = false;
+  Seconds imuStamp = kNoTime;
 };
 
 // What the controller sends each period. Length-controlled cables use lengths and rates (the

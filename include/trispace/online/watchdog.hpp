@@ -23,6 +23,10 @@ struct WatchdogSettings {
   double maxClockJump = 0.05;     // s: a stamp that says the sample arrived sooner than the quickest one by more: the robot's clock jumped
   double frozenSensorTime = 0.2;  // s: a reading unchanged this long while its command moves is frozen (0: off)
   double frozenSensorMotion = 1e-3;  // m (rad for active joints): how far the command must move meanwhile
+  // s: a motion-capture frame or IMU reading older than this when it reaches the estimator (its
+  // own stamp against the sample's) is not fused; judged apart from the lengths, so a tracker that
+  // drops out or lags never stops the robot (online.arm_max_age).
+  double armMaxAge = 0.1;
 };
 
 // An upper bound of each cable's length over every pose within the joint limits (infinite when

@@ -101,6 +101,9 @@ struct SensingSettings {
   bool perfect = false;          // estimate = the true state (no sensing, no FK)
   EstimatorType estimator = EstimatorType::FiniteDifference;
   KalmanSettings kalman;         // with EstimatorType::Kalman
+  // The arm's own sensors the filter fuses (joint encoders, motion capture, a gyro; from the
+  // experiment's robot section). The finite difference uses none of them.
+  ArmSensing arm;
   double lengthNoiseStd = 0.0;   // m, additive white Gaussian noise on each cable length
   double encoderNoiseStd = 0.0;  // rad or m, on each active joint
   // Velocity: backward difference of the estimated q, low-pass filtered with this cut-off
@@ -148,7 +151,7 @@ class StateEstimator {
   void reset(const VecX& q0, const VecX& qdot0);
   // A new sample taken dt after the previous one. Returns false when forward kinematics did not
   // converge, or the filter failed numerically (the estimate is then kept finite).
-  bool estimate(const VecX& lengths, const VecX& active, double dt) noexcept;
+  bool estimate(const VecX& lengths, const VecX& active, double dt, const ArmSample& arm = {}) noexcept;
   // The controller's commanded acceleration, the Kalman filter's process input for the next
   // sample (the finite difference ignores it).
   void setCommandedAcceleration(const VecX& qdd) noexcept {

@@ -1,6 +1,8 @@
 #include "trispace/ros/ros_robot.hpp"
 
 #include <ros/ros.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
 #include <tf2_msgs/TFMessage.h>
@@ -16,6 +18,7 @@
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/kinematics/kinematics.hpp"
 #include "trispace/model/data.hpp"
+#include "trispace/model/spatial.hpp"
 #include "trispace/online/realtime.hpp"
 #include "trispace/online/feedback_queue.hpp"
 #include "trispace/online/triple_buffer.hpp"
@@ -83,16 +86,52 @@ geometry_msgs::Point point(const Vec3& v) {
 
 }  // namespace
 
+std::vector<std::string> wireDofNames(const Model& model) {
+  std::vector<std::string> names;
+  for (int dof = 0; dof < model.n; ++dof) {
+    const int link = model.dofLink[dof];
+    const std::string& name = model.links[link].name;
+    names.push_back(model.linkNumDofs[link] == 1 ? name
+                                                 : name + "_" + std::to_string(dof - model.linkFirstDof[link] + 1));
+  }
+  return names;
+}
+
+bool rosMocapSupported(const Model& model) { return model.opSpaces.size() == 1; }
+
+void operationalToPose(const Model& model, const VecX& x, Vec3& position, Eigen::Quaterniond& orientation) {
+  const OperationalSpace& op = model.opSpaces.front();
+  position.setZero();
+  orientation.setIdentity();
+  int row = 0;
+  if (op.kind != OpSpaceKind::Orientation)
+    for (int a = 0; a < 3; ++a)
+      if (op.axes[a]) position[a] = x[row++];
+  if (op.kind != OpSpaceKind::Position) orientation = Eigen::Quaterniond(eulerXYZToRotation(x.segment<3>(row)));
+}
+
+void poseToOperational(const Model& model, const Vec3& position, const Eigen::Quaterniond& orientation, VecX& x) {
+  const OperationalSpace& op = model.opSpaces.front();
+  int row = 0;
+  if (op.kind != OpSpaceKind::Orientation)
+    for (int a = 0; a < 3; ++a)
+      if (op.axes[a]) x[row++] = position[a];
+  if (op.kind != OpSpaceKind::Position)
+    x.segment<3>(row) = rotationToEulerXYZ(orientation.normalized().toRotationMatrix());
+}
+
 struct RosRobot::Impl {
   Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
       : model(m), ns(n), settings(s), feedback(m, 512),
-        activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
+        activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())),
+        jointsLatest(VecX::Constant(m.n, std::numeric_limits<double>::quiet_NaN())),
+        mocapLatest(VecX::Constant(m.r, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
         data(m) {}
   const Model& model;
   std::string ns;
   RosRobotSettings settings;
   std::unique_ptr<ros::NodeHandle> nh;
-  ros::Subscriber cableSub, jointSub;
+  ros::Subscriber cableSub, jointSub, mocapSub, imuSub;
   ros::Publisher cableCmdPub, jointCmdPub, markerPub, tfPub, safeStopPub;
   std::unique_ptr<ros::AsyncSpinner> spinner;
   std::vector<std::string> cableNames, jointNames;
@@ -102,6 +141,19 @@ struct RosRobot::Impl {
   unsigned long long sequence = 0;
   VecX activeLatest;
   Seconds activeStamp = kNoTime;
+  // The arm's sensors, on their own topics and rates (spinner thread only): the encoders'
+  // newest values go with every cable sample; a motion-capture frame or IMU reading with the
+  // next cable sample only, once. Their stamps: the message's own (the robot's clock), or the
+  // raw arrival when the cable samples are unstamped.
+  std::vector<std::string> dofNames;
+  VecX jointsLatest;
+  bool haveJoints = false;
+  VecX mocapLatest;
+  bool mocapFresh = false;
+  double mocapStamp = 0.0, mocapArrival = 0.0;
+  Vec3 gyroLatest = Vec3::Zero(), accelLatest = Vec3::Zero();
+  bool imuFresh = false;
+  double imuStamp = 0.0, imuArrival = 0.0;
 
   TripleBuffer<Command> commands;
   std::atomic<bool> stopping{false};
@@ -138,6 +190,23 @@ struct RosRobot::Impl {
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
                                                    // (no stamp: the raw arrival, converted in next())
     sample.sequence = ++sequence;
+    sample.hasJoints = haveJoints;
+    sample.joints = jointsLatest;
+    // A frame without a stamp of its own is as old as the cable sample it comes with.
+    const bool stamped = stamp > 0.0;
+    sample.hasMocap = mocapFresh;
+    if (mocapFresh) {
+      sample.mocap = mocapLatest;
+      sample.mocapStamp = stamped ? (mocapStamp > 0.0 ? mocapStamp : stamp) : mocapArrival;
+      mocapFresh = false;
+    }
+    sample.hasImu = imuFresh;
+    if (imuFresh) {
+      sample.gyro = gyroLatest;
+      sample.accel = accelLatest;
+      sample.imuStamp = stamped ? (imuStamp > 0.0 ? imuStamp : stamp) : imuArrival;
+      imuFresh = false;
+    }
     feedback.commit();
   }
 
@@ -145,6 +214,30 @@ struct RosRobot::Impl {
     activeLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
     rosByName(jointNames, msg->name, msg->position, activeLatest);
     activeStamp = monotonicNow();  // raw, as the cable sample's arrival
+    // Every named joint's encoder (the filter fuses the dofs the experiment gives it).
+    jointsLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (!msg->name.empty()) rosByName(dofNames, msg->name, msg->position, jointsLatest);
+    haveJoints = !msg->name.empty();
+  }
+
+  void onMocap(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+    const Vec3 p(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z);
+    const Eigen::Quaterniond q(msg->pose.orientation.w, msg->pose.orientation.x, msg->pose.orientation.y,
+                               msg->pose.orientation.z);
+    poseToOperational(model, p, q, mocapLatest);
+    mocapStamp = msg->header.stamp.toSec();
+    mocapArrival = monotonicNow();
+    mocapFresh = true;
+  }
+
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+    gyroLatest = Vec3(msg->angular_velocity.x, msg->angular_velocity.y, msg->angular_velocity.z);
+    // REP 145: a covariance starting with -1 says the field is not measured.
+    if (msg->linear_acceleration_covariance[0] < 0.0) accelLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
+    else accelLatest = Vec3(msg->linear_acceleration.x, msg->linear_acceleration.y, msg->linear_acceleration.z);
+    imuStamp = msg->header.stamp.toSec();
+    imuArrival = monotonicNow();
+    imuFresh = msg->angular_velocity_covariance[0] >= 0.0;
   }
 
   void publish(const Command& c) {
@@ -295,15 +388,22 @@ RosRobot::RosRobot(const Model& model, const std::string& ns, const RosRobotSett
   Impl& s = *impl_;
   s.cableNames = wireCableNames(model);
   s.jointNames = wireActiveJointNames(model);
+  s.dofNames = wireDofNames(model);
   s.nh = std::make_unique<ros::NodeHandle>(ns);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   s.cableSub = s.nh->subscribe<sensor_msgs::JointState>(
       "cable_states", 200, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onCableStates(m); },
       ros::VoidConstPtr(), hints);
-  if (model.p > 0)
-    s.jointSub = s.nh->subscribe<sensor_msgs::JointState>(
-        "joint_states", 200, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onJointStates(m); },
-        ros::VoidConstPtr(), hints);
+  // The active joints, and encoders a lab fitted on the passive ones.
+  s.jointSub = s.nh->subscribe<sensor_msgs::JointState>(
+      "joint_states", 200, [this](const sensor_msgs::JointState::ConstPtr& m) { impl_->onJointStates(m); },
+      ros::VoidConstPtr(), hints);
+  if (rosMocapSupported(model))
+    s.mocapSub = s.nh->subscribe<geometry_msgs::PoseStamped>(
+        "mocap", 50, [this](const geometry_msgs::PoseStamped::ConstPtr& m) { impl_->onMocap(m); }, ros::VoidConstPtr(),
+        hints);
+  s.imuSub = s.nh->subscribe<sensor_msgs::Imu>(
+      "imu", 200, [this](const sensor_msgs::Imu::ConstPtr& m) { impl_->onImu(m); }, ros::VoidConstPtr(), hints);
   s.cableCmdPub = s.nh->advertise<sensor_msgs::JointState>("cable_commands", 10);
   if (model.p > 0) s.jointCmdPub = s.nh->advertise<sensor_msgs::JointState>("joint_commands", 10);
   // Latched: the last state (held or not) reaches a robot whenever it subscribes.

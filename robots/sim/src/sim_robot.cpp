@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "trispace/dynamics/dynamics.hpp"
@@ -54,7 +55,15 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
       commandDelay_(robot.commandLatency, delayCapacity(robot.commandLatency, robot.rate), Command(model)),
       feedbackDelay_(robot.feedbackLatency, delayCapacity(robot.feedbackLatency, robot.rate), Feedback(model)),
       taken_(model),
-      visible_(model) {
+      visible_(model),
+      mocapDelay_(robot.sensors.mocapLatency, delayCapacity(robot.sensors.mocapLatency, robot.rate),
+                  MocapFrame{VecX::Zero(model.r), 0.0}),
+      frame_{VecX::Zero(model.r), 0.0},
+      mocapReady_{VecX::Zero(model.r), 0.0} {
+  const RobotSensors& sensors = robot_.sensors;
+  if (sensors.imuLink >= model.numLinks()) throw ConfigError("robot: the IMU's link is outside the model");
+  for (int dof : sensors.jointEncoderDofs)
+    if (dof < 0 || dof >= model.n) throw ConfigError("robot: a joint encoder's dof is outside the model");
   if (!(robot_.rate > 0.0) || !std::isfinite(robot_.rate)) throw ConfigError("robot: the rate must be positive");
   if (robot_.elastic()) {
     if (plant_.mode != ActuationMode::Length)
@@ -90,6 +99,12 @@ void RobotPlant::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
   sensor_.reset(seed);
   hardwareRng_.seed(seed ^ 0x4841'5244'5741'5245ull);  // "HARDWARE": its own stream beside the sensor's
   normal_.reset();
+  armRng_.seed(seed ^ 0x4152'4D53'454E'534Full);  // "ARMSENSO"
+  uniform_.reset();
+  mocapDelay_.clear();
+  nextMocap_ = nextImu_ = imuLast_ = 0.0;
+  gyroBias_.setZero();
+  hasMocapReady_ = hasGyroReady_ = false;
   commandDelay_.clear();
   feedbackDelay_.clear();
   if (elastic_) {
@@ -227,6 +242,7 @@ bool RobotPlant::tick() noexcept {
   }
   ++ticks_;
   time_ = next;
+  captureArm();
   if (robot_.feedbackLatency > 0.0) {
     measure(taken_);
     feedbackDelay_.push(time_, taken_);
@@ -256,20 +272,97 @@ void RobotPlant::measure(Feedback& out) noexcept {
     else out.tensions = a_.head(model_.m);
     for (int i = 0; i < model_.m; ++i) out.tensions[i] += s.loadCellNoiseStd * normal_(hardwareRng_);
   }
-  out.hasMocap = s.mocap;
-  if (s.mocap) {
+  out.hasMocap = false;
+  if (s.mocap && s.mocapRate == 0.0 && s.mocapLatency == 0.0 && s.mocapDropout == 0.0) {
+    // A frame with every sample, from the hardware stream (as before the tracker had a rate).
     linkPoses(*truth_, data_, q_);
     operationalPose(*truth_, data_);
     out.mocap = data_.x;
     for (Eigen::Index i = 0; i < out.mocap.size(); ++i) out.mocap[i] += s.mocapNoiseStd * normal_(hardwareRng_);
+    out.hasMocap = true;
+    out.mocapStamp = time_;
   }
+  measureArm(out);
   out.stamp = time_;
   out.activeStamp = time_;
+}
+
+// The arm's sensors at the sample time: the joint encoders with every sample; the tracker's frame
+// at its rate, lost with its dropout probability, delivered its latency later; the gyro at its rate.
+void RobotPlant::measureArm(Feedback& out) noexcept {
+  const RobotSensors& s = robot_.sensors;
+  out.hasJoints = !s.jointEncoderDofs.empty();
+  for (int dof : s.jointEncoderDofs) {
+    double v = q_[dof] + s.jointEncoderNoiseStd * normal_(armRng_);
+    if (s.jointEncoderResolution > 0.0) v = std::round(v / s.jointEncoderResolution) * s.jointEncoderResolution;
+    out.joints[dof] = v;
+  }
+}
+
+// The tracker and the IMU run on their own, at every tick: a frame taken at the tracker's rate
+// (lost with its dropout probability) is delivered `latency` later, with the next sample the
+// controller reads (attachArm); the IMU's newest reading likewise.
+void RobotPlant::captureArm() noexcept {
+  const RobotSensors& s = robot_.sensors;
+  const double eps = 1e-9;
+  const bool tracker = s.mocap && !(s.mocapRate == 0.0 && s.mocapLatency == 0.0 && s.mocapDropout == 0.0);
+  if (tracker && (s.mocapRate == 0.0 || time_ + eps >= nextMocap_)) {
+    if (s.mocapRate > 0.0)
+      while (nextMocap_ <= time_ + eps) nextMocap_ += 1.0 / s.mocapRate;
+    linkPoses(*truth_, data_, q_);
+    operationalPose(*truth_, data_);
+    frame_.x = data_.x;
+    for (Eigen::Index i = 0; i < frame_.x.size(); ++i) frame_.x[i] += s.mocapNoiseStd * normal_(armRng_);
+    frame_.taken = time_;
+    const bool lost = s.mocapDropout > 0.0 && uniform_(armRng_) < s.mocapDropout;
+    if (!lost) mocapDelay_.push(time_, frame_);
+  }
+  if (tracker)
+    if (const MocapFrame* due = mocapDelay_.release(time_)) {
+      mocapReady_ = *due;
+      hasMocapReady_ = true;
+    }
+  if (s.imuLink >= 0 && (s.imuRate == 0.0 || time_ + eps >= nextImu_)) {
+    if (s.imuRate > 0.0)
+      while (nextImu_ <= time_ + eps) nextImu_ += 1.0 / s.imuRate;
+    const double since = std::max(time_ - imuLast_, 0.0);
+    imuLast_ = time_;
+    linkPoses(*truth_, data_, q_);
+    const int k = s.imuLink;
+    Vec3 w = Vec3::Zero();
+    for (int i : truth_->linkSupport[k]) w += data_.S.col(i).head<3>() * qdot_[i];
+    for (int a = 0; a < 3; ++a) gyroBias_[a] += s.gyroBiasWalk * std::sqrt(since) * normal_(armRng_);
+    gyroReady_ = data_.R[k].transpose() * w + gyroBias_;
+    for (int a = 0; a < 3; ++a) gyroReady_[a] += s.gyroNoiseStd * normal_(armRng_);
+    gyroReadyStamp_ = time_;
+    hasGyroReady_ = true;
+  }
+}
+
+void RobotPlant::attachArm(Feedback& out) noexcept {
+  const RobotSensors& s = robot_.sensors;
+  const bool tracker = s.mocap && !(s.mocapRate == 0.0 && s.mocapLatency == 0.0 && s.mocapDropout == 0.0);
+  if (tracker) {
+    out.hasMocap = hasMocapReady_;
+    if (hasMocapReady_) {
+      out.mocap = mocapReady_.x;
+      out.mocapStamp = mocapReady_.taken;
+      hasMocapReady_ = false;
+    }
+  }
+  out.hasImu = hasGyroReady_;
+  if (hasGyroReady_) {
+    out.gyro = gyroReady_;
+    out.accel.setConstant(std::numeric_limits<double>::quiet_NaN());  // no accelerometer yet
+    out.imuStamp = gyroReadyStamp_;
+    hasGyroReady_ = false;
+  }
 }
 
 void RobotPlant::sample(Feedback& out) noexcept {
   if (robot_.feedbackLatency > 0.0) out = visible_;
   else measure(out);
+  attachArm(out);
 }
 
 SimulatedRobot::SimulatedRobot(const Model& model, const PlantSettings& plant, const SensingSettings& sensing,
@@ -291,6 +384,8 @@ bool SimulatedRobot::next(Feedback& out) noexcept {
   sample_.sourceStamp = sample_.stamp;  // the plant's own clock: commands' target times are on it
   sample_.stamp -= origin_;
   sample_.activeStamp -= origin_;
+  sample_.mocapStamp -= origin_;
+  sample_.imuStamp -= origin_;
   sample_.arrival = plant_.time() - origin_;  // the stamp, unless the feedback is delayed
   sample_.sequence = ++sequence_;
   sampledAt_ = plant_.time();

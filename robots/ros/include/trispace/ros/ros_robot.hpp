@@ -2,7 +2,11 @@
 // The Robot seam over ROS 1 topics (docs/ros.md). Under the namespace NS:
 //   NS/cable_states   sensor_msgs/JointState  in:  name = cable names, position = lengths (m),
 //                                                   effort = tensions (N) when load cells exist
-//   NS/joint_states   sensor_msgs/JointState  in:  the active joints of an HCDR (rad or m)
+//   NS/joint_states   sensor_msgs/JointState  in:  the active joints of an HCDR (rad or m), and
+//                                                   any encoders on the arm's other joints
+//   NS/mocap          geometry_msgs/PoseStamped in: motion capture of the operational pose
+//                                                   (a model with one operational space)
+//   NS/imu            sensor_msgs/Imu         in:  the gyro of an IMU on a link (its frame)
 //   NS/cable_commands sensor_msgs/JointState  out: position = lengths, velocity = rates, effort = a*
 //   NS/joint_commands sensor_msgs/JointState  out: the active joints (position, velocity, effort)
 //   NS/safe_stop      std_msgs/Bool (latched) out: true from the safe stop's hold on, false otherwise
@@ -14,6 +18,7 @@
 // lower-priority thread could hold, no system call (tests/ros/test_ros_loop_thread.py). A monitor thread keeps in atomics what send() reports: whether
 // anyone subscribes to the commands (NoReceiver) and whether the master still answers.
 
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,6 +33,17 @@ namespace trispace {
 // list every entry in the model's order. Entries the message does not give are left as they were.
 void rosByName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
                const std::vector<double>& values, VecX& out);
+
+// Every dof's name on the wire, as wireActiveJointNames names the active ones: its link's name,
+// with "_1", "_2", ... for a joint of several dofs.
+std::vector<std::string> wireDofNames(const Model& model);
+
+// The operational pose x to a pose (position, orientation) and back, for NS/mocap: only for a
+// model with one operational space (rosMocapSupported); position rows go to their axes (the
+// others 0), the XYZ Euler angles to a quaternion.
+bool rosMocapSupported(const Model& model);
+void operationalToPose(const Model& model, const VecX& x, Vec3& position, Eigen::Quaterniond& orientation);
+void poseToOperational(const Model& model, const Vec3& position, const Eigen::Quaterniond& orientation, VecX& x);
 
 // ros::init once per process (no SIGINT handler of ROS's own: trispace stops cleanly itself);
 // throws ConfigError when the master named by ROS_MASTER_URI cannot be reached in timeoutS.

@@ -85,8 +85,22 @@ struct RobotSensors {
   bool stretchCompensation = false;  // elastic cables: report w + T / k (the drive corrects by its load cell)
   bool loadCells = false;          // publish measured tensions
   double loadCellNoiseStd = 0.0;   // N
-  bool mocap = false;              // motion capture: the true operational point (position rows) plus noise
+  bool mocap = false;              // motion capture: the true operational pose x plus noise
   double mocapNoiseStd = 0.0;      // m, per coordinate
+  double mocapRate = 0.0;          // Hz: frames taken at this rate (0: one with every sample)
+  double mocapLatency = 0.0;       // s: a frame reaches the controller this long after it is taken
+  double mocapDropout = 0.0;       // probability that a frame is lost
+  // Encoders on the arm's joints (robot.joint_encoders): the true q of these dofs.
+  std::vector<int> jointEncoderDofs;
+  double jointEncoderNoiseStd = 0.0;    // rad or m
+  double jointEncoderResolution = 0.0;  // rad or m per count (0: continuous)
+  // An IMU on a link (robot.imu): a gyro, the link's angular rate in its frame, with white noise
+  // and a bias that walks (a random walk of this std per sqrt(s), from 0 at reset).
+  int imuLink = -1;                     // 0-based; -1: none
+  double imuRate = 0.0;                 // Hz (0: one reading with every sample)
+  double gyroNoiseStd = 0.0;            // rad/s
+  double gyroBiasWalk = 0.0;            // rad/s per sqrt(s)
+  // Arm sensors (encoders, motion capture, IMU) draw from their own stream.
 };
 
 struct RobotSettings {

@@ -91,8 +91,26 @@ class RobotPlant {
   DelayLine<Command> commandDelay_;
   DelayLine<Feedback> feedbackDelay_;
   Feedback taken_, visible_;  // the newest sample taken and the newest the controller can see
+  // The arm's sensors: their own noise stream, the tracker's frames in flight, the IMU's bias.
+  struct MocapFrame {
+    VecX x;
+    Seconds taken = 0.0;
+  };
+  std::mt19937_64 armRng_;
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+  DelayLine<MocapFrame> mocapDelay_;
+  MocapFrame frame_;
+  Seconds nextMocap_ = 0.0, nextImu_ = 0.0, imuLast_ = 0.0;
+  Vec3 gyroBias_ = Vec3::Zero();
+  MocapFrame mocapReady_;                  // the newest frame delivered, until a sample takes it
+  Vec3 gyroReady_ = Vec3::Zero();          // the newest reading, likewise
+  Seconds gyroReadyStamp_ = 0.0;
+  bool hasMocapReady_ = false, hasGyroReady_ = false;
+  void captureArm() noexcept;
+  void attachArm(Feedback& out) noexcept;
   void apply(const Command& command, Seconds now) noexcept;
   void measure(Feedback& out) noexcept;
+  void measureArm(Feedback& out) noexcept;  // the joint encoders, with every sample
   bool tickElastic() noexcept;
   bool tickDriven() noexcept;
   void segmentAt(Seconds t) noexcept;
