@@ -32,6 +32,7 @@ class OnlineRunner::Loop {
         candidate_(model_),
         lastValid_(model_),
         mocapPending_(VecX::Zero(model_.r)),
+        mocapLogged_(VecX::Zero(model_.r)),
         command_(model_),
         qTrue_(VecX::Zero(model_.n)),
         qdotTrue_(VecX::Zero(model_.n)) {}
@@ -83,7 +84,7 @@ class OnlineRunner::Loop {
     robotFault_ = false;
     lastValidStamp_ = lastValidArrival_ = kNoTime;
     haveValid_ = stale_ = false;
-    hasMocapPending_ = hasGyroPending_ = mocapGap_ = false;
+    hasMocapPending_ = hasGyroPending_ = mocapGap_ = hasMocapLogged_ = false;
     mocapPendingStamp_ = lastMocapStamp_ = kNoTime;
     periods_ = 0;
     if (recorder) recorder->begin(steps_);
@@ -145,6 +146,7 @@ class OnlineRunner::Loop {
   // watchdog refuses, and estimates from the newest valid one; true when the estimate moved.
   bool takeFeedback() noexcept {
     bool valid = false;
+    hasMocapLogged_ = false;
     while (robot_.next(feedback_)) {
       ++result_.feedback.samples;
       const FeedbackVerdict verdict = watchdog_.admit(feedback_);
@@ -159,6 +161,10 @@ class OnlineRunner::Loop {
       // (once, with the newest): they come at their own rates, not with every sample.
       // Each judged on its own age (watchdog.armMaxAge), never stopping the run.
       const double armMaxAge = settings_.watchdog.armMaxAge;
+      if (feedback_.hasMocap) {  // logged whether fused or not (the tracker's view of the pose)
+        mocapLogged_ = feedback_.mocap;
+        hasMocapLogged_ = true;
+      }
       if (feedback_.hasMocap && fusesMocap_) {
         if (feedback_.mocap.allFinite() && feedback_.stamp - feedback_.mocapStamp <= armMaxAge) {
           mocapPending_ = feedback_.mocap;
@@ -302,7 +308,7 @@ class OnlineRunner::Loop {
       qdotTrue_ = step_.estimator().qdot();
     }
     step_.setMeasurement(haveValid_ ? &lastValid_.lengths : nullptr,
-                         haveValid_ && lastValid_.hasMocap ? &lastValid_.mocap : nullptr,
+                         hasMocapLogged_ ? &mocapLogged_ : nullptr,
                          haveValid_ && lastValid_.hasTensions ? &lastValid_.tensions : nullptr);
     failure_.setIfEmpty(step_.score(k, k * Ts_, qTrue_, qdotTrue_, recorder, &info_));
     periods_ = k + 1;
@@ -369,9 +375,9 @@ class OnlineRunner::Loop {
   LengthCommander commander_;
   Watchdog watchdog_;
   Feedback feedback_, candidate_, lastValid_;
-  VecX mocapPending_;
+  VecX mocapPending_, mocapLogged_;  // the frame to fuse; the newest frame of the period, for the log
   Vec3 gyroPending_ = Vec3::Zero();
-  bool hasMocapPending_ = false, hasGyroPending_ = false, mocapGap_ = false;
+  bool hasMocapPending_ = false, hasGyroPending_ = false, mocapGap_ = false, hasMocapLogged_ = false;
   // Whether the estimator takes frames and readings (the Kalman filter given them): only then are
   // they judged and counted.
   const bool fusesMocap_ = step_.estimator().kalman() && step_.estimator().kalman()->armSensing().mocap;
