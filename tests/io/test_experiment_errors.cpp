@@ -458,5 +458,41 @@ TEST(ExperimentOverrides, ControllerTypeAndBaselineSettings) {
   expectOverrideError("control.computed_torque={joint_kp: [1, 2]}", "expected a list of 4 numbers");
 }
 
+// The arm's sensors (docs/experiment-format.md, robot.joint_encoders, mocap, imu): read into the
+// robot's settings and the filter's (sensing.arm, with quantisation in R), and refused where the
+// finite difference would ignore them or a name is unknown.
+TEST(ExperimentOverrides, ArmSensorsAreReadAndChecked) {
+  const Experiment ex = parseExperiment(
+      kGood, kSource, baseDir(),
+      {"robot={joint_encoders: {joints: [lower_arm], noise_std: 1.0e-4, resolution: 1.0e-3}, mocap: {noise_std: 2.0e-4, "
+       "rate: 50, latency: 0.01, dropout_probability: 0.1}, imu: {link: upper_arm, rate: 200, gyro_noise_std: 0.01}}"});
+  const RobotSensors& r = ex.robot.sensors;
+  EXPECT_EQ(r.jointEncoderDofs, (std::vector<int>{3}));  // lower_arm: one dof (upper_arm has 0-2)
+  EXPECT_EQ(ex.sensing.arm.jointDofs, r.jointEncoderDofs);
+  EXPECT_NEAR(ex.sensing.arm.jointStd, std::sqrt(1e-8 + 1e-6 / 12.0), 1e-15);
+  EXPECT_TRUE(r.mocap && ex.sensing.arm.mocap);
+  EXPECT_EQ(r.mocapRate, 50.0);
+  EXPECT_EQ(r.mocapLatency, 0.01);
+  EXPECT_EQ(r.mocapDropout, 0.1);
+  EXPECT_EQ(ex.sensing.arm.mocapStd, 2e-4);
+  EXPECT_EQ(r.imuLink, 0);
+  EXPECT_EQ(ex.sensing.arm.imuLink, 0);
+  EXPECT_EQ(r.imuRate, 200.0);
+  const Experiment unfused = parseExperiment(kGood, kSource, baseDir(),
+                                             {"robot={joint_encoders: {joints: all, fuse: false}, mocap: {fuse: false}}"});
+  EXPECT_EQ(unfused.robot.sensors.jointEncoderDofs.size(), 4u);
+  EXPECT_FALSE(unfused.sensing.arm.any());
+  auto refused = [](const std::vector<std::string>& set, const std::string& fragment) {
+    const std::string what = parseError(kGood, set);
+    EXPECT_NE(what.find(fragment), std::string::npos) << "expected '" << fragment << "' in: " << what;
+  };
+  refused({"sensing.length_noise_std=0", "robot={joint_encoders: {joints: all}}"}, "fused by the Kalman filter");
+  refused({"sensing.length_noise_std=0", "robot={mocap: {fuse: true}}"}, "fused by the Kalman filter");
+  refused({"robot={joint_encoders: {joints: [elbow]}}"}, "no link (joint) named 'elbow'");
+  refused({"robot={imu: {link: hand}}"}, "no link named 'hand'");
+  refused({"robot={mocap: {dropout_probability: 1}}"}, "dropout_probability must lie in [0, 1)");
+  refused({"online={arm_max_age: 0}"}, "arm_max_age");
+}
+
 }  // namespace
 }  // namespace trispace
