@@ -341,10 +341,23 @@ TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
 }
 
 TEST(OnlineRunner, TheLoopAllocatesNothing) {
-  for (const EstimatorType estimator : {EstimatorType::FiniteDifference, EstimatorType::Kalman}) {
+  for (int variant = 0; variant < 3; ++variant) {
+    const EstimatorType estimator = variant == 0 ? EstimatorType::FiniteDifference : EstimatorType::Kalman;
     Experiment ex = experiment("spiderarm_rose", {"duration=2"});
     ex.sensing.estimator = estimator;
-    const char* which = estimator == EstimatorType::Kalman ? "kalman" : "finite_difference";
+    const char* which = variant == 0 ? "finite_difference" : variant == 1 ? "kalman" : "kalman with the arm's sensors";
+    if (variant == 2) {  // every arm sensor on the robot and fused: a late, lossy tracker, encoders, a gyro
+      RobotSensors& r = ex.robot.sensors;
+      r.jointEncoderDofs = ex.model->passiveDofs;
+      r.mocap = true;
+      r.mocapRate = 50;
+      r.mocapLatency = 0.01;
+      r.mocapDropout = 0.1;
+      r.imuLink = ex.model->numLinks() - 1;
+      ex.sensing.arm.jointDofs = r.jointEncoderDofs;
+      ex.sensing.arm.mocap = true;
+      ex.sensing.arm.imuLink = r.imuLink;
+    }
     SimRobot robot(ex);
     OnlineRunner runner(ex, robot, asFastAsPossible(&robot));
     (void)runner.run(ex.theta0, nullptr);  // warm up: first-use allocations of the libraries
