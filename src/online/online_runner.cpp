@@ -308,7 +308,9 @@ class OnlineRunner::Loop {
       qdotTrue_ = step_.estimator().qdot();
     }
     step_.setMeasurement(haveValid_ ? &lastValid_.lengths : nullptr,
-                         hasMocapLogged_ ? &mocapLogged_ : nullptr,
+                         hasMocapLogged_                      ? &mocapLogged_
+                         : haveValid_ && lastValid_.hasMocap ? &lastValid_.mocap
+                                                             : nullptr,
                          haveValid_ && lastValid_.hasTensions ? &lastValid_.tensions : nullptr);
     failure_.setIfEmpty(step_.score(k, k * Ts_, qTrue_, qdotTrue_, recorder, &info_));
     periods_ = k + 1;
@@ -375,7 +377,9 @@ class OnlineRunner::Loop {
   LengthCommander commander_;
   Watchdog watchdog_;
   Feedback feedback_, candidate_, lastValid_;
-  VecX mocapPending_, mocapLogged_;  // the frame to fuse; the newest frame of the period, for the log
+  // The frame to fuse; the newest frame of the period, for the log (else the newest sample's: a
+  // period without a new sample logs the last one's, as a tracker at the sample rate expects).
+  VecX mocapPending_, mocapLogged_;
   Vec3 gyroPending_ = Vec3::Zero();
   bool hasMocapPending_ = false, hasGyroPending_ = false, mocapGap_ = false, hasMocapLogged_ = false;
   // Whether the estimator takes frames and readings (the Kalman filter given them): only then are
