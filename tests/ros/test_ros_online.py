@@ -188,31 +188,31 @@ def test_sigint_stops_cleanly_with_the_log_flushed(ros_env, tmp_path):
     assert abs(times[-1] - summary["safe_stop"]["time"]) <= 0.011
 
 
-def arm_sensors_experiment(tmp_path, fuse):
+def arm_sensors_experiment(tmp_path, name, encoders, mocap):
     """Table I row 1's star (experiments/bmarm_star_row1.yaml, its first 3 s) with lengths ten times
     noisier than shipped (1e-4 m), passive-joint encoders (1e-4 rad) and a 50 Hz motion capture
-    (0.1 mm, 10 ms late, 10 % of frames lost) on the robot, fused by the Kalman filter or not
-    (fuse: false: the robot still publishes them, the filter uses the lengths only)."""
+    (0.1 mm, 10 ms late, 10 % of frames lost) on the robot, each fused by the Kalman filter or not
+    (fuse: false: the robot still publishes it and the log has the frames; the filter ignores it)."""
     import yaml
     ex = yaml.safe_load(open(os.path.join(SOURCE, "experiments", "bmarm_star_row1.yaml")))
     ex["model"] = os.path.join(SOURCE, "models", "bmarm.yaml")
     ex["sensing"] = {"length_noise_std": 1.0e-4}
     ex["robot"] = {"mocap": {"noise_std": 1.0e-4, "rate": 50, "latency": 0.01, "dropout_probability": 0.1,
-                             "fuse": fuse},
-                   "joint_encoders": {"joints": "all", "noise_std": 1.0e-4, "fuse": fuse}}
+                             "fuse": mocap},
+                   "joint_encoders": {"joints": "all", "noise_std": 1.0e-4, "fuse": encoders}}
     ex.pop("learning", None)
-    path = tmp_path / f"arm_sensors_{'fused' if fuse else 'lengths'}.yaml"
+    path = tmp_path / f"arm_sensors_{name}.yaml"
     path.write_text(yaml.safe_dump(ex))
     return str(path)
 
 
-def tracking_by_mocap(rows):
-    """The tracking error's RMSE (m) as the motion capture sees it, over the rows a frame came with:
-    the robot's true pose to 0.1 mm, whatever the estimate believed. A frame reaches the log some
-    time after it was taken (10 ms of the tracker's latency, the transport, the phase of the
-    robot's ticks against the loop's periods), which the log does not record: each frame is compared
-    with the reference that far back, linearly interpolated between rows, for the delay between 0
-    and 4 periods (in 0.05-period steps) that matches best (in-process with `--robot sim`: 1)."""
+def error_by_mocap(rows, column):
+    """The RMSE (m) of the logged pose `column` (xd: the reference; x: the estimate's pose, as the
+    log has it for a robot behind ROS) against the motion capture, over the rows a frame came with.
+    A frame reaches the log some time after it was taken (10 ms of the tracker's latency, the
+    transport, the phase of the robot's ticks against the loop's periods), which the log does not
+    record: each frame is compared with the pose that far back, linearly interpolated between rows,
+    for the delay between 0 and 4 periods (in 0.05-period steps) that matches best."""
     frames = []
     for i, r in enumerate(rows):
         if r["mocap_x"] in ("", "nan"):
@@ -221,7 +221,7 @@ def tracking_by_mocap(rows):
         if all(math.isfinite(v) for v in m) and i >= 4:
             frames.append((i, m))
     assert frames, "no motion-capture frame in the log"
-    xd = [[float(r[f"xd_{a}"]) for a in "xyz"] for r in rows]
+    ref = [[float(r[f"{column}_{a}"]) for a in "xyz"] for r in rows]
     best = None
     for step in range(81):
         delay = 0.05 * step
@@ -229,55 +229,59 @@ def tracking_by_mocap(rows):
         for i, m in frames:
             j = int(math.floor(i - delay))
             w = (i - delay) - j
-            ref = [(1 - w) * xd[j][k] + w * xd[min(j + 1, i)][k] for k in range(3)]
-            total += sum((m[k] - ref[k]) ** 2 for k in range(3))
+            p = [(1 - w) * ref[j][k] + w * ref[min(j + 1, i)][k] for k in range(3)]
+            total += sum((m[k] - p[k]) ** 2 for k in range(3))
         rmse = math.sqrt(total / len(frames))
         if best is None or rmse < best[0]:
             best = (rmse, len(frames), delay)
     return best
 
 
-def test_arm_sensors_reach_the_filter_through_ros_and_make_tracking_no_worse(ros_env, tmp_path):
-    # The encoders ride in joint_states, the frames in mocap (PoseStamped, stamped when taken);
-    # the runner fuses them, and judges the frames' age apart from the lengths: the dropouts and
-    # the latency stop nothing. Tracking as the motion capture measures it must be at least as good
-    # fused as with the lengths only. With `--robot sim`, seed 1: 0.29 against 0.50 mm RMSE in x by
-    # the robot's true pose, 0.45 against 0.76 mm by the motion capture. Through ROS one run of each
-    # varied by 40 % on this loaded machine (0.62 against 0.87 mm once, 0.60 against 0.45 another
-    # time), so each is run twice, alternating, and their means compared, with 10 % allowed.
-    result = {False: [], True: []}
-    for attempt in range(2):
-        for fuse in (False, True):
-            path = arm_sensors_experiment(tmp_path, fuse)
-            out_dir = tmp_path / f"{'fused' if fuse else 'lengths'}{attempt}"
-            stats = os.path.join(ros_env["TRISPACE_TEST_HOME"], f"vr_{fuse}_{attempt}.json")
-            transport = ["--transport", TRANSPORT] if TRANSPORT != "ros" else []
-            robot = subprocess.Popen([CLI, "virtual-robot", path, *transport, "--stats", stats], env=ros_env,
-                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-            line = robot.stdout.readline()
-            assert "virtual-robot" in line, line
-            time.sleep(0.5)
-            try:
-                run = subprocess.Popen([CLI, "run", path, "--robot", TRANSPORT, "-o", str(out_dir), "-q",
-                                        "--max-feedback-age", LIMIT, "--duration", "3"], env=ros_env,
-                                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-                out, err = run.communicate(timeout=120)
-            finally:
-                stop(robot)
-            assert run.returncode == 0, out + err
-            summary = json.load(open(out_dir / "summary.json"))
-            assert summary["success"] and not summary["safe_stop"]["triggered"], summary
-            fb = summary["feedback"]
-            print("fused" if fuse else "lengths only", "feedback:", fb)
-            if fuse:
-                # 150 frames in 3 s, 10 % lost: about 135 reach the filter (a CPU freeze may age a few).
-                assert 90 <= fb["mocap_fused"] <= 150, fb
-            else:
-                assert fb["mocap_fused"] == 0, fb
-            rmse, frames, delay = tracking_by_mocap(read_log(out_dir / "log.csv"))
+def run_arm_sensors(ros_env, tmp_path, name, encoders, mocap):
+    path = arm_sensors_experiment(tmp_path, name, encoders, mocap)
+    out_dir = tmp_path / name
+    stats = os.path.join(ros_env["TRISPACE_TEST_HOME"], f"vr_{name}.json")
+    transport = ["--transport", TRANSPORT] if TRANSPORT != "ros" else []
+    robot = subprocess.Popen([CLI, "virtual-robot", path, *transport, "--stats", stats], env=ros_env,
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    line = robot.stdout.readline()
+    assert "virtual-robot" in line, line
+    time.sleep(0.5)
+    try:
+        run = subprocess.Popen([CLI, "run", path, "--robot", TRANSPORT, "-o", str(out_dir), "-q", "--max-feedback-age",
+                                LIMIT, "--duration", "3"], env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+        out, err = run.communicate(timeout=120)
+    finally:
+        stop(robot)
+    assert run.returncode == 0, out + err
+    summary = json.load(open(out_dir / "summary.json"))
+    assert summary["success"] and not summary["safe_stop"]["triggered"], summary
+    return summary["feedback"], read_log(out_dir / "log.csv")
+
+
+def test_arm_sensors_reach_the_filter_through_ros_and_make_the_estimate_no_worse(ros_env, tmp_path):
+    # The encoders ride in joint_states, the frames in mocap (PoseStamped, stamped when taken). The
+    # judge is the motion capture, not fused in the runs compared: the estimate's pose against it,
+    # with the lengths only and with the encoders fused, three runs of each alternating (a run of
+    # each varied by tens of per cent on this loaded machine: a CPU freeze's transient), means
+    # compared with 10 % allowed.
+    # With `--robot sim` (seed 1) the encoders bring q's error from 9.5e-4 to 1.2e-4 rad. Then one
+    # run with the frames fused: they reach the filter (their age judged apart from the lengths:
+    # the latency and the dropouts stop nothing).
+    result = {"lengths": [], "encoders": []}
+    for attempt in range(3):
+        for name, encoders in (("lengths", False), ("encoders", True)):
+            fb, rows = run_arm_sensors(ros_env, tmp_path, f"{name}{attempt}", encoders, False)
+            assert fb["mocap_fused"] == 0, fb
+            rmse, frames, delay = error_by_mocap(rows, "x")
             assert frames > 60
-            print(f"{'fused' if fuse else 'lengths only'}: tracking RMSE by motion capture {rmse:.4e} m over"
-                  f" {frames} frames (delay {delay:.2f} periods)")
-            result[fuse].append(rmse)
+            print(f"{name}: the estimate's pose against the motion capture, RMSE {rmse:.4e} m over {frames} frames"
+                  f" (delay {delay:.2f} periods); tracking {error_by_mocap(rows, 'xd')[0]:.4e} m")
+            result[name].append(rmse)
     mean = lambda v: sum(v) / len(v)
-    assert mean(result[True]) <= 1.1 * mean(result[False]), result
+    assert mean(result["encoders"]) <= 1.1 * mean(result["lengths"]), result
+    fb, rows = run_arm_sensors(ros_env, tmp_path, "mocap", False, True)
+    print("mocap fused, feedback:", fb)
+    # 150 frames in 3 s, 10 % lost: about 135 reach the filter (a CPU freeze may age a few).
+    assert 90 <= fb["mocap_fused"] <= 150, fb
