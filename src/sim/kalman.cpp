@@ -52,7 +52,18 @@ JointStateKalmanFilter::JointStateKalmanFilter(const Model& model, const KalmanS
       Hv_(MatX::Zero(mz_, model.n)),
       gyroData_(model),
       qPert_(model.n),
-      backData_(model) {
+      backData_(model),
+      informationForm_(mz_ >= 2 * model.n),
+      HtRinv_(model.n, mz_),
+      HRH_(model.n, model.n),
+      PqqInv_(model.n, model.n),
+      PqqPlus_(model.n, model.n),
+      A_(model.n, model.n),
+      Y_(model.n, model.n),
+      top_(model.n, 2 * model.n),
+      g_(model.n),
+      dq_(model.n),
+      lltPqq_(model.n) {
   for (int dof : arm_.jointDofs)
     if (dof < 0 || dof >= model.n) throw ConfigError("kalman: a joint encoder's dof is outside the model");
   if (arm_.imuLink >= model.numLinks()) throw ConfigError("kalman: the IMU's link is outside the model");
@@ -234,6 +245,11 @@ bool JointStateKalmanFilter::update(const VecX& lengths, const VecX& active, dou
   for (int j = 0; j < model_.p; ++j) nu_[m + j] = active[j] - x_[model_.activeDofs[j]];
   rows_ = m + model_.p;
   if (arm_.any()) armRows(arm);
+  if (informationForm_ && !hvUsed_) {
+    if (!updateInformation()) return false;
+    if (settings_.adaptive && dt > 0.0) adapt();
+    return std::isfinite(nis_) && x_.allFinite() && P_.allFinite();
+  }
   // H = [Hq Hv] (Hv = 0 but for the gyro): P H^T = P.leftCols(n) Hq^T + P.rightCols(n) Hv^T,
   // S = H P H^T + R.
   PHt_.noalias() = P_.leftCols(n_) * Hq_.transpose();
@@ -254,6 +270,43 @@ bool JointStateKalmanFilter::update(const VecX& lengths, const VecX& active, dou
   for (int i = 0; i < 2 * n_; ++i)
     for (int j = i + 1; j < 2 * n_; ++j) P_(i, j) = P_(j, i) = 0.5 * (P_(i, j) + P_(j, i));
   return std::isfinite(nis_) && x_.allFinite() && P_.allFinite();
+}
+
+// The same update in information form, for many rows on few joints (the 8S neck: 76 lengths on
+// 24 joints): with H = [Hq 0] and R diagonal only Pqq meets the rows, and
+//   Pqq+ = (Pqq^-1 + Hq^T R^-1 Hq)^-1,   K nu = [I; Pvq Pqq^-1] Pqq+ g,   g = Hq^T R^-1 nu,
+//   P+ = P - [I; Pvq Pqq^-1] Y [Pqq Pqv],   Y = Pqq+ Hq^T R^-1 Hq,
+//   NIS = nu^T S^-1 nu = nu^T R^-1 nu - g^T Pqq+ g   (Woodbury),
+// which factorises two n x n matrices instead of the mz x mz innovation covariance. Equal to the
+// covariance form to round-off (KalmanFilter.InformationFormEqualsTheCovarianceForm).
+bool JointStateKalmanFilter::updateInformation() noexcept {
+  const int n = n_;
+  rInv_ = rDiag_.cwiseInverse();
+  HtRinv_.noalias() = Hq_.transpose() * rInv_.asDiagonal();
+  HRH_.noalias() = HtRinv_ * Hq_;
+  g_.noalias() = HtRinv_ * nu_;
+  lltPqq_.compute(P_.topLeftCorner(n, n));
+  if (lltPqq_.info() != Eigen::Success) return false;
+  PqqInv_.setIdentity();
+  lltPqq_.solveInPlace(PqqInv_);
+  info_ = PqqInv_;
+  info_ += HRH_;
+  lltInfo_.compute(info_);
+  if (lltInfo_.info() != Eigen::Success) return false;
+  PqqPlus_.setIdentity();
+  lltInfo_.solveInPlace(PqqPlus_);
+  dq_.noalias() = PqqPlus_ * g_;
+  nis_ = nu_.dot(rInv_.cwiseProduct(nu_)) - g_.dot(dq_);
+  A_.noalias() = P_.bottomLeftCorner(n, n) * PqqInv_;
+  x_.head(n) += dq_;
+  x_.tail(n).noalias() += A_ * dq_;
+  Y_.noalias() = PqqPlus_ * HRH_;
+  top_.noalias() = Y_ * P_.topRows(n);
+  P_.topRows(n) -= top_;
+  P_.bottomRows(n).noalias() -= A_ * top_;
+  for (int i = 0; i < 2 * n; ++i)
+    for (int j = i + 1; j < 2 * n; ++j) P_(i, j) = P_(j, i) = 0.5 * (P_(i, j) + P_(j, i));
+  return true;
 }
 
 // Covariance matching on the NIS: when the filter's process noise is right, E[NIS] = m + p; an

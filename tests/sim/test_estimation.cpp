@@ -270,6 +270,47 @@ TEST(KalmanFilter, ChiSquareQuantileMatchesTabulatedValues) {
 
 // NEES and NIS on three shipped robots and a generated chain; and the same test failing a filter
 // that assumes a process ten times quieter than it is (so the test can tell).
+// The information form (the default where the rows are at least twice the joints: the 8S neck's
+// 76 lengths on 24 joints, the chain's) and the covariance form give the same filter: the same
+// noisy samples through both, state, covariance and NIS equal to round-off at every step.
+TEST(KalmanFilter, InformationFormEqualsTheCovarianceForm) {
+  for (const char* name : {"neck_8s", "spiderarm"}) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    KalmanSettings ks;
+    JointStateKalmanFilter info(model, ks, 1e-5, 1e-4), cov(model, ks, 1e-5, 1e-4);
+    info.setInformationForm(true);
+    cov.setInformationForm(false);
+    const int n = model.n;
+    Data data(model);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    VecX q = model.qInitial, u(n), lengths(model.m), active(model.p);
+    info.reset(q, VecX::Zero(n));
+    cov.reset(q, VecX::Zero(n));
+    double worstX = 0.0, worstP = 0.0, worstNis = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      for (int i = 0; i < n; ++i) u[i] = -0.1 * std::sin(0.05 * k + i);
+      info.setInput(u);
+      cov.setInput(u);
+      for (int i = 0; i < n; ++i) q[i] += 1e-4 * std::sin(0.05 * k + 0.3 * i);
+      updateCableKinematics(model, data, q);
+      for (int c = 0; c < model.m; ++c) lengths[c] = data.l[c] + 1e-5 * normal(rng);
+      for (int j = 0; j < model.p; ++j) active[j] = q[model.activeDofs[j]] + 1e-4 * normal(rng);
+      ASSERT_TRUE(info.step(lengths, active, 0.005));
+      ASSERT_TRUE(cov.step(lengths, active, 0.005));
+      worstX = std::max(worstX, (info.state() - cov.state()).cwiseAbs().maxCoeff() / (1e-12 + cov.state().cwiseAbs().maxCoeff()));
+      worstP = std::max(worstP, (info.covariance() - cov.covariance()).cwiseAbs().maxCoeff() /
+                                    cov.covariance().cwiseAbs().maxCoeff());
+      worstNis = std::max(worstNis, std::abs(info.nis() - cov.nis()) / std::max(1.0, cov.nis()));
+    }
+    std::printf("%s: information against covariance form, worst relative difference: state %.2e, P %.2e, NIS %.2e\n",
+                name, worstX, worstP, worstNis);
+    EXPECT_LT(worstX, 1e-9) << name;
+    EXPECT_LT(worstP, 1e-7) << name;
+    EXPECT_LT(worstNis, 1e-6) << name;
+  }
+}
+
 TEST(KalmanFilter, NeesAndNisInTheirChiSquareBands) {
   const double sigmaA = 2.0;
   for (const auto& name : estimationModels()) {

@@ -92,6 +92,11 @@ class JointStateKalmanFilter {
   double nis() const { return nis_; }
   int rowsFused() const { return rows_; }
   const ArmSensing& armSensing() const { return arm_; }
+  // Which form update() takes where H has no qdot part: the information form (two n x n
+  // factorisations) or the covariance form (one of the mz x mz innovation covariance). By default
+  // the information form where the rows are at least twice the joints; both agree to round-off.
+  void setInformationForm(bool on) noexcept { informationForm_ = on; }
+  bool informationForm() const { return informationForm_; }
   // The process noise std the next prediction uses (settings.accelerationStd unless adaptive).
   double accelerationStd() const { return std::sqrt(sigma2_); }
 
@@ -99,6 +104,7 @@ class JointStateKalmanFilter {
   void predict(double dt) noexcept;
   bool update(const VecX& lengths, const VecX& active, double dt, const ArmSample& arm) noexcept;
   void adapt() noexcept;  // sigma2_ from this update's NIS
+  bool updateInformation() noexcept;  // update()'s information form (many rows, few joints)
   void measurementJacobian() noexcept;  // Hq_ and the predicted measurement at x_'s q
   void armRows(const ArmSample& arm) noexcept;  // the arm sensors' rows of Hq_, Hv_, nu_, rDiag_
   void gyroAt(const VecX& q, ConstVecRef qdot, Vec3& omega, Data& data) const noexcept;
@@ -121,6 +127,12 @@ class JointStateKalmanFilter {
   VecX qPert_;
   bool hvUsed_ = false;  // this update's H has a qdot part (gyro, late frames)
   Data backData_;         // the late frame's pose
+  // The information form's scratch (updateInformation): used when the rows are at least twice
+  // the joints and H has no qdot part, where factorising n x n beats factorising mz x mz.
+  bool informationForm_ = false;
+  MatX HtRinv_, HRH_, PqqInv_, PqqPlus_, A_, Y_, top_;
+  VecX g_, dq_;
+  Eigen::LLT<MatX> lltPqq_;
   double nis_ = 0.0;
   double sigma2_ = 1.0, sigma2Saved_ = 1.0;  // sigma_a^2 in use (adapted, or settings')
 };
