@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerStudy(app);
   trispace::cli::registerWorkspace(app);
   trispace::cli::registerCalibrate(app);
+  trispace::cli::registerIdentify(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerExportUrdf(app);
   trispace::cli::registerConvert(app);

@@ -1,0 +1,85 @@
+// trispace identify LOG... --model M.yaml -o corrected.yaml: dynamic identification of the
+// links' inertial parameters from logged runs with measured tensions (docs/calibration.md).
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include "cli_util.hpp"
+#include "commands.hpp"
+#include "trispace/calibration/identification.hpp"
+#include "trispace/io/identification_io.hpp"
+#include "trispace/io/model_io.hpp"
+
+namespace trispace::cli {
+
+namespace {
+
+struct IdentifyOptions {
+  std::vector<std::string> logs;
+  std::string model, output, report;
+  ModelOptions modelOptions;
+  int maxSamples = 0;
+  int window = 21, order = 3;
+  double maxRelativeSigma = 0.05;
+};
+
+void printReport(const Model& model, const IdentificationResult& r) {
+  std::cout << std::setprecision(4) << "identified " << model.name << " from " << r.samples << " samples ("
+            << r.iterations << " iterations" << (r.converged ? "" : ", not converged") << "): " << r.base.size()
+            << " of " << r.parameters.size() << " parameter combinations identified, " << r.held.size()
+            << " held at the prior; variance factor " << r.varianceFactor << "\n";
+  std::cout << "  parameter              prior       estimate    sigma\n";
+  for (const auto& p : r.parameters)
+    std::cout << "  " << std::left << std::setw(20) << p.name << std::right << std::setw(12) << p.prior << std::setw(12)
+              << p.estimate << std::setw(12) << p.sigma << (p.identifiable ? "" : "   (partly held)") << "\n";
+  std::cout << "  identified combinations (scaled): prior -> estimate +- sigma\n";
+  for (const auto& b : r.base)
+    std::cout << "    " << b.prior << " -> " << b.estimate << " +- " << b.sigma << "  (singular value " << b.singularValue
+              << ")\n";
+  std::cout << "  residual rms per joint (N m), before -> after:";
+  for (int i = 0; i < model.n; ++i) std::cout << " " << r.rmsBefore[i] << "->" << r.rmsAfter[i];
+  std::cout << "\n";
+}
+
+}  // namespace
+
+void registerIdentify(CLI::App& app) {
+  auto opts = std::make_shared<IdentifyOptions>();
+  auto* cmd = app.add_subcommand("identify", "Dynamic identification from logged runs with load cells: the links' "
+                                             "masses, centres of mass and inertias (docs/calibration.md)");
+  cmd->add_option("logs", opts->logs, "log.csv files of `simulate` or `run` (with tm_<cable> columns)")->required();
+  cmd->add_option("--model", opts->model, "The model the logs were run with (YAML or CASPR directory)")->required();
+  addModelOptions(cmd, opts->modelOptions);
+  cmd->add_option("-o,--output", opts->output, "The corrected model (YAML)")->required();
+  cmd->add_option("--report", opts->report, "The JSON report (default: the output with .json)");
+  cmd->add_option("--max-samples", opts->maxSamples, "Samples used, evenly spaced over the logs (0: all)")
+      ->capture_default_str();
+  cmd->add_option("--window", opts->window, "Samples of the Savitzky-Golay differentiation window (odd)")
+      ->capture_default_str();
+  cmd->add_option("--order", opts->order, "Its polynomial order")->capture_default_str();
+  cmd->add_option("--max-sigma", opts->maxRelativeSigma,
+                  "A combination the data fix no better than this (relative to the parameter's scale) is held")
+      ->capture_default_str();
+  cmd->callback([opts] {
+    const Model model = loadModelWith(opts->model, opts->modelOptions);
+    IdentificationSettings settings;
+    settings.window = opts->window;
+    settings.order = opts->order;
+    settings.maxRelativeSigma = opts->maxRelativeSigma;
+    const IdentificationSamples samples = readIdentificationLogs(opts->logs, model, settings, opts->maxSamples);
+    const IdentificationResult result = identifyInertia(model, samples, settings);
+    printReport(model, result);
+    saveModelYaml(result.model, opts->output);
+    std::string report = opts->report;
+    if (report.empty()) {
+      const auto dot = opts->output.rfind('.');
+      report = (dot == std::string::npos ? opts->output : opts->output.substr(0, dot)) + ".json";
+    }
+    std::ofstream out(report);
+    if (!out) throw ConfigError(SourceLocation{report, 0, 0, ""}, "cannot write file");
+    out << std::setprecision(12) << identificationJson(model, result).dump(2) << "\n";
+    std::cout << "wrote " << opts->output << " and " << report << "\n";
+  });
+}
+
+}  // namespace trispace::cli

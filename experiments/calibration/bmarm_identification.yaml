@@ -1,0 +1,41 @@
+# Dynamic identification (docs/calibration.md, "Dynamic identification"): the BMArm on the
+# hardware-like robot whose links are heavier or lighter than the controller's model (masses
+# x1.25 and x0.8, inertias x0.8 and x1.3), with load cells on every cable, quantised noisy
+# encoders, and elastic cables. No routing friction: the load cells then read the force the arm
+# feels (with friction at the arm, the arm sees T + F(ldot), which the regressor cannot tell
+# from inertia). The toroidal helix of Table II, faster and wider than for the kinematic
+# calibration, is the excitation run.
+name: bmarm_identification
+description: BMArm toroidal helix on a robot built with mass and inertia errors, for dynamic identification
+model: ../../models/bmarm.yaml
+seed: 1
+initial_state:
+  q: [0.18, 0, 0, -0.45]
+trajectory:
+  type: toroidal
+  centre: [-0.06, 0.5853, 0]
+  normal: [0, 1, 0]
+  major_radius: 0.05
+  minor_radius: 0.01
+  turns: 6
+  duration: 10
+control:
+  frequency: 100
+  kp: 20000
+  kd: 282
+  alpha: 1.0e-6
+  beta: 1
+  manipulability: {k1: 10}
+  joint_limits: {k1: 10, buffer_fraction: 0.1}
+plant: {mode: length, predict_from: estimate, substeps: 2}
+failure: {max_error: 0.1}
+robot:
+  mismatch:
+    mass_scale: [1.25, 0.8]
+    inertia_scale: [0.8, 1.3]
+  cables: {stiffness: 20000, damping: 100}   # N s/m: damps the arm's vibration on its cables (else aliased at 100 Hz)
+  encoder:
+    resolution: 1.0e-5         # m
+    noise_std: 2.0e-6          # m
+    stretch_compensation: true
+  load_cells: {noise_std: 0.2} # N
