@@ -19,7 +19,7 @@ struct IdentifyOptions {
   std::string model, output, report;
   ModelOptions modelOptions;
   int maxSamples = 0;
-  int window = 21, order = 3;
+  int window = 11, order = 3;
   double maxRelativeSigma = 0.05;
 };
 

@@ -33,7 +33,9 @@ robot:
   mismatch:
     mass_scale: [1.25, 0.8]
     inertia_scale: [0.8, 1.3]
-  cables: {stiffness: 20000, damping: 100}   # N s/m: damps the arm's vibration on its cables (else aliased at 100 Hz)
+  # Stiff, damped cables: the arm's vibration on them is damped (else aliased at the 100 Hz log)
+  # and the estimate's stretch error small (with 2e4 N/m the twist q2 is off by 0.017 rad).
+  cables: {stiffness: 100000, damping: 300}
   encoder:
     resolution: 1.0e-5         # m
     noise_std: 2.0e-6          # m

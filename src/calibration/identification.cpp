@@ -204,6 +204,15 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
     throw ConfigError("identify: too few samples: " + std::to_string(N) + " samples of " + std::to_string(n) +
                       " joints for " + std::to_string(P) + " inertial parameters (at least " +
                       std::to_string((10 * P + n - 1) / n) + ")");
+  // No excitation: a pose that never changes fixes only the gravity terms at that pose, which
+  // is no identification of inertia.
+  {
+    const double range = (samples.q.colwise().maxCoeff() - samples.q.colwise().minCoeff()).maxCoeff();
+    if (!(range > 1e-3))
+      throw ConfigError("identify: no excitation: no joint moves by more than " + std::to_string(range) +
+                        " over the samples (" + (samples.sources.empty() ? std::string("") : samples.sources.front()) +
+                        " on); identification needs a run that moves the joints (an excitation trajectory)");
+  }
   // The stacked regressor and the measured generalized forces tau = B a.
   MatX Y(N * n, P);
   VecX tau(N * n);

@@ -106,32 +106,126 @@ TEST(Differentiation, SavitzkyGolayIsExactOnACubicAndZeroPhase) {
   }
 }
 
-TEST(IdentifyDiag, Truth) {
-  std::vector<std::string> sets;
-  if (const char* e = std::getenv("IDSET")) { std::stringstream ss(e); std::string t; while (ss >> t) sets.push_back(t); }
-  const Experiment ex = loadExperiment(paths::sourceDir() + kExperiment, sets);
-  const std::string path = runLogged(ex, "diag");
-  const Model truth = robotTruthModel(*ex.model, ex.plant, ex.robot.mismatch);
-  IdentificationSettings st;
-  if (const char* w = std::getenv("IDWIN")) st.window = std::atoi(w);
-  const IdentificationSamples s = readIdentificationLogs({path}, *ex.model, st, 0);
-  Data d(*ex.model);
-  MatX Y;
-  const VecX pt = inertialParameters(truth), p0 = inertialParameters(*ex.model);
-  VecX r0 = VecX::Zero(4), rt = VecX::Zero(4);
-  for (Eigen::Index k = 0; k < s.q.rows(); ++k) {
-    inertialRegressor(*ex.model, d, s.q.row(k).transpose(), s.qdot.row(k).transpose(), s.qdd.row(k).transpose(), Y);
-    const VecX tau = d.B * s.tensions.row(k).transpose();
-    r0 += (Y * p0 - tau).cwiseAbs2();
-    if (k % 100 == 0 && std::getenv("IDROWS")) std::cout << k << " tau " << tau.transpose() << " | Yp0 " << (Y * p0).transpose() << " | Ypt " << (Y * pt).transpose() << " | f " << s.tensions.row(k) << "\n";
-    rt += (Y * pt - tau).cwiseAbs2();
+namespace {
+
+struct Recovery {
+  Experiment ex;
+  Model truth;
+  std::string log;
+  IdentificationResult result;
+};
+
+// One excitation run of the experiment, identified (shared by the tests below).
+const Recovery& recovery() {
+  static const Recovery r = [] {
+    Recovery out{loadExperiment(paths::sourceDir() + kExperiment, {}), Model{}, "", {}};
+    out.truth = robotTruthModel(*out.ex.model, out.ex.plant, out.ex.robot.mismatch);
+    out.log = runLogged(out.ex, "recovery");
+    const IdentificationSettings st;
+    out.result = identifyInertia(*out.ex.model, readIdentificationLogs({out.log}, *out.ex.model, st, 0), st);
+    return out;
+  }();
+  return r;
+}
+
+}  // namespace
+
+// The robot's links are 25 % heavier / 20 % lighter and their inertias 20 % smaller / 30 %
+// larger than the controller's model. The combinations the run fixes to better than 1 % of their
+// value are recovered within 3 of their standard deviations (the cluster-robust covariance), and
+// to a few per cent; the controller's own model lies outside that bound (the check can fail).
+TEST(Recovery, WellFixedBaseParametersAreRecoveredWithinTheirCovariance) {
+  const Recovery& r = recovery();
+  const IdentificationResult& res = r.result;
+  const VecX truth = baseValues(res, inertialParameters(r.truth));
+  const VecX prior = baseValues(res, inertialParameters(*r.ex.model));
+  int checked = 0, priorOutside = 0;
+  for (size_t i = 0; i < res.base.size(); ++i) {
+    const BaseParameter& b = res.base[i];
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    std::cout << "base " << i << ": singular value " << b.singularValue << ", truth " << truth[k] << ", prior "
+              << prior[k] << ", estimate " << b.estimate << " +- " << b.sigma << " (error "
+              << (b.estimate - truth[k]) / b.sigma << " sigma, " << 100.0 * (b.estimate - truth[k]) / truth[k]
+              << " %; prior " << (prior[k] - truth[k]) / b.sigma << " sigma)\n";
+    if (b.sigma > 0.01 * std::abs(truth[k])) continue;
+    ++checked;
+    EXPECT_LT(std::abs(b.estimate - truth[k]), 3.0 * b.sigma) << "base parameter " << i;
+    EXPECT_LT(std::abs(b.estimate - truth[k]), 0.05 * std::abs(truth[k])) << "base parameter " << i;
+    if (std::abs(prior[k] - truth[k]) > 3.0 * b.sigma) ++priorOutside;
   }
-  const IdentificationResult r = identifyInertia(*ex.model, s, st);
-  const VecX bt = baseValues(r, pt), b0 = baseValues(r, p0);
-  for (size_t i = 0; i < r.base.size(); ++i)
-    std::cout << "base " << i << " sv " << r.base[i].singularValue << " prior " << b0[i] << " truth " << bt[i] << " est " << r.base[i].estimate
-              << " sigma " << r.base[i].sigma << " err/sigma " << (r.base[i].estimate - bt[i]) / r.base[i].sigma << " prior/sigma " << (b0[i] - bt[i]) / r.base[i].sigma << " relerr " << (r.base[i].estimate - bt[i]) / bt[i] << "\n";
-  std::cout << "vf " << r.varianceFactor << " constraint " << r.unconstrainedDistance << " it " << r.iterations << "\n";
-  for (int k = 0; k < 2; ++k) std::cout << "mass " << truth.links[k].mass << " est " << r.model.links[k].mass << "\n";
-  std::cout << "rms prior " << (r0 / s.q.rows()).cwiseSqrt().transpose() << "\nrms truth " << (rt / s.q.rows()).cwiseSqrt().transpose() << "\n";
+  EXPECT_GE(checked, 2) << "the excitation run fixes fewer combinations than it did (docs/calibration.md)";
+  EXPECT_GE(priorOutside, 1) << "the controller's own model passes the check: it cannot fail";
+  EXPECT_TRUE(res.converged);
+  // The corrected model is physical (withInertialParameters checks it) and fits the run better.
+  for (int j = 0; j < r.ex.model->n; ++j) EXPECT_LT(res.rmsAfter[j], res.rmsBefore[j]) << "joint " << j + 1;
+}
+
+// trispace identify writes a corrected model that loads, and the report.
+TEST(Cli, IdentifyWritesTheCorrectedModelAndTheReport) {
+  const Recovery& r = recovery();
+  const std::string dir = scratchDir("identification_cli");
+  const CliResult c = runCli({"identify", r.log, "--model", paths::sourceDir() + "/models/bmarm.yaml", "-o",
+                              dir + "/corrected.yaml", "--report", dir + "/report.json"},
+                             dir);
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  const Model corrected = loadModel(dir + "/corrected.yaml");
+  EXPECT_NEAR(corrected.links[0].mass, r.result.model.links[0].mass, 1e-9);
+  EXPECT_NE(readFile(dir + "/report.json").find("base_parameters"), std::string::npos);
+}
+
+// Bad input: another robot's log, no tension columns, too few samples, no excitation.
+TEST(BadInput, IdentifyErrorsNameTheFileAndTheProblem) {
+  const Recovery& r = recovery();
+  const Model& model = *r.ex.model;
+  const std::string dir = scratchDir("identification_bad");
+  const std::string text = readFile(r.log);
+  auto expectError = [&](const std::string& name, const std::string& body, const std::string& what) {
+    const std::string path = dir + "/" + name + ".csv";
+    writeFile(path, body);
+    try {
+      const IdentificationSettings st;
+      identifyInertia(model, readIdentificationLogs({path}, model, st, 0), st);
+      ADD_FAILURE() << "no error for " << name;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  };
+  auto replaceAll = [](std::string s, const std::string& from, const std::string& to) {
+    for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+    return s;
+  };
+  expectError("other_robot", replaceAll(text, "f_cable", "f_Cable"), "no column f_cable1: not a log of model BMArm");
+  expectError("no_tensions", replaceAll(text, "tm_cable", "tx_cable"), "no column tm_cable1: identification needs the measured tensions");
+  std::stringstream in(text);
+  std::string line, shortLog, still;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) lines.push_back(line);
+  for (size_t i = 0; i < 12; ++i) shortLog += lines[i] + "\n";
+  expectError("too_few", shortLog, "too few samples");
+  // No excitation: every row at the same pose (the estimate columns of row 2 throughout).
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(lines[0]);
+    std::string c;
+    while (std::getline(ss, c, ',')) header.push_back(c);
+  }
+  auto cellsOf = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    std::string c;
+    while (std::getline(ss, c, ',')) out.push_back(c);
+    if (!l.empty() && l.back() == ',') out.emplace_back();
+    return out;
+  };
+  const std::vector<std::string> pose = cellsOf(lines[2]);
+  still = lines[0] + "\n";
+  for (size_t i = 1; i < lines.size(); ++i) {
+    std::vector<std::string> cells = cellsOf(lines[i]);
+    for (size_t j = 0; j < header.size(); ++j)
+      if (header[j].rfind("qest", 0) == 0) cells[j] = pose[j];
+    for (size_t j = 0; j < cells.size(); ++j) still += (j ? "," : "") + cells[j];
+    still += "\n";
+  }
+  expectError("still", still, "no excitation");
 }

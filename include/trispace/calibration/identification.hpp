@@ -51,7 +51,7 @@ struct IdentificationSamples {
 };
 
 struct IdentificationSettings {
-  int window = 21;        // samples of the Savitzky-Golay window (odd)
+  int window = 11;        // samples of the Savitzky-Golay window (odd)
   int order = 3;          // its polynomial order
   // A combination is held (unidentifiable) when its singular value, in the column-scaled
   // regressor, is below relativeRank times the largest, or when the data fix it no better than
@@ -59,7 +59,7 @@ struct IdentificationSettings {
   double relativeRank = 1e-4;
   double maxRelativeSigma = 0.05;
   int covarianceBatch = 1;   // windows per batch of the cluster-robust covariance
-  int maxIterations = 100;
+  int maxIterations = 1000;
   double tolerance = 1e-12;  // relative change of the cost that ends the iterations
 };
 
