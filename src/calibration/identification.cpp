@@ -285,9 +285,11 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   Eigen::HouseholderQR<MatX> qr(A);
   const MatX R = qr.matrixQR().topRows(P).triangularView<Eigen::Upper>();
   const VecX c = (qr.householderQ().transpose() * b).head(P);
-  // The held combinations: a prior term as stiff as the best-fixed direction, so they stay at
-  // the prior (to round-off) while the identified ones follow the data.
-  const double wPrior = sv[0];
+  // The held combinations: a prior term, settings.heldWeight times the weakest identified
+  // direction's singular value. Where the prior's held values and the data's identified ones
+  // make a physical whole, they stay at the prior; where not, the held ones give way first (the
+  // data do not see them), rather than the constraint pulling the identified ones off the data.
+  const double wPrior = settings.heldWeight * sv[id.back()];
   const VecX s0 = pi0.cwiseQuotient(res.scale);
   auto residual = [&](const VecX& theta, VecX& r) {
     VecX pi(P);
@@ -400,6 +402,7 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
     bp.singularValue = sv[i] / sv[0];
     bp.prior = bp.vector.dot(s0);
     bp.estimate = bp.vector.dot(s);
+    bp.unconstrained = bp.vector.dot(sls);
     bp.sigma = std::sqrt(res.varianceFactor) / sv[i];  // held: what white residuals would give
     const auto at = std::find(id.begin(), id.end(), i);
     const bool isId = at != id.end();

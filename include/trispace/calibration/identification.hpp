@@ -58,6 +58,9 @@ struct IdentificationSettings {
   // maxRelativeSigma (one standard deviation, relative to the parameter scale).
   double relativeRank = 1e-4;
   double maxRelativeSigma = 0.05;
+  // The held combinations' prior term, relative to the weakest identified singular value
+  // (docs/calibration.md: with 1e3, the physical constraint pulled a fixed combination 8 sigma off).
+  double heldWeight = 1e-2;
   int covarianceBatch = 1;   // windows per batch of the cluster-robust covariance
   int maxIterations = 1000;
   double tolerance = 1e-12;  // relative change of the cost that ends the iterations
@@ -74,6 +77,7 @@ struct BaseParameter {  // an identified combination: value = vector . (pi / sca
   VecX vector;          // unit, over the scaled parameters
   double singularValue = 0.0;  // relative to the largest
   double prior = 0.0, estimate = 0.0, sigma = 0.0;
+  double unconstrained = 0.0;  // the least-squares value before the physical-consistency constraint
 };
 
 struct IdentificationResult {
