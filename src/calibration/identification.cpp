@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -274,9 +275,48 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
     const bool ok = sv[i] > settings.relativeRank * sv[0] && 1.0 / sv[i] < settings.maxRelativeSigma;
     (ok ? id : held).push_back(i);
   }
+  // The cluster-robust covariance of the combinations in Vid (columns) given residuals r: the
+  // residuals are not independent from sample to sample (the differentiation window smooths
+  // them, and the arm's motion errors last longer), so not (V^T A^T A V)^-1 but the sandwich
+  // H^-1 (sum_b g_b g_b^T) H^-1 over contiguous batches of settings.covarianceBatch windows,
+  // g_b = (A V)_b^T r_b.
+  const Eigen::Index batch = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(settings.covarianceBatch) * settings.window);
+  const int batches = static_cast<int>((N + batch - 1) / batch);
+  auto robustCovariance = [&](const MatX& AV, const VecX& rw) {
+    const Eigen::Index k = AV.cols();
+    const MatX Hinv = (AV.transpose() * AV).ldlt().solve(MatX::Identity(k, k));
+    MatX meat = MatX::Zero(k, k);
+    for (Eigen::Index k0 = 0; k0 < N; k0 += batch) {
+      const Eigen::Index rows = std::min(batch, N - k0) * n;
+      const VecX g = AV.middleRows(k0 * n, rows).transpose() * rw.segment(k0 * n, rows);
+      meat += g * g.transpose();
+    }
+    return MatX(Hinv * meat * Hinv * (static_cast<double>(batches) / std::max(1, batches - 1)));
+  };
+  const VecX s0 = pi0.cwiseQuotient(res.scale);
+  // The white-noise sigma 1/s chooses a first set; then every combination whose robust sigma at
+  // the least-squares solution (held at the prior) exceeds maxRelativeSigma is held too, until
+  // none does.
+  for (int pass = 0; pass < P && !id.empty(); ++pass) {
+    MatX Vp(P, static_cast<Eigen::Index>(id.size()));
+    for (size_t i = 0; i < id.size(); ++i) Vp.col(static_cast<Eigen::Index>(i)) = V.col(id[i]);
+    const MatX AVp = A * Vp;
+    const VecX z = (AVp.transpose() * AVp).ldlt().solve(AVp.transpose() * (b - A * s0));
+    const MatX cz = robustCovariance(AVp, A * (s0 + Vp * z) - b);
+    std::vector<int> keep;
+    for (size_t i = 0; i < id.size(); ++i)
+      (std::sqrt(cz(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))) < settings.maxRelativeSigma ? keep : held).push_back(id[i]);
+    if (keep.size() == id.size()) break;
+    id = keep;
+  }
+  std::sort(held.begin(), held.end());
   if (id.empty())
     throw ConfigError("identify: no excitation: no combination of the inertial parameters is fixed to " +
-                      std::to_string(settings.maxRelativeSigma * 100.0) + " % by these samples");
+                      std::to_string(settings.maxRelativeSigma * 100.0) + " % of its scale by these samples");
+  if (batches < 2 * static_cast<int>(id.size()))
+    throw ConfigError("identify: too few samples for the covariance: " + std::to_string(batches) + " batches of " +
+                      std::to_string(batch) + " samples for " + std::to_string(id.size()) +
+                      " identified combinations (at least " + std::to_string(2 * id.size()) + ")");
   const int K = static_cast<int>(id.size());
   MatX Vid(P, K), Vh(P, P - K);
   for (int i = 0; i < K; ++i) Vid.col(i) = V.col(id[static_cast<size_t>(i)]);
@@ -290,7 +330,6 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   // make a physical whole, they stay at the prior; where not, the held ones give way first (the
   // data do not see them), rather than the constraint pulling the identified ones off the data.
   const double wPrior = settings.heldWeight * sv[id.back()];
-  const VecX s0 = pi0.cwiseQuotient(res.scale);
   auto residual = [&](const VecX& theta, VecX& r) {
     VecX pi(P);
     for (int k = 0; k < L; ++k) fromLogCholesky(theta.segment<kP>(kP * k), pi.segment<kP>(kP * k));
@@ -364,25 +403,8 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   // Variance factor: the whitened residuals' variance, over N n - K degrees of freedom.
   const VecX rw = A * pi.cwiseQuotient(res.scale) - b;
   res.varianceFactor = rw.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, N * n - K));
-  // Covariance of the identified combinations. The residuals are not independent from sample
-  // to sample: the differentiation window smooths them, and the arm's motion errors last longer.
-  // So not s^2 (V^T A^T A V)^-1 but the cluster-robust (sandwich) form over contiguous batches
-  // of settings.covarianceBatch windows: H^-1 (sum_b g_b g_b^T) H^-1, g_b = (A V)_b^T r_b.
-  const MatX H = AV.transpose() * AV;
-  const MatX Hinv = H.ldlt().solve(MatX::Identity(K, K));
-  const Eigen::Index batch = std::max<Eigen::Index>(1, static_cast<Eigen::Index>(settings.covarianceBatch) * settings.window);
-  MatX meat = MatX::Zero(K, K);
-  int batches = 0;
-  for (Eigen::Index k0 = 0; k0 < N; k0 += batch, ++batches) {
-    const Eigen::Index rows = std::min(batch, N - k0) * n;
-    const VecX g = AV.middleRows(k0 * n, rows).transpose() * rw.segment(k0 * n, rows);
-    meat += g * g.transpose();
-  }
-  if (batches < 2 * K)
-    throw ConfigError("identify: too few samples for the covariance: " + std::to_string(batches) + " batches of " +
-                      std::to_string(batch) + " samples for " + std::to_string(K) + " identified combinations (at least " +
-                      std::to_string(2 * K) + ")");
-  const MatX covZ = Hinv * meat * Hinv * (static_cast<double>(batches) / (batches - 1));
+  // Covariance of the identified combinations, cluster-robust, at the solution.
+  const MatX covZ = robustCovariance(AV, rw);
   res.covariance = res.scale.asDiagonal() * (Vid * covZ * Vid.transpose()) * res.scale.asDiagonal();
   res.baseCovariance = covZ;
   const std::vector<std::string> names = inertialParameterNames(model);
