@@ -86,5 +86,6 @@ void bindModel(py::module_& m);
 void bindTrajectories(py::module_& m);
 void bindController(py::module_& m);
 void bindExperiment(py::module_& m);
+void bindIdentification(py::module_& m);
 
 }  // namespace trispace::python

@@ -27,4 +27,5 @@ PYBIND11_MODULE(_trispace, m) {
   trispace::python::bindTrajectories(m);
   trispace::python::bindController(m);
   trispace::python::bindExperiment(m);
+  trispace::python::bindIdentification(m);
 }

@@ -32,6 +32,9 @@ from ._trispace import (  # noqa: F401
     Toroidal,
     Trajectory,
     bmarm_star,
+    identify,
+    inertial_parameters,
+    inertial_regressor,
     urdf_reader_available,
 )
 

@@ -1,0 +1,52 @@
+// Dynamic identification (docs/calibration.md, "Dynamic identification"): the regressor and
+// `identify`, as `trispace identify` does it.
+#include "common.hpp"
+#include "trispace/calibration/identification.hpp"
+#include "trispace/io/identification_io.hpp"
+#include "trispace/io/model_io.hpp"
+
+namespace trispace::python {
+
+void bindIdentification(py::module_& m) {
+  m.def(
+      "inertial_parameters", [](const ModelHandle& h) { return inertialParameters(*h.model); }, py::arg("model"),
+      R"doc(The ten standard inertial parameters of every link, link after link:
+[m, m cx, m cy, m cz, Ixx, Iyy, Izz, Ixy, Ixz, Iyz], the inertia about the link origin in the
+link frame (tensor entries).)doc");
+  m.def(
+      "inertial_regressor",
+      [](const ModelHandle& h, py::handle q, py::handle qdot, py::handle qdd) {
+        const Model& model = *h.model;
+        const VecX vq = toVector(q, "q", model.n), vqd = toVector(qdot, "qdot", model.n),
+                   vqdd = toVector(qdd, "qdd", model.n);
+        MatX Y;
+        inertialRegressor(model, *h.data, vq, vqd, vqdd, Y);
+        return Y;
+      },
+      py::arg("model"), py::arg("q"), py::arg("qdot"), py::arg("qdd"),
+      R"doc(Y (n x 10 links) with M qdd + C + G = Y @ inertial_parameters(model) at (q, qdot, qdd).)doc");
+  m.def(
+      "identify",
+      [](const std::vector<std::string>& logs, const ModelHandle& h, const std::string& output, int window, int order,
+         double maxSigma, int maxSamples) {
+        IdentificationSettings settings;
+        settings.window = window;
+        settings.order = order;
+        settings.maxRelativeSigma = maxSigma;
+        const IdentificationSamples samples = readIdentificationLogs(logs, *h.model, settings, maxSamples);
+        const IdentificationResult result = identifyInertia(*h.model, samples, settings);
+        if (!output.empty()) saveModelYaml(result.model, output);
+        py::dict out = fromJson(identificationJson(*h.model, result));
+        out["model"] = std::make_shared<ModelHandle>(std::make_shared<const Model>(result.model));
+        return out;
+      },
+      py::arg("logs"), py::arg("model"), py::arg("output") = "", py::arg("window") = 11, py::arg("order") = 3,
+      py::arg("max_sigma") = 0.05, py::arg("max_samples") = 0,
+      R"doc(Dynamic identification from log.csv files with measured tensions (tm_<cable>), as
+`trispace identify` does it: returns the report (the JSON of --report, as a dict) with the
+corrected Model under "model"; writes the corrected model's YAML to `output` when given.
+Raises ConfigError naming the file and the problem (another robot's log, no load cells, too few
+samples, no excitation).)doc");
+}
+
+}  // namespace trispace::python
