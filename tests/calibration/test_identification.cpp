@@ -120,7 +120,9 @@ const Recovery& recovery() {
   static const Recovery r = [] {
     Recovery out{loadExperiment(paths::sourceDir() + kExperiment, {}), Model{}, "", {}};
     out.truth = robotTruthModel(*out.ex.model, out.ex.plant, out.ex.robot.mismatch);
-    out.log = runLogged(out.ex, "recovery");
+    // A folder per test: ctest runs each test in its own process, at once, and two sharing one
+    // folder had one read a log the other was writing.
+    out.log = runLogged(out.ex, std::string("recovery_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const IdentificationSettings st;
     out.result = identifyInertia(*out.ex.model, readIdentificationLogs({out.log}, *out.ex.model, st, 0), st);
     return out;

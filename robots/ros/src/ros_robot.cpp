@@ -148,6 +148,8 @@ struct RosRobot::Impl {
   std::vector<std::string> dofNames;
   VecX jointsLatest;
   bool haveJoints = false;
+  double jointsStamp = 0.0;  // the robot's stamp of jointsLatest
+  static constexpr double kJointPairing = 1.5e-3;  // s: a robot tick (1 kHz) and a half
   VecX mocapLatest;
   bool mocapFresh = false;
   double mocapStamp = 0.0, mocapArrival = 0.0;
@@ -183,6 +185,7 @@ struct RosRobot::Impl {
     sample.tensions.setConstant(std::numeric_limits<double>::quiet_NaN());
     if (sample.hasTensions) rosByName(cableNames, msg->name, msg->effort, sample.tensions);
     const double stamp = msg->header.stamp.toSec();
+    const bool stamped = stamp > 0.0;
     sample.active = activeLatest;
     sample.activeStamp = activeStamp;
     sample.arrival = arrival;
@@ -190,10 +193,15 @@ struct RosRobot::Impl {
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
                                                    // (no stamp: the raw arrival, converted in next())
     sample.sequence = ++sequence;
-    sample.hasJoints = haveJoints;
-    sample.joints = jointsLatest;
+    // The arm's encoders come on their own topic: they go with this sample only when they were
+    // read within a tick of it (by the stamps), since encoders fused with lengths read at another
+    // time put the motion between them into the estimate (through ROS under load, joint_states
+    // lagging cable_states made the fused estimate three times worse than the lengths alone).
+    const bool paired = !stamped || std::abs(jointsStamp - stamp) <= kJointPairing;
+    sample.hasJoints = haveJoints && paired;
+    if (paired) sample.joints = jointsLatest;
+    else sample.joints.setConstant(std::numeric_limits<double>::quiet_NaN());
     // A frame without a stamp of its own is as old as the cable sample it comes with.
-    const bool stamped = stamp > 0.0;
     sample.hasMocap = mocapFresh;
     if (mocapFresh) {
       sample.mocap = mocapLatest;
@@ -218,6 +226,7 @@ struct RosRobot::Impl {
     jointsLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
     if (!msg->name.empty()) rosByName(dofNames, msg->name, msg->position, jointsLatest);
     haveJoints = !msg->name.empty();
+    jointsStamp = msg->header.stamp.toSec();
   }
 
   void onMocap(const geometry_msgs::PoseStamped::ConstPtr& msg) {
