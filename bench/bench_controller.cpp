@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "recorded_runs.hpp"
+#include "step_times.hpp"
 
 namespace {
 
@@ -50,12 +51,7 @@ void controlStep(benchmark::State& state, const Replay* replay) {
     benchmark::DoNotOptimize(out.a.data());
     k = k + 1 == steps ? 0 : k + 1;
   }
-  std::sort(times.begin(), times.end());
-  if (!times.empty()) {
-    state.counters["p50_us"] = times[times.size() / 2];
-    state.counters["p99_us"] = times[static_cast<size_t>(0.99 * static_cast<double>(times.size() - 1))];
-    state.counters["max_us"] = times.back();
-  }
+  bench::setPercentileCounters(state, times);
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["mismatch"] = static_cast<double>(mismatch);
 }

@@ -19,6 +19,7 @@
 #include <memory>
 
 #include "recorded_runs.hpp"
+#include "step_times.hpp"
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/simulation.hpp"
 
@@ -88,12 +89,7 @@ void estimate(benchmark::State& state, const Samples* samples, EstimatorType typ
     benchmark::DoNotOptimize(estimator.q().data());
     k = k + 1 == n ? 0 : k + 1;
   }
-  std::sort(times.begin(), times.end());
-  if (!times.empty()) {
-    state.counters["p50_us"] = times[times.size() / 2];
-    state.counters["p99_us"] = times[static_cast<size_t>(0.99 * static_cast<double>(times.size() - 1))];
-    state.counters["max_us"] = times.back();
-  }
+  bench::setPercentileCounters(state, times);
   state.counters["samples"] = static_cast<double>(n);
   state.counters["failed"] = static_cast<double>(failed);
 }

@@ -5,31 +5,15 @@
 #include <limits>
 #include <sstream>
 
+#include "csv_cells.hpp"
 #include "trispace/base/errors.hpp"
 
 namespace trispace {
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-double parseCell(const std::string& text, const std::string& file, int line, const std::string& column) {
-  if (text.empty() || text == "nan" || text == "-nan") return std::numeric_limits<double>::quiet_NaN();
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
-  throw ConfigError(SourceLocation{file, line, 0, column}, "expected a number, got '" + text + "'");
-}
+using csv::parseCell;
+using csv::splitCsv;
 
 void readOne(const std::string& path, const Model& model, const IdentificationSettings& settings,
              IdentificationSamples& out) {
