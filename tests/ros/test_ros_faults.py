@@ -168,7 +168,11 @@ def test_robot_frozen(ros_env, tmp_path):
     dds = TRANSPORT == "ros2"
     check("robot frozen (SIGSTOP)", result, silent, limit + 2, robot_alive=not dds, silence=True)
     summary, stats = result[2], result[4]
-    assert summary["safe_stop"]["periods_after_last_feedback"] > limit
+    # Not stopped early. periods_after_last_feedback counts from the last sample's arrival, while the
+    # runner may stop on its stamp (the robot's stamps lag: stamp plus the quickest transport seen,
+    # docs/online.md), which comes sooner by that sample's transport delay beyond the quickest: in
+    # a sanitized CI run 250.4 ms by the stamp were 24.98 periods by the arrival. A period covers it.
+    assert summary["safe_stop"]["periods_after_last_feedback"] > limit - 1
     if dds:
         assert stats is not None and stats["holds"] >= 1 and stats["command_timeouts"] >= 1, stats
 
