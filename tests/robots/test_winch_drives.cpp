@@ -199,15 +199,19 @@ TEST(WinchDrives, SofterCablesReachTheWinchEncoders) { expectReachesTheEncoders(
 // 28.877 um [28.868, 28.882], on 28.885 [28.876, 28.892]): this test failed, and was disabled.
 TEST(WinchDrives, RoutingFrictionReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[1]); }
 
-TEST(WinchDrives, FirstOrderWinchIsBlindToEachEffect) {
-  // The same runs on the first-order winch (bmarm_helix.yaml): its encoders see only the
-  // commands, so the assertion above fails there; the errors are the same with and without.
-  for (const Effect& e : effects()) {
-    const Spread without = overSeeds(helix(kFirstOrder, e.without)), with = overSeeds(helix(kFirstOrder, e.with));
-    report(e.name, without, with);
-    EXPECT_FALSE(separated(without, with)) << e.name;
-  }
+// The same runs on the first-order winch (bmarm_helix.yaml): its encoders see only the
+// commands, so the assertion above fails there; the errors are the same with and without. One
+// test per effect, so that ctest runs them side by side (the three took 362 s in one sanitized test).
+namespace {
+void expectBlind(const Effect& e) {
+  const Spread without = overSeeds(helix(kFirstOrder, e.without)), with = overSeeds(helix(kFirstOrder, e.with));
+  report(e.name, without, with);
+  EXPECT_FALSE(separated(without, with)) << e.name;
 }
+}  // namespace
+TEST(WinchDrives, FirstOrderWinchIsBlindToAHeavierArm) { expectBlind(effects()[0]); }
+TEST(WinchDrives, FirstOrderWinchIsBlindToRoutingFriction) { expectBlind(effects()[1]); }
+TEST(WinchDrives, FirstOrderWinchIsBlindToSofterCables) { expectBlind(effects()[2]); }
 
 namespace {
 // A closed-loop run of the helix that keeps each command with the robot's time it was sent at
