@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "logged_run.hpp"
 #include "support/files_and_cli.hpp"
 #include "trispace/calibration/calibration.hpp"
 #include "trispace/io/calibration_io.hpp"
@@ -25,20 +26,6 @@ using namespace trispace::test;
 namespace {
 
 const std::string kExperiment = "/experiments/calibration/bmarm_calibration.yaml";
-
-// Runs the experiment on the simulated robot (run --robot sim) and writes its log.csv.
-std::string runLogged(const Experiment& ex, const std::string& name) {
-  const std::string path = scratchDir("calibration_" + name) + "/log.csv";
-  SimulatedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
-  robot.reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
-  OnlineSettings s;
-  s.realtime = false;
-  s.simulation = &robot;
-  CsvLogWriter log(path, ex, true);
-  OnlineRunner runner(ex, robot, s);
-  runner.run(ex.theta0, &log);
-  return path;
-}
 
 // The true value of every parameter (attachments from the robot's truth model; its encoders
 // have no homing offset).
@@ -64,7 +51,7 @@ VecX estimateOf(const std::vector<CalibrationParameter>& params) {
 // encoder's resolution), not the controller's model; mocap_ is the true tip plus its noise.
 TEST(Logs, MeasuredLengthsAreTheEncodersQuantisedReadings) {
   const Experiment ex = loadExperiment(paths::sourceDir() + kExperiment, {"duration=1"});
-  const std::string path = runLogged(ex, "columns");
+  const std::string path = runLogged(ex, "calibration_columns");
   const Model truth = robotTruthModel(*ex.model, ex.plant, ex.robot.mismatch);
   const CalibrationSamples s = readCalibrationLogs({path}, *ex.model, 0);
   ASSERT_GT(s.lengths.rows(), 50);
@@ -140,7 +127,7 @@ Recovery recover(bool mocap, const std::string& offset = "0.001") {
   const Experiment ex = loadExperiment(paths::sourceDir() + kExperiment, {"robot.mismatch.attachment_offset=" + offset});
   // A folder per case: ctest runs the cases as separate processes at once, and scratchDir
   // empties the folder it is given (one shared folder had a case read a log another was writing).
-  const std::string path = runLogged(ex, std::string(mocap ? "recovery_mocap_" : "recovery_self_") + offset);
+  const std::string path = runLogged(ex, "calibration_" + std::string(mocap ? "recovery_mocap_" : "recovery_self_") + offset);
   const Model truth = robotTruthModel(*ex.model, ex.plant, ex.robot.mismatch);
   CalibrationSettings settings;
   settings.useMocap = mocap;
@@ -244,7 +231,7 @@ TEST(Recovery, SelfCalibrationHoldsTheGaugeAndRecoversTheRestWithinTheirCovarian
 // Bad input: each a ConfigError that names the file (and line) and the problem.
 TEST(BadInput, ErrorsNameTheFileAndTheProblem) {
   const Experiment ex = loadExperiment(paths::sourceDir() + kExperiment, {"duration=0.5"});
-  const std::string good = runLogged(ex, "bad");
+  const std::string good = runLogged(ex, "calibration_bad");
   const std::string dir = scratchDir("calibration_bad_files");
   const std::string text = readFile(good);
   auto expectError = [&](const std::string& path, const std::string& what, int maxSamples = 400) {

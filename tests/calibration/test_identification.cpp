@@ -9,6 +9,7 @@
 #include <sstream>
 #include <cstdlib>
 
+#include "logged_run.hpp"
 #include "support/files_and_cli.hpp"
 #include "trispace/calibration/identification.hpp"
 #include "trispace/dynamics/dynamics.hpp"
@@ -26,19 +27,6 @@ using namespace trispace::test;
 namespace {
 
 const std::string kExperiment = "/experiments/calibration/bmarm_identification.yaml";
-
-std::string runLogged(const Experiment& ex, const std::string& name) {
-  const std::string path = scratchDir("identification_" + name) + "/log.csv";
-  SimulatedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
-  robot.reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
-  OnlineSettings s;
-  s.realtime = false;
-  s.simulation = &robot;
-  CsvLogWriter log(path, ex, true);
-  OnlineRunner runner(ex, robot, s);
-  runner.run(ex.theta0, &log);
-  return path;
-}
 
 VecX randomIn(const VecX& lo, const VecX& hi, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -122,7 +110,7 @@ const Recovery& recovery() {
     out.truth = robotTruthModel(*out.ex.model, out.ex.plant, out.ex.robot.mismatch);
     // A folder per test: ctest runs each test in its own process, at once, and two sharing one
     // folder had one read a log the other was writing.
-    out.log = runLogged(out.ex, std::string("recovery_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    out.log = runLogged(out.ex, std::string("identification_recovery_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     const IdentificationSettings st;
     out.result = identifyInertia(*out.ex.model, readIdentificationLogs({out.log}, *out.ex.model, st, 0), st);
     return out;
