@@ -199,14 +199,17 @@ TEST(WinchDrives, SofterCablesReachTheWinchEncoders) { expectReachesTheEncoders(
 // 28.877 um [28.868, 28.882], on 28.885 [28.876, 28.892]): this test failed, and was disabled.
 TEST(WinchDrives, RoutingFrictionReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[1]); }
 
-// The same runs on the first-order winch (bmarm_helix.yaml): its encoders see only the
-// commands, so the assertion above fails there; the errors are the same with and without. One
-// test per effect, so that ctest runs them side by side (the three took 362 s in one sanitized test).
+// The same run on the first-order winch (bmarm_helix.yaml): its encoders see only the commands,
+// and the commands only the encoders, so the closed loop cannot tell the arm's effects apart: the
+// winch tracking error is the same with and without, to round-off, on one seed (the assertion
+// above needs four seeds' spread; this one needs none, and a leak of any effect into the winch
+// would fail it). One seed's pair of runs, not four: the three took 362 s in one sanitized test.
 namespace {
 void expectBlind(const Effect& e) {
-  const Spread without = overSeeds(helix(kFirstOrder, e.without)), with = overSeeds(helix(kFirstOrder, e.with));
-  report(e.name, without, with);
-  EXPECT_FALSE(separated(without, with)) << e.name;
+  const double without = trackingError(helix(kFirstOrder, e.without), 1),
+               with = trackingError(helix(kFirstOrder, e.with), 1);
+  std::printf("%s: without %.6f um, with %.6f um\n", e.name, without * 1e6, with * 1e6);
+  EXPECT_NEAR(with, without, 1e-9 * without) << e.name;
 }
 }  // namespace
 TEST(WinchDrives, FirstOrderWinchIsBlindToAHeavierArm) { expectBlind(effects()[0]); }
