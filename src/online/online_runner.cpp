@@ -207,6 +207,7 @@ class OnlineRunner::Loop {
       mocapGap_ = true;
     }
     if (hasGyroPending_) ++result_.feedback.imuFused;
+    if (f.hasJoints && fusesJoints_) ++result_.feedback.jointsFused;
     hasMocapPending_ = hasGyroPending_ = false;
     const bool converged = estimator.estimate(f.lengths, f.active, dt, arm);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
@@ -396,6 +397,7 @@ class OnlineRunner::Loop {
   // Whether the estimator takes frames and readings (the Kalman filter given them): only then are
   // they judged and counted.
   const bool fusesMocap_ = step_.estimator().kalman() && step_.estimator().kalman()->armSensing().mocap;
+  const bool fusesJoints_ = step_.estimator().kalman() && !step_.estimator().kalman()->armSensing().jointDofs.empty();
   const bool fusesImu_ = step_.estimator().kalman() && step_.estimator().kalman()->armSensing().imuLink >= 0;
   Seconds mocapPendingStamp_ = kNoTime, lastMocapStamp_ = kNoTime;
   Command command_;

@@ -53,6 +53,7 @@ struct FeedbackStats {
   std::array<long long, kFeedbackVerdicts> rejectedBy{};   // per verdict (Valid's stays 0)
   // The arm's sensors (judged apart from the lengths: none of these stops the run).
   long long mocapFused = 0, imuFused = 0;  // frames and readings handed to the estimator
+  long long jointsFused = 0;  // samples whose arm encoders were handed to it (read with the lengths)
   long long mocapStale = 0, imuStale = 0;  // not fused: older than watchdog.armMaxAge, or not finite
   int mocapGaps = 0;  // times the newest fused frame became older than armMaxAge (a dropout or lag)
 };

@@ -149,7 +149,18 @@ struct RosRobot::Impl {
   VecX jointsLatest;
   bool haveJoints = false;
   double jointsStamp = 0.0;  // the robot's stamp of jointsLatest
-  static constexpr double kJointPairing = 1.5e-3;  // s: a robot tick (1 kHz) and a half
+  // Joints and cables read together carry the same stamp; 0.1 ms allows a driver's rounding, not
+  // a tick (at 1 kHz) between them.
+  static constexpr double kJointPairing = 1e-4;  // s
+  // ROS 1 keeps no order between topics: the joint_states of a tick mostly arrive after its
+  // cable_states (measured through the virtual robot, which publishes the joints first: 3200 of
+  // 3270 cable samples found the previous tick's joints newest). A cable sample whose joints have
+  // not arrived is therefore held, claimed and not committed, until joint_states of its stamp
+  // comes (tens of microseconds) or the next cable sample does (it then goes without the arm's
+  // encoders, with the newest active joints). Held only while the joints keep pace with the
+  // cables (the previous sample found its own), so a robot that sends them slower is not delayed.
+  Feedback* pending = nullptr;
+  double lastCableStamp = 0.0;
   VecX mocapLatest;
   bool mocapFresh = false;
   double mocapStamp = 0.0, mocapArrival = 0.0;
@@ -174,6 +185,10 @@ struct RosRobot::Impl {
 
   void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
     const Seconds arrival = monotonicNow();  // raw: converted to the runner's clock in next()
+    if (pending) {  // its joints never came
+      pending = nullptr;
+      feedback.commit();
+    }
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
     Feedback& sample = *slot;
@@ -186,21 +201,17 @@ struct RosRobot::Impl {
     if (sample.hasTensions) rosByName(cableNames, msg->name, msg->effort, sample.tensions);
     const double stamp = msg->header.stamp.toSec();
     const bool stamped = stamp > 0.0;
-    sample.active = activeLatest;
-    sample.activeStamp = activeStamp;
     sample.arrival = arrival;
     sample.sourceStamp = stamp;
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
                                                    // (no stamp: the raw arrival, converted in next())
     sample.sequence = ++sequence;
-    // The arm's encoders come on their own topic: they go with this sample only when they were
-    // read within a tick of it (by the stamps), since encoders fused with lengths read at another
-    // time put the motion between them into the estimate (through ROS under load, joint_states
-    // lagging cable_states made the fused estimate three times worse than the lengths alone).
-    const bool paired = !stamped || std::abs(jointsStamp - stamp) <= kJointPairing;
-    sample.hasJoints = haveJoints && paired;
-    if (paired) sample.joints = jointsLatest;
-    else sample.joints.setConstant(std::numeric_limits<double>::quiet_NaN());
+    // The joints come on their own topic: the arm's encoders go with this sample only when read
+    // with it (by the stamps), since encoders fused with lengths read a tick apart put the arm's
+    // motion in that tick into the estimate.
+    const bool jointsKeepPace = haveJoints && std::abs(jointsStamp - lastCableStamp) <= kJointPairing;
+    lastCableStamp = stamp;
+    const bool paired = attachJoints(sample);
     // A frame without a stamp of its own is as old as the cable sample it comes with.
     sample.hasMocap = mocapFresh;
     if (mocapFresh) {
@@ -215,7 +226,21 @@ struct RosRobot::Impl {
       sample.imuStamp = stamped ? (imuStamp > 0.0 ? imuStamp : stamp) : imuArrival;
       imuFresh = false;
     }
-    feedback.commit();
+    if (stamped && !paired && jointsKeepPace && jointsStamp < stamp) pending = slot;
+    else feedback.commit();
+  }
+
+  // The newest joints into the sample: the active joints always (the newest the robot sent), the
+  // arm's encoders only when read with it (or when the cable samples are unstamped). Returns
+  // whether they were.
+  bool attachJoints(Feedback& sample) {
+    sample.active = activeLatest;
+    sample.activeStamp = activeStamp;
+    const bool paired = !(sample.sourceStamp > 0.0) || std::abs(jointsStamp - sample.sourceStamp) <= kJointPairing;
+    sample.hasJoints = haveJoints && paired;
+    if (paired) sample.joints = jointsLatest;
+    else sample.joints.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return haveJoints && paired;
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -227,6 +252,10 @@ struct RosRobot::Impl {
     if (!msg->name.empty()) rosByName(dofNames, msg->name, msg->position, jointsLatest);
     haveJoints = !msg->name.empty();
     jointsStamp = msg->header.stamp.toSec();
+    if (pending && attachJoints(*pending)) {
+      pending = nullptr;
+      feedback.commit();
+    }
   }
 
   void onMocap(const geometry_msgs::PoseStamped::ConstPtr& msg) {
