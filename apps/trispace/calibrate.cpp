@@ -14,10 +14,7 @@ namespace trispace::cli {
 
 namespace {
 
-struct CalibrateOptions {
-  std::vector<std::string> logs;
-  std::string model, output, report;
-  ModelOptions modelOptions;
+struct CalibrateOptions : ModelFitOptions {
   std::string params = "attachments,offsets";
   bool noMocap = false;
   int maxSamples = 400;
@@ -54,11 +51,7 @@ void registerCalibrate(CLI::App& app) {
   auto opts = std::make_shared<CalibrateOptions>();
   auto* cmd = app.add_subcommand("calibrate", "Kinematic calibration from logged runs: attachment points and cable "
                                               "length offsets by robust least squares (docs/calibration.md)");
-  cmd->add_option("logs", opts->logs, "log.csv files of `simulate` or `run` (with lm_<cable> columns)")->required();
-  cmd->add_option("--model", opts->model, "The model the logs were run with (YAML or CASPR directory)")->required();
-  addModelOptions(cmd, opts->modelOptions);
-  cmd->add_option("-o,--output", opts->output, "The corrected model (YAML)")->required();
-  cmd->add_option("--report", opts->report, "The JSON report (default: the output with .json)");
+  addModelFitOptions(cmd, *opts, "log.csv files of `simulate` or `run` (with lm_<cable> columns)");
   cmd->add_option("--params", opts->params, "What to estimate: attachments, offsets, or both comma-separated")
       ->capture_default_str();
   cmd->add_flag("--no-mocap", opts->noMocap, "Ignore the mocap columns (self-calibration from the cables alone)");
@@ -98,16 +91,7 @@ void registerCalibrate(CLI::App& app) {
     const CalibrationSamples samples = readCalibrationLogs(opts->logs, model, opts->maxSamples);
     const CalibrationResult result = calibrate(model, samples, settings);
     printReport(model, result);
-    saveModelYaml(result.model, opts->output);
-    std::string report = opts->report;
-    if (report.empty()) {
-      const auto dot = opts->output.rfind('.');
-      report = (dot == std::string::npos ? opts->output : opts->output.substr(0, dot)) + ".json";
-    }
-    std::ofstream out(report);
-    if (!out) throw ConfigError(SourceLocation{report, 0, 0, ""}, "cannot write file");
-    out << std::setprecision(12) << calibrationJson(model, result).dump(2) << "\n";
-    std::cout << "wrote " << opts->output << " and " << report << "\n";
+    writeModelFit(*opts, result.model, calibrationJson(model, result));
   });
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -14,6 +17,27 @@ void addOutputDirectoryOption(CLI::App* cmd, std::string& output, const std::str
 
 void addOverridesOption(CLI::App* cmd, std::vector<std::string>& overrides, const std::string& what) {
   cmd->add_option("--set", overrides, "Override " + what + ": key.path=value (repeatable)");
+}
+
+void addModelFitOptions(CLI::App* cmd, ModelFitOptions& options, const std::string& logsHelp) {
+  cmd->add_option("logs", options.logs, logsHelp)->required();
+  cmd->add_option("--model", options.model, "The model the logs were run with (YAML or CASPR directory)")->required();
+  addModelOptions(cmd, options.modelOptions);
+  cmd->add_option("-o,--output", options.output, "The corrected model (YAML)")->required();
+  cmd->add_option("--report", options.report, "The JSON report (default: the output with .json)");
+}
+
+void writeModelFit(const ModelFitOptions& options, const Model& corrected, const nlohmann::json& report) {
+  saveModelYaml(corrected, options.output);
+  std::string path = options.report;
+  if (path.empty()) {
+    const auto dot = options.output.rfind('.');
+    path = (dot == std::string::npos ? options.output : options.output.substr(0, dot)) + ".json";
+  }
+  std::ofstream out(path);
+  if (!out) throw ConfigError(SourceLocation{path, 0, 0, ""}, "cannot write file");
+  out << std::setprecision(12) << report.dump(2) << "\n";
+  std::cout << "wrote " << options.output << " and " << path << "\n";
 }
 
 void addQuietFlag(CLI::App* cmd, bool& quiet, const std::string& what) { cmd->add_flag("-q,--quiet", quiet, what); }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "trispace/io/model_io.hpp"
 #include "trispace/model/model.hpp"
@@ -32,6 +33,20 @@ void addQuietFlag(CLI::App* cmd, bool& quiet, const std::string& what = "No prog
 // parallel ("Threads per process").
 void addJobsOption(CLI::App* cmd, int& jobs, const std::string& what = "Parallel evaluations");
 int jobsOrDefault(int jobs);
+
+// What the commands that fit a model to logged runs (calibrate, identify) take: the logs, the
+// model they were run with, the corrected model's path and the report's.
+struct ModelFitOptions {
+  std::vector<std::string> logs;
+  std::string model, output, report;
+  ModelOptions modelOptions;
+};
+// The logs (positional; `logsHelp` says which columns they need), --model and its reading
+// options, -o/--output and --report.
+void addModelFitOptions(CLI::App* cmd, ModelFitOptions& options, const std::string& logsHelp);
+// Writes the corrected model to options.output and `report` as JSON to options.report (default:
+// the output with .json), and says so.
+void writeModelFit(const ModelFitOptions& options, const Model& corrected, const nlohmann::json& report);
 
 // "0.1,0.2,-0.3" -> vector; the option name goes into the error message.
 Eigen::VectorXd parseVectorOption(const std::string& text, const std::string& option, int expectedSize);

@@ -14,10 +14,7 @@ namespace trispace::cli {
 
 namespace {
 
-struct IdentifyOptions {
-  std::vector<std::string> logs;
-  std::string model, output, report;
-  ModelOptions modelOptions;
+struct IdentifyOptions : ModelFitOptions {
   int maxSamples = 0;
   int window = 11, order = 3;
   double maxRelativeSigma = 0.05;
@@ -47,11 +44,7 @@ void registerIdentify(CLI::App& app) {
   auto opts = std::make_shared<IdentifyOptions>();
   auto* cmd = app.add_subcommand("identify", "Dynamic identification from logged runs with load cells: the links' "
                                              "masses, centres of mass and inertias (docs/calibration.md)");
-  cmd->add_option("logs", opts->logs, "log.csv files of `simulate` or `run` (with tm_<cable> columns)")->required();
-  cmd->add_option("--model", opts->model, "The model the logs were run with (YAML or CASPR directory)")->required();
-  addModelOptions(cmd, opts->modelOptions);
-  cmd->add_option("-o,--output", opts->output, "The corrected model (YAML)")->required();
-  cmd->add_option("--report", opts->report, "The JSON report (default: the output with .json)");
+  addModelFitOptions(cmd, *opts, "log.csv files of `simulate` or `run` (with tm_<cable> columns)");
   cmd->add_option("--max-samples", opts->maxSamples, "Samples used, evenly spaced over the logs (0: all)")
       ->capture_default_str();
   cmd->add_option("--window", opts->window, "Samples of the Savitzky-Golay differentiation window (odd)")
@@ -69,16 +62,7 @@ void registerIdentify(CLI::App& app) {
     const IdentificationSamples samples = readIdentificationLogs(opts->logs, model, settings, opts->maxSamples);
     const IdentificationResult result = identifyInertia(model, samples, settings);
     printReport(model, result);
-    saveModelYaml(result.model, opts->output);
-    std::string report = opts->report;
-    if (report.empty()) {
-      const auto dot = opts->output.rfind('.');
-      report = (dot == std::string::npos ? opts->output : opts->output.substr(0, dot)) + ".json";
-    }
-    std::ofstream out(report);
-    if (!out) throw ConfigError(SourceLocation{report, 0, 0, ""}, "cannot write file");
-    out << std::setprecision(12) << identificationJson(model, result).dump(2) << "\n";
-    std::cout << "wrote " << opts->output << " and " << report << "\n";
+    writeModelFit(*opts, result.model, identificationJson(model, result));
   });
 }
 
