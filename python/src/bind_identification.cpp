@@ -1,13 +1,50 @@
-// Dynamic identification (docs/calibration.md, "Dynamic identification"): the regressor and
-// `identify`, as `trispace identify` does it.
+// Calibration from logged runs (docs/calibration.md): `calibrate` as `trispace calibrate` does
+// it, and dynamic identification, the regressor and `identify` as `trispace identify` does it.
 #include "common.hpp"
+#include "trispace/calibration/calibration.hpp"
 #include "trispace/calibration/identification.hpp"
+#include "trispace/io/calibration_io.hpp"
 #include "trispace/io/identification_io.hpp"
 #include "trispace/io/model_io.hpp"
 
 namespace trispace::python {
 
 void bindIdentification(py::module_& m) {
+  m.def(
+      "calibrate",
+      [](const std::vector<std::string>& logs, const ModelHandle& h, const std::string& output, bool attachments,
+         bool offsets, bool mocap, int maxSamples, double maxSigma, double minTension, double lengthStd,
+         double mocapStd, double buildTolerance, double homingTolerance, int considerDraws) {
+        if (!attachments && !offsets) throw ConfigError("calibrate: estimate the attachments, the offsets or both");
+        if (buildTolerance < 0 || homingTolerance < 0 || considerDraws < 0)
+          throw ConfigError("calibrate: build_tolerance, homing_tolerance and consider_draws must not be negative");
+        CalibrationSettings settings;
+        settings.attachments = attachments;
+        settings.lengthOffsets = offsets;
+        settings.useMocap = mocap;
+        settings.maxSigma = maxSigma;
+        settings.minTension = minTension;
+        settings.lengthStd = lengthStd;
+        settings.mocapStd = mocapStd;
+        settings.attachmentTolerance = buildTolerance;
+        settings.offsetTolerance = homingTolerance > 0 ? homingTolerance : buildTolerance;
+        settings.considerDraws = considerDraws;
+        const CalibrationSamples samples = readCalibrationLogs(logs, *h.model, maxSamples);
+        const CalibrationResult result = calibrate(*h.model, samples, settings);
+        if (!output.empty()) saveModelYaml(result.model, output);
+        py::dict out = fromJson(calibrationJson(*h.model, result));
+        out["model"] = std::make_shared<ModelHandle>(std::make_shared<const Model>(result.model));
+        return out;
+      },
+      py::arg("logs"), py::arg("model"), py::arg("output") = "", py::arg("attachments") = true,
+      py::arg("offsets") = true, py::arg("mocap") = true, py::arg("max_samples") = 400, py::arg("max_sigma") = 5e-4,
+      py::arg("min_tension") = 1.0, py::arg("length_std") = 0.0, py::arg("mocap_std") = 0.0,
+      py::arg("build_tolerance") = 0.0, py::arg("homing_tolerance") = 0.0, py::arg("consider_draws") = 30,
+      R"doc(Kinematic calibration from log.csv files (lm_<cable> columns, and mocap_ ones when
+there are), as `trispace calibrate` does it, with its options under their Python names
+(`mocap=False` is --no-mocap; the stds and tolerances in m, 0 for the CLI's defaults): returns
+the report (the JSON of --report, as a dict) with the corrected Model under "model"; writes the
+corrected model's YAML to `output` when given. Raises ConfigError naming the file and the problem.)doc");
   m.def(
       "inertial_parameters", [](const ModelHandle& h) { return inertialParameters(*h.model); }, py::arg("model"),
       R"doc(The ten standard inertial parameters of every link, link after link:

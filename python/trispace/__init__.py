@@ -32,6 +32,7 @@ from ._trispace import (  # noqa: F401
     Toroidal,
     Trajectory,
     bmarm_star,
+    calibrate,
     identify,
     inertial_parameters,
     inertial_regressor,
