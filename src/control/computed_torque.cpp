@@ -67,8 +67,8 @@ ComputedTorqueController::ComputedTorqueController(const Model& model, const Con
       y_(VecX::Zero(model.r)),
       v_(VecX::Zero(model.n)),
       a_(VecX::Zero(model.m + model.p)),
-      refAhead_(model.r),
-      lastFeasible_(restingActuation(model)) {
+      lastFeasible_(restingActuation(model)),
+      refAhead_(model.r) {
   if (settings.type != ControllerType::ComputedTorqueJoint && settings.type != ControllerType::ComputedTorqueOperational)
     throw ConfigError("controller: ComputedTorqueController needs a computed-torque control.type");
   ComputedTorqueSettings& ct = settings_.computedTorque;

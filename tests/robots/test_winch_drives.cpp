@@ -23,9 +23,11 @@ const std::string kDrives = "/experiments/hardware/bmarm_helix_drives.yaml";
 const std::string kFirstOrder = "/experiments/hardware/bmarm_helix.yaml";
 
 Experiment helix(const std::string& file, std::vector<std::string> extra) {
-  // 2.5 s of the helix (a quarter of it), at one fixed substep count for every variant, so that
-  // no variant differs from another by its integration (the automatic count depends on k and friction).
-  std::vector<std::string> o = {"duration=2.5", "robot.physics_rate=40000"};
+  // 2.5 s of the helix (a quarter of it), at one fixed physics rate for every variant, so that no
+  // variant differs from another by its integration (the automatic count depends on k and
+  // friction). 20 kHz: against 40 kHz the errors below moved by 0.003 um, their seeds' spread is
+  // 0.03-0.05 um, and the sanitized build took 112-138 s a test at 40 kHz.
+  std::vector<std::string> o = {"duration=2.5", "robot.physics_rate=20000"};
   o.insert(o.end(), extra.begin(), extra.end());
   return loadExperiment(paths::sourceDir() + file, o);
 }
@@ -187,16 +189,17 @@ void expectReachesTheEncoders(const Effect& e) {
 }
 }  // namespace
 
-// Measured (2026-12-20): 28.885 um [28.876, 28.892] over seeds 1-4, 29.158 [29.145, 29.165] heavy.
+// Measured (2026-12-21, 20 kHz): 23.642 um [23.628, 23.662] over seeds 1-4, 23.930 [23.891, 23.976] heavy.
 TEST(WinchDrives, AHeavierArmReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[0]); }
 
-// Measured (2026-12-20): without 10 kN/m 28.885 um, with 28.471 um [28.455, 28.479].
+// Measured (2026-12-21, 20 kHz): with 10 kN/m 23.157 um [23.144, 23.185], against 23.642.
 TEST(WinchDrives, SofterCablesReachTheWinchEncoders) { expectReachesTheEncoders(effects()[2]); }
 
 // The file's routing friction sits in the pulleys between drum and attachment (friction.side
 // drum): the drum pulls T + F reeling in. With it at the arm instead (side arm, the first slice's
 // model) the drums felt it only through the tensions and the ranges overlapped (friction off
-// 28.877 um [28.868, 28.882], on 28.885 [28.876, 28.892]): this test failed, and was disabled.
+// 28.877 um [28.868, 28.882], on 28.885 [28.876, 28.892], 2026-12-20): this test failed, and was
+// disabled. Now (2026-12-21, 20 kHz): off 23.384 um [23.361, 23.405], on 23.642 [23.628, 23.662].
 TEST(WinchDrives, RoutingFrictionReachesTheWinchEncoders) { expectReachesTheEncoders(effects()[1]); }
 
 // The same run on the first-order winch (bmarm_helix.yaml): its encoders see only the commands,
