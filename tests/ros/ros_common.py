@@ -8,6 +8,7 @@ DDS held to 127.0.0.1), the virtual robot runs with `--transport ros2` and `run`
 `--robot ros2`, and the observer of the latched safe stop is the wire test's own DDS program
 (TRISPACE_ROS2_WIRE, built from an IDL of its own). tests/ros2 and ctest's ros2.faults use this."""
 import csv
+import json
 import os
 import signal
 import socket
@@ -105,6 +106,23 @@ def stop(proc, sig=signal.SIGINT):
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+def run_star(env, out_dir):
+    """One online run of the star against a virtual robot started for it, both stopped after:
+    checks the run's exit, success, transport and error source, and returns (summary, the robot's
+    stats path)."""
+    robot, stats = start_virtual_robot(env)
+    try:
+        run = run_online(env, str(out_dir))
+        out, err = run.communicate(timeout=120)
+    finally:
+        stop(robot)
+    assert run.returncode == 0, out + err
+    summary = json.load(open(os.path.join(str(out_dir), "summary.json")))
+    assert summary["success"] and summary["robot"] == TRANSPORT, summary
+    assert summary["error_from"] == "feedback"
+    return summary, stats
 
 
 def run_online(env, out, *extra, limit=LIMIT, **popen):

@@ -14,7 +14,7 @@ import time
 
 import pytest
 
-from ros_common import CLI, LIMIT, SOURCE, STAR, TRANSPORT, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: F401
+from ros_common import CLI, LIMIT, SOURCE, STAR, TRANSPORT, read_log, ros_env, run_online, run_star, start_virtual_robot, stop  # noqa: F401
 
 
 # One star (5 s), not two. Online, row 3's manipulability K(q) comes lower than in simulate
@@ -50,16 +50,7 @@ def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
     attempts = []
     for attempt in range(3):
         out_dir = tmp_path / f"ros{attempt}"
-        robot, stats = start_virtual_robot(ros_env)
-        try:
-            run = run_online(ros_env, str(out_dir))
-            out, err = run.communicate(timeout=120)
-        finally:
-            stop(robot)
-        assert run.returncode == 0, out + err
-        summary = json.load(open(out_dir / "summary.json"))
-        assert summary["success"] and summary["robot"] == "ros"
-        assert summary["error_from"] == "feedback"
+        summary, stats = run_star(ros_env, out_dir)
         steps = summary["steps"]
         assert steps == 500
         # Periods whose own work overran (woken on time): ours to answer for. Late wake-ups and the

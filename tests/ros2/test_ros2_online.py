@@ -14,7 +14,7 @@ import sys
 import pytest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "ros"))
-from ros_common import CLI, STAR, TRANSPORT, read_log, ros_env, run_online, start_virtual_robot, stop  # noqa: E402,F401
+from ros_common import CLI, STAR, TRANSPORT, read_log, ros_env, run_online, run_star, start_virtual_robot, stop  # noqa: E402,F401
 
 assert TRANSPORT == "ros2", "run through ctest (ros2.online), which sets TRISPACE_TRANSPORT=ros2"
 
@@ -27,17 +27,8 @@ def test_star_online_over_dds(ros_env, tmp_path):
     misses = []
     for attempt in range(3):
         out_dir = tmp_path / f"ros2_{attempt}"
-        robot, stats_path = start_virtual_robot(ros_env)
-        try:
-            run = run_online(ros_env, str(out_dir))
-            out, err = run.communicate(timeout=120)
-        finally:
-            stop(robot)
-        assert run.returncode == 0, out + err
-        summary = json.load(open(out_dir / "summary.json"))
+        summary, stats_path = run_star(ros_env, out_dir)
         stats = json.load(open(stats_path))
-        assert summary["success"] and summary["robot"] == "ros2", summary
-        assert summary["error_from"] == "feedback"
         steps = summary["steps"]
         assert steps == 500
         loop = summary["loop"]
