@@ -83,10 +83,8 @@ void registerCalibrate(CLI::App& app) {
     settings.minTension = opts->minTension;
     settings.lengthStd = opts->lengthStd;
     settings.mocapStd = opts->mocapStd;
-    if (opts->buildTolerance < 0 || opts->homingTolerance < 0 || opts->considerDraws < 0)
-      throw ConfigError("--build-tolerance, --homing-tolerance and --consider-draws must not be negative");
     settings.attachmentTolerance = opts->buildTolerance;
-    settings.offsetTolerance = opts->homingTolerance > 0 ? opts->homingTolerance : opts->buildTolerance;
+    settings.offsetTolerance = opts->homingTolerance != 0 ? opts->homingTolerance : opts->buildTolerance;
     settings.considerDraws = opts->considerDraws;
     const CalibrationSamples samples = readCalibrationLogs(opts->logs, model, opts->maxSamples);
     const CalibrationResult result = calibrate(model, samples, settings);

@@ -15,9 +15,6 @@ void bindIdentification(py::module_& m) {
       [](const std::vector<std::string>& logs, const ModelHandle& h, const std::string& output, bool attachments,
          bool offsets, bool mocap, int maxSamples, double maxSigma, double minTension, double lengthStd,
          double mocapStd, double buildTolerance, double homingTolerance, int considerDraws) {
-        if (!attachments && !offsets) throw ConfigError("calibrate: estimate the attachments, the offsets or both");
-        if (buildTolerance < 0 || homingTolerance < 0 || considerDraws < 0)
-          throw ConfigError("calibrate: build_tolerance, homing_tolerance and consider_draws must not be negative");
         CalibrationSettings settings;
         settings.attachments = attachments;
         settings.lengthOffsets = offsets;
@@ -27,7 +24,7 @@ void bindIdentification(py::module_& m) {
         settings.lengthStd = lengthStd;
         settings.mocapStd = mocapStd;
         settings.attachmentTolerance = buildTolerance;
-        settings.offsetTolerance = homingTolerance > 0 ? homingTolerance : buildTolerance;
+        settings.offsetTolerance = homingTolerance != 0 ? homingTolerance : buildTolerance;
         settings.considerDraws = considerDraws;
         const CalibrationSamples samples = readCalibrationLogs(logs, *h.model, maxSamples);
         const CalibrationResult result = calibrate(*h.model, samples, settings);

@@ -328,6 +328,8 @@ CalibrationResult calibrate(const Model& model, const CalibrationSamples& sample
   if (samples.lengths.cols() != model.m || samples.qInitial.rows() != N || samples.qInitial.cols() != model.n)
     throw ConfigError("calibration: the samples do not match the model (" + std::to_string(model.m) + " cables, " +
                       std::to_string(model.n) + " joints)");
+  if (!(settings.attachmentTolerance >= 0.0) || !(settings.offsetTolerance >= 0.0) || settings.considerDraws < 0)
+    throw ConfigError("calibration: the build and homing tolerances and the consider draws must not be negative");
   Problem pb(model, samples, settings);
   const int P = pb.P();
   if (P == 0) throw ConfigError("calibration: no parameters chosen (attachments and length offsets both off)");

@@ -280,4 +280,12 @@ TEST(BadInput, ErrorsNameTheFileAndTheProblem) {
   for (int k = 0; k < 200; ++k) still += line + "\n";
   writeFile(dir + "/still.csv", still);
   expectError(dir + "/still.csv", "no excitation");
+  // A negative tolerance or draw count, from any front end (the CLI and Python pass them through).
+  const CalibrationSamples samples = readCalibrationLogs({good}, *ex.model, 400);
+  CalibrationSettings build, homing, draws;
+  build.attachmentTolerance = -1e-4;
+  homing.offsetTolerance = -1e-4;
+  draws.considerDraws = -1;
+  for (const CalibrationSettings& s : {build, homing, draws})
+    EXPECT_THROW(calibrate(*ex.model, samples, s), ConfigError);
 }
