@@ -26,7 +26,7 @@ Experiment helix(const std::string& file, std::vector<std::string> extra) {
   // 2.5 s of the helix (a quarter of it), at one fixed physics rate for every variant, so that no
   // variant differs from another by its integration (the automatic count depends on k and
   // friction). 20 kHz: against 40 kHz the errors below moved by 0.003 um, their seeds' spread is
-  // 0.03-0.05 um, and the sanitized build took 112-138 s a test at 40 kHz.
+  // 0.03-0.09 um, and the sanitized build took 112-138 s a test at 40 kHz.
   std::vector<std::string> o = {"duration=2.5", "robot.physics_rate=20000"};
   o.insert(o.end(), extra.begin(), extra.end());
   return loadExperiment(paths::sourceDir() + file, o);

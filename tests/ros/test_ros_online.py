@@ -16,6 +16,13 @@ import pytest
 
 from ros_common import CLI, LIMIT, SOURCE, STAR, TRANSPORT, read_log, ros_env, run_online, run_star, start_virtual_robot, stop  # noqa: F401
 
+sys.path.insert(0, os.path.join(SOURCE, "tests", "support"))
+from loop_thread import uses_address_sanitizer  # noqa: E402
+
+# The sanitized build (AddressSanitizer): its real-time runs are many times slower (the two tests
+# that ask say how much).
+SANITIZED = uses_address_sanitizer(CLI)
+
 
 # One star (5 s), not two. Online, row 3's manipulability K(q) comes lower than in simulate
 # (one clean-clone CI run, 2026-12-15: min K 0.0026 in the first star against 0.016 offline, seed
@@ -94,9 +101,7 @@ def test_star_online_through_ros_tracks_as_simulate_does(ros_env, tmp_path):
     # 1.88 mm (it failed), against simulate's 0.96-1.25 mm. Why that slowness reaches the tracking is not yet known:
     # `run --robot sim` with 3 ms of command latency tracks as without (docs/online.md, "Known
     # issue"). The forces, the RMSE bound and every check of the run itself hold in both builds.
-    sys.path.insert(0, os.path.join(SOURCE, "tests", "support"))
-    from loop_thread import uses_address_sanitizer
-    if not uses_address_sanitizer(CLI):
+    if not SANITIZED:
         assert 0.75 * min(theirs_e) - 2e-4 <= ours_e <= 1.25 * max(theirs_e) + 2e-4, (ours_e, theirs_e)
     assert 0.95 * min(theirs_f) <= ours_f <= 1.05 * max(theirs_f), (ours_f, theirs_f)
     assert max(summary["rmse"].values()) < 0.03
@@ -272,11 +277,8 @@ def test_arm_sensors_reach_the_filter_through_ros(ros_env, tmp_path):
     # the latency and the dropouts stop nothing).
     # In the sanitized build (about 18 times slower, its real-time runs full of transients) one
     # run of each checks the sensors' paths and the frames' counts; the comparison is this build's.
-    sys.path.insert(0, os.path.join(SOURCE, "tests", "support"))
-    from loop_thread import uses_address_sanitizer
-    sanitized = uses_address_sanitizer(CLI)
     result = {"lengths": [], "encoders": []}
-    for attempt in range(1 if sanitized else 3):
+    for attempt in range(1 if SANITIZED else 3):
         for name, encoders in (("lengths", False), ("encoders", True)):
             fb, rows = run_arm_sensors(ros_env, tmp_path, f"{name}{attempt}", encoders, False)
             assert fb["mocap_fused"] == 0, fb

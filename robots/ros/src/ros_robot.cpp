@@ -156,7 +156,7 @@ struct RosRobot::Impl {
   // cable_states (measured through the virtual robot, which publishes the joints first: 3200 of
   // 3270 cable samples found the previous tick's joints newest). A cable sample whose joints have
   // not arrived is therefore held, claimed and not committed, until joint_states of its stamp
-  // comes (tens of microseconds) or the next cable sample does (it then goes without the arm's
+  // comes (the same tick's, just behind) or the next cable sample does (it then goes without the arm's
   // encoders, with the newest active joints). Held only while the joints keep pace with the
   // cables (the previous sample found its own), so a robot that sends them slower is not delayed.
   Feedback* pending = nullptr;
