@@ -139,12 +139,15 @@ def read_log(path):
 def run_until_the_fault_comes_first(run_case):
     """The watchdog's default limit, 2 periods, as on hardware: a freeze of this VM longer than that
     before the fault stops the run too early (before the fault's time), and that run says nothing of
-    the fault; it is repeated, up to three times. run_case(attempt) returns fault_case's result.
+    the fault; it is repeated, up to three times. run_case(attempt) returns fault_case's result for
+    a fault whose samples the runner rejects (NaN): a run stopped before the fault rejected none.
+    That is the runner's own count, not a comparison of its clock with the robot's (the run's time
+    against the robot's time after its first command), which a CI run's stepped clocks fooled.
     Shared by the ROS, ROS 2 and UDP fault suites."""
     for attempt in range(3):
         result = run_case(attempt)
-        summary, stats = result[2], result[4]
-        if summary["safe_stop"]["time"] >= stats["fault_began_s"]:
+        summary = result[2]
+        if summary["feedback"]["rejected"] > 0:
             return result
         print(f"\nattempt {attempt}: stopped by the VM before the fault: {summary['safe_stop']}")
     pytest.fail("the VM froze the robot before the fault in three runs")

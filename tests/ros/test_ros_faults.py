@@ -100,8 +100,9 @@ def fault_case(env, tmp_path, fault=None, inject=None, run_args=(), limit=LIMIT)
 
 
 def check(name, result, reason, bound_periods, robot_alive=True, silence=False):
-    """`silence`: the fault is the robot going quiet (killed, frozen), so it began with the last
-    valid sample (`periods_after_last_feedback` is the detection time)."""
+    """`silence`: from the fault on no sample is valid (the robot killed or frozen, or every sample
+    rejected, as NaN's), so it began with the last valid sample (`periods_after_last_feedback`, on
+    the runner's own clock, is the detection time)."""
     code, output, summary, rows, stats, fault_mono, stop_seen = result
     stop_info = summary["safe_stop"]
     assert code == 4, output
@@ -192,7 +193,9 @@ def test_rejected_feedback(ros_env, tmp_path, fault):
 
 def test_nan_at_the_default_limit(ros_env, tmp_path):
     result = run_until_the_fault_comes_first(lambda a: fault_case(ros_env, tmp_path / str(a), fault="nan", limit="2"))
-    check("nan, default limit (2 periods)", result, silent, 2 + 2)
+    # On the runner's clock alone: at a bound of 4 periods, a step between its clock and the robot's
+    # would decide (tests/udp/test_udp_faults.py, check, says what a CI run measured that way).
+    check("nan, default limit (2 periods)", result, silent, 2 + 2, silence=True)
 
 
 def test_values_frozen_with_stamps_advancing(ros_env, tmp_path):

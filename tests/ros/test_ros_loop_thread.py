@@ -34,7 +34,11 @@ def run_against_the_virtual_robot(env, out, prefix=(), run_env=None):
     or, delaying feedback and commands, for its tracking error (a CI run through ROS 2 under strace
     and AddressSanitizer: 0.144 m at 0.9 s against the bound of 0.1; untraced, the same first second
     peaks at 0.021 m). That is the machine's, not what this test is about (the system calls and
-    allocations of the loop's thread); ros.online and ros2.online judge the tracking."""
+    allocations of the loop's thread); ros.online and ros2.online judge the tracking. A run that
+    found no master, though the virtual robot had just registered with it, is repeated too: a CI run
+    (2026-12-21) saw that once, in a test whose pytest timed 33 s what ctest timed at 11 s (the VM's
+    clocks disagreed by 22 s; how that failed roscpp's master check was not found); never here, in
+    7 runs, 3 of them with the CPU loaded."""
     outputs = []
     for attempt in range(3):
         robot, _ = start_virtual_robot(env)
@@ -46,7 +50,7 @@ def run_against_the_virtual_robot(env, out, prefix=(), run_env=None):
         if proc.returncode == 0:
             return proc
         outputs.append(proc.stdout + proc.stderr)
-        if "safe stop" not in proc.stderr:
+        if "safe stop" not in proc.stderr and "no master" not in proc.stderr:
             break  # not stopped by the loop (an error before it, a crash): no retry
         print(f"\nattempt {attempt}: safe-stopped: {proc.stdout.strip()}\n{proc.stderr.strip()}")
     pytest.fail("the run failed:\n" + "\n".join(outputs))

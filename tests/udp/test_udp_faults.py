@@ -39,6 +39,14 @@ def fault_case(tmp_path, fault=None, inject=None, limit=LIMIT):
 
 
 def check(name, result, reason, bound, robot_alive=True, silence=False):
+    """`silence`: from the fault on no sample is valid (the robot killed or frozen, or every sample
+    rejected), so the fault began with the last valid sample, and `periods_after_last_feedback`,
+    on the runner's own clock, is the detection time. Otherwise it is taken from the robot's fault
+    time after its first command, taken as the run's period 0, which holds only as far as the first
+    command's trip: so the faults whose samples are all rejected are measured the first way (a CI
+    run, 2026-12-21, measured 126 periods the second way for a NaN fault at the 2-period limit,
+    where every local run measures 2-3: that run's pytest timed 33 s a test that ctest timed at
+    11 s, so the VM's clocks had stepped)."""
     code, output, summary, rows, stats = result
     stop_info = summary["safe_stop"]
     assert code == 4, output
@@ -46,14 +54,14 @@ def check(name, result, reason, bound, robot_alive=True, silence=False):
     assert len(rows) == summary["steps"], (len(rows), summary["steps"])
     if robot_alive:
         assert stats is not None and stats["safe_stops"] >= 1 and stats["holds"] >= 1, stats
-    if silence:
-        detected = stop_info["periods_after_last_feedback"]
-    else:
-        detected = (stop_info["time"] - stats["fault_began_s"]) / PERIOD
+    after_fault = (stop_info["time"] - stats["fault_began_s"]) / PERIOD if stats and stats["fault_began_s"] > 0 else None
+    detected = stop_info["periods_after_last_feedback"] if silence else after_fault
     late = (summary["loop"]["jitter_max_us"] or 0.0) / (PERIOD * 1e6)
     RESULTS[name] = (detected, late, stop_info["reason"])
-    shown = "n/a" if detected is None else f"{detected:.1f}"
-    print(f"\nFAULT udp {name}: detected after {shown} periods; the loop's worst lateness {late:.1f};"
+    fmt = lambda v: "n/a" if v is None else f"{v:.1f}"
+    print(f"\nFAULT udp {name}: detected after {fmt(detected)} periods ({fmt(after_fault)} after the robot's fault"
+          f" time, {fmt(stop_info['periods_after_last_feedback'])} after the last valid sample); the loop's worst"
+          f" lateness {late:.1f};"
           f" reason: {stop_info['reason']}; rejected {summary['feedback']['rejected']}; udp {summary['udp']}")
     if bound is not None:
         assert detected <= bound + late, (detected, bound, late)
@@ -83,7 +91,7 @@ def test_robot_frozen(tmp_path):
 @pytest.mark.parametrize("fault", ["stamps-frozen", "stamps-backwards", "nan", "jump"])
 def test_rejected_feedback(tmp_path, fault):
     result = fault_case(tmp_path, fault=fault)
-    check(fault, result, silent, limit + 2)
+    check(fault, result, silent, limit + 2, silence=True)
     assert result[2]["feedback"]["rejected"] > limit, result[2]["feedback"]
 
 
@@ -100,7 +108,7 @@ def test_another_robots_samples_are_refused(tmp_path, fault):
 
 def test_nan_at_the_default_limit(tmp_path):
     result = run_until_the_fault_comes_first(lambda a: fault_case(tmp_path / str(a), fault="nan", limit="2"))
-    check("nan, default limit (2 periods)", result, silent, 2 + 2)
+    check("nan, default limit (2 periods)", result, silent, 2 + 2, silence=True)
 
 
 def test_values_frozen_with_stamps_advancing(tmp_path):
