@@ -43,10 +43,11 @@ def check(name, result, reason, bound, robot_alive=True, silence=False):
     rejected), so the fault began with the last valid sample, and `periods_after_last_feedback`,
     on the runner's own clock, is the detection time. Otherwise it is taken from the robot's fault
     time after its first command, taken as the run's period 0, which holds only as far as the first
-    command's trip: so the faults whose samples are all rejected are measured the first way (a CI
-    run, 2026-12-21, measured 126 periods the second way for a NaN fault at the 2-period limit,
-    where every local run measures 2-3: that run's pytest timed 33 s a test that ctest timed at
-    11 s, so the VM's clocks had stepped)."""
+    command's trip: so the faults whose samples are all rejected are measured the first way. A CI
+    run (2026-12-21) measured 126 periods the second way for a NaN fault at the 2-period limit,
+    where every local run measures 2-3 both ways (the first way was not printed then, so which
+    clock was 1.24 s off is not known; in the same run another test's pytest timed 33 s what
+    ctest timed at 11 s)."""
     code, output, summary, rows, stats = result
     stop_info = summary["safe_stop"]
     assert code == 4, output
