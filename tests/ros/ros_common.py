@@ -142,7 +142,7 @@ def run_until_the_fault_comes_first(run_case):
     the fault; it is repeated, up to three times. run_case(attempt) returns fault_case's result for
     a fault whose samples the runner rejects (NaN): a run stopped before the fault rejected none.
     That is the runner's own count, not a comparison of its clock with the robot's (the run's time
-    against the robot's time after its first command), which a CI run's stepped clocks fooled.
+    against the robot's time after its first command), which a CI run found 1.24 s apart.
     Shared by the ROS, ROS 2 and UDP fault suites."""
     for attempt in range(3):
         result = run_case(attempt)
