@@ -14,7 +14,7 @@ Manipulability::Manipulability(const Model& model, bool warmStart)
       gradient_(VecX::Zero(model.n)),
       hessian_(model),
       LM_(model.m, nm_),
-      dLM_(model.m, nm_),
+      weights_(MatX::Zero(model.m, model.n)),
       gram_(nm_, nm_),
       warmStart_(warmStart),
       eigWork_(nm_, nm_),
@@ -30,9 +30,9 @@ Manipulability::Manipulability(const Model& model, bool warmStart)
       uMax_(model.m),
       vMin_(nm_),
       vMax_(nm_),
-      tmpM_(model.m),
       tmpN_(nm_),
-      dn_(model.m) {}
+      aVec_(model.m),
+      cVec_(model.m) {}
 
 double Manipulability::evaluate(const Model& model, const Data& data, bool withGradient) noexcept {
   gradient_.setZero();
@@ -77,27 +77,28 @@ double Manipulability::evaluate(const Model& model, const Data& data, bool withG
   value_ = ratio_ * g;
   if (!withGradient) return value_;
 
+  // dK/dq_k is linear in dL_M/dq_k, so it is one contraction of the cable-length Hessians:
+  //   dsigma = u^T dL v for simple singular values;
+  //   dn = -(I - P) dL w - L (L^T L)^-1 dL^T n, P = L (L^T L)^-1 L^T, and deta = c^T dn with
+  //   c = (e_jmin - nhat_jmin nhat) / |n|, so deta = -a^T dL w - n^T dL b with
+  //   b = (L^T L)^-1 L^T c and a = (I - P) c = c - L b;
+  //   dK = g (dsmin smax - smin dsmax) / smax^2 + ratio dg deta.
+  // The weights W of dL in that sum (dK = <W, dL>) are formed once, and the Hessians are
+  // contracted with them without forming the n matrices dL/dq_k.
   const double dg = root / std::pow(eta * eta + 1.0, 1.5);
-  cableJacobianDerivatives(model, data, hessian_, &dofs_);
-  for (int k = 0; k < model.n; ++k) {
-    const MatX& dL = hessian_.dL[k];
-    for (int j = 0; j < nm_; ++j) dLM_.col(j) = dL.col(dofs_[j]);
-    if (dLM_.isZero(0.0)) continue;
-    // d sigma = u^T dL v for simple singular values.
-    tmpM_.noalias() = dLM_ * vMin_;
-    const double dsmin = uMin_.dot(tmpM_);
-    tmpM_.noalias() = dLM_ * vMax_;
-    const double dsmax = uMax_.dot(tmpM_);
-    // dn = -(I - P) dL w - L (L^T L)^-1 dL^T n,  P = L (L^T L)^-1 L^T
-    tmpM_.noalias() = dLM_ * w_;
-    dn_ = -tmpM_;
-    tmpN_.noalias() = LM_.transpose() * tmpM_;
-    tmpN_.noalias() -= dLM_.transpose() * nullVec_;
-    gramLlt_.solveInPlace(tmpN_);
-    dn_.noalias() += LM_ * tmpN_;
-    const double deta = (dn_[jmin] - nhat_[jmin] * nhat_.dot(dn_)) / nnorm;
-    gradient_[k] = g * (dsmin * smax - smin * dsmax) / (smax * smax) + ratio_ * dg * deta;
-  }
+  cVec_ = -nhat_[jmin] * nhat_;
+  cVec_[jmin] += 1.0;
+  cVec_ /= nnorm;
+  tmpN_.noalias() = LM_.transpose() * cVec_;
+  gramLlt_.solveInPlace(tmpN_);  // b
+  aVec_ = cVec_;
+  aVec_.noalias() -= LM_ * tmpN_;
+  const double cMin = g / smax, cMax = -g * smin / (smax * smax), cEta = -ratio_ * dg;
+  weights_.setZero();
+  for (int j = 0; j < nm_; ++j)
+    weights_.col(dofs_[j]) = (cMin * vMin_[j]) * uMin_ + (cMax * vMax_[j]) * uMax_ +
+                             cEta * (w_[j] * aVec_ + tmpN_[j] * nullVec_);
+  cableJacobianContraction(model, data, hessian_, weights_, gradient_, &dofs_);
   return value_;
 }
 

@@ -40,12 +40,12 @@ CableHessianWorkspace::CableHessianWorkspace(const Model& model)
     for (int i = 0; i < model.n; ++i) precedes(k, i) = trispace::precedes(model, k, i);
 }
 
-void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
-                              const std::vector<int>* columns) {
-  for (auto& d : ws.dL) d.setZero();
-  std::fill(ws.wanted.begin(), ws.wanted.end(), columns ? 0 : 1);
-  if (columns)
-    for (int i : *columns) ws.wanted[i] = 1;
+namespace {
+
+// Every non-zero entry of every dL/dq_k, each handed to visit(c, k, i, value) (an entry can come
+// in several parts, one per attachment: the visitor adds them), for the columns ws.wanted marks.
+template <class Visit>
+void forEachHessianEntry(const Model& model, const Data& data, CableHessianWorkspace& ws, Visit&& visit) {
   for (int c = 0; c < model.m; ++c) {
     const auto& points = model.cables[c].attachments;
     const int count = static_cast<int>(points.size());
@@ -95,17 +95,38 @@ void cableJacobianDerivatives(const Model& model, const Data& data, CableHessian
         const Vec3 dpull = ws.pullJac.col(k);
         const Vec3 yk = ws.pullCrossAxis.col(k);
         const Vec3 jk = jp.col(k);  // dP/dq_k (zero when k does not move P)
-        MatX& dLk = ws.dL[k];
         for (int i : support) {
           if (!ws.wanted[i]) continue;
           const Vec3 ji = jp.col(i);
           // pull . (w_k x J_i) = (pull x w_k) . J_i, and pull . (w_i x J_k) = (pull x w_i) . J_k
           const double turn = ws.precedes(k, i) ? yk.dot(ji) : ws.pullCrossAxis.col(i).dot(jk);
-          dLk(c, i) += dpull.dot(ji) + turn;
+          visit(c, k, i, dpull.dot(ji) + turn);
         }
       }
     }
   }
+}
+
+void markColumns(CableHessianWorkspace& ws, const std::vector<int>* columns) {
+  std::fill(ws.wanted.begin(), ws.wanted.end(), columns ? 0 : 1);
+  if (columns)
+    for (int i : *columns) ws.wanted[i] = 1;
+}
+
+}  // namespace
+
+void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
+                              const std::vector<int>* columns) {
+  for (auto& d : ws.dL) d.setZero();
+  markColumns(ws, columns);
+  forEachHessianEntry(model, data, ws, [&](int c, int k, int i, double v) { ws.dL[k](c, i) += v; });
+}
+
+void cableJacobianContraction(const Model& model, const Data& data, CableHessianWorkspace& ws, const MatX& weights,
+                              VecX& out, const std::vector<int>* columns) {
+  out.setZero();
+  markColumns(ws, columns);
+  forEachHessianEntry(model, data, ws, [&](int c, int k, int i, double v) { out[k] += weights(c, i) * v; });
 }
 
 }  // namespace trispace

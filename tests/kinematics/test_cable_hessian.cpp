@@ -68,6 +68,37 @@ TEST(CableHessian, ColumnSubset) {
   }
 }
 
+// The contraction <W, dL/dq_k> equals the one formed from the derivatives above (which the finite
+// differences check), for random weights, on every column and on a subset of them.
+TEST(CableHessian, ContractionEqualsTheFormedDerivatives) {
+  std::mt19937 rng(35);
+  std::normal_distribution<double> normal;
+  for (const auto& name : test::shippedModels()) {
+    const Model model = loadModelYaml(test::shippedModelPath(name));
+    Data data(model);
+    CableHessianWorkspace formed(model), contracted(model);
+    std::vector<int> columns;
+    for (int i = 0; i < model.n; i += 2) columns.push_back(i);
+    for (int s = 0; s < 3; ++s) {
+      updateCableKinematics(model, data, test::randomState(rng, model));
+      const MatX weights = MatX::NullaryExpr(model.m, model.n, [&] { return normal(rng); });
+      const std::vector<int>* subsets[] = {nullptr, &columns};
+      for (const std::vector<int>* subset : subsets) {
+        cableJacobianDerivatives(model, data, formed, subset);
+        VecX out(model.n);
+        cableJacobianContraction(model, data, contracted, weights, out, subset);
+        double scale = 0.0;
+        for (int k = 0; k < model.n; ++k) {
+          const double expected = (formed.dL[k].array() * weights.array()).sum();
+          scale = std::max(scale, formed.dL[k].norm() * weights.norm());
+          EXPECT_NEAR(out[k], expected, 1e-12 * std::max(1.0, scale)) << name << " dof " << k;
+        }
+        ASSERT_GT(out.norm(), 0.0) << name;
+      }
+    }
+  }
+}
+
 // The n <= 12 chains: cables spanning two joints through a guide, and long ones from the base.
 TEST(CableHessian, GeneratedChains) {
   std::mt19937 rng(34);

@@ -40,12 +40,12 @@ class Manipulability {
   double value_ = 0.0, ratio_ = 0.0;
   VecX gradient_;
   CableHessianWorkspace hessian_;
-  MatX LM_, dLM_, gram_;
+  MatX LM_, weights_, gram_;  // weights_: dK = <weights_, dL> (m x n)
   bool warmStart_ = false, haveVectors_ = false;
   MatX eigWork_, eigVectors_, eigTmp_;
   VecX eigValues_;
   Eigen::LLT<MatX> gramLlt_;
-  VecX ones_, w_, nullVec_, nhat_, uMin_, uMax_, vMin_, vMax_, tmpM_, tmpN_, dn_;
+  VecX ones_, w_, nullVec_, nhat_, uMin_, uMax_, vMin_, vMax_, tmpN_, aVec_, cVec_;
 };
 
 }  // namespace trispace

@@ -31,4 +31,11 @@ struct CableHessianWorkspace {
 void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
                               const std::vector<int>* columns = nullptr);
 
+// The same derivatives contracted with one m x n matrix W, without forming them:
+//   out[k] = sum_{c,i} W(c, i) dL(c, i)/dq_k   (n),
+// the gradient of any function f(L) with W = df/dL (the manipulability's gradient is one).
+// `columns` as above: the columns of W outside it are taken as zero. Allocation-free.
+void cableJacobianContraction(const Model& model, const Data& data, CableHessianWorkspace& ws, const MatX& weights,
+                              VecX& out, const std::vector<int>* columns = nullptr);
+
 }  // namespace trispace
