@@ -30,7 +30,11 @@ inline void jacobiSweeps(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::Vector
     for (Eigen::Index p = 0; p < n; ++p) {
       for (Eigen::Index q = p + 1; q < n; ++q) {
         const double apq = a(p, q);
-        if (apq == 0.0) continue;
+        // At the rounding level of its diagonal, a rotation cannot make a(p, q) smaller than its
+        // own rounding leaves it (the threshold of Rutishauser's Jacobi and of LAPACK's dsyevj):
+        // skipped, which the last sweep of a warm start mostly is.
+        if (std::fabs(apq) <= std::numeric_limits<double>::epsilon() * std::sqrt(std::fabs(a(p, p) * a(q, q))))
+          continue;
         // Rotation that zeroes a(p, q) (Golub and Van Loan, Algorithm 8.4.1).
         const double tau = (a(q, q) - a(p, p)) / (2.0 * apq);
         const double t = (tau >= 0.0 ? 1.0 : -1.0) / (std::fabs(tau) + std::sqrt(1.0 + tau * tau));
