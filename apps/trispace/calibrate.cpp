@@ -21,7 +21,8 @@ struct CalibrateOptions : ModelFitOptions {
   double maxSigma = 5e-4;
   double minTension = 1.0;
   double lengthStd = 0.0, mocapStd = 0.0;
-  double buildTolerance = 0.0, homingTolerance = 0.0;
+  double buildTolerance = 0.0;
+  std::optional<double> homingTolerance;
   int considerDraws = 30;
 };
 
@@ -84,7 +85,7 @@ void registerCalibrate(CLI::App& app) {
     settings.lengthStd = opts->lengthStd;
     settings.mocapStd = opts->mocapStd;
     settings.attachmentTolerance = opts->buildTolerance;
-    settings.offsetTolerance = opts->homingTolerance != 0 ? opts->homingTolerance : opts->buildTolerance;
+    settings.offsetTolerance = opts->homingTolerance;
     settings.considerDraws = opts->considerDraws;
     const CalibrationSamples samples = readCalibrationLogs(opts->logs, model, opts->maxSamples);
     const CalibrationResult result = calibrate(model, samples, settings);

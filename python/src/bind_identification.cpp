@@ -14,7 +14,7 @@ void bindIdentification(py::module_& m) {
       "calibrate",
       [](const std::vector<std::string>& logs, const ModelHandle& h, const std::string& output, bool attachments,
          bool offsets, bool mocap, int maxSamples, double maxSigma, double minTension, double lengthStd,
-         double mocapStd, double buildTolerance, double homingTolerance, int considerDraws) {
+         double mocapStd, double buildTolerance, std::optional<double> homingTolerance, int considerDraws) {
         CalibrationSettings settings;
         settings.attachments = attachments;
         settings.lengthOffsets = offsets;
@@ -24,7 +24,7 @@ void bindIdentification(py::module_& m) {
         settings.lengthStd = lengthStd;
         settings.mocapStd = mocapStd;
         settings.attachmentTolerance = buildTolerance;
-        settings.offsetTolerance = homingTolerance != 0 ? homingTolerance : buildTolerance;
+        settings.offsetTolerance = homingTolerance;
         settings.considerDraws = considerDraws;
         const CalibrationSamples samples = readCalibrationLogs(logs, *h.model, maxSamples);
         const CalibrationResult result = calibrate(*h.model, samples, settings);
@@ -36,10 +36,11 @@ void bindIdentification(py::module_& m) {
       py::arg("logs"), py::arg("model"), py::arg("output") = "", py::arg("attachments") = true,
       py::arg("offsets") = true, py::arg("mocap") = true, py::arg("max_samples") = 400, py::arg("max_sigma") = 5e-4,
       py::arg("min_tension") = 1.0, py::arg("length_std") = 0.0, py::arg("mocap_std") = 0.0,
-      py::arg("build_tolerance") = 0.0, py::arg("homing_tolerance") = 0.0, py::arg("consider_draws") = 30,
+      py::arg("build_tolerance") = 0.0, py::arg("homing_tolerance") = py::none(), py::arg("consider_draws") = 30,
       R"doc(Kinematic calibration from log.csv files (lm_<cable> columns, and mocap_ ones when
 there are), as `trispace calibrate` does it, with its options under their Python names
-(`mocap=False` is --no-mocap; the stds and tolerances in m, 0 for the CLI's defaults): returns
+(`mocap=False` is --no-mocap; the stds and tolerances in m, 0 for the CLI's defaults, and
+homing_tolerance None for the build tolerance): returns
 the report (the JSON of --report, as a dict) with the corrected Model under "model"; writes the
 corrected model's YAML to `output` when given. Raises ConfigError naming the file and the problem.)doc");
   m.def(

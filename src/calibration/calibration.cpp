@@ -328,7 +328,8 @@ CalibrationResult calibrate(const Model& model, const CalibrationSamples& sample
   if (samples.lengths.cols() != model.m || samples.qInitial.rows() != N || samples.qInitial.cols() != model.n)
     throw ConfigError("calibration: the samples do not match the model (" + std::to_string(model.m) + " cables, " +
                       std::to_string(model.n) + " joints)");
-  if (!(settings.attachmentTolerance >= 0.0) || !(settings.offsetTolerance >= 0.0) || settings.considerDraws < 0)
+  const double offsetTolerance = settings.offsetTolerance.value_or(settings.attachmentTolerance);
+  if (!(settings.attachmentTolerance >= 0.0) || !(offsetTolerance >= 0.0) || settings.considerDraws < 0)
     throw ConfigError("calibration: the build and homing tolerances and the consider draws must not be negative");
   Problem pb(model, samples, settings);
   const int P = pb.P();
@@ -432,7 +433,7 @@ CalibrationResult calibrate(const Model& model, const CalibrationSamples& sample
   // solution; the draws' second moment is the part the noise's covariance does not hold.
   VecX tolerance(P);
   for (int k = 0; k < P; ++k)
-    tolerance[k] = pb.params()[static_cast<size_t>(k)].attachment < 0 ? settings.offsetTolerance : settings.attachmentTolerance;
+    tolerance[k] = pb.params()[static_cast<size_t>(k)].attachment < 0 ? offsetTolerance : settings.attachmentTolerance;
   res.covariance = res.noiseCovariance;
   if (H.cols() > 0 && tolerance.maxCoeff() > 0.0 && settings.considerDraws > 0) {
     std::mt19937_64 rng(settings.considerSeed);

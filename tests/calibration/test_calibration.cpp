@@ -136,8 +136,8 @@ Recovery recover(bool mocap, const std::string& offset = "0.001") {
   settings.lengthStd = std::sqrt(res * res / 12 + enc * enc);
   settings.mocapStd = ex.robot.sensors.mocapNoiseStd;
   // The build tolerance: the robot's attachment errors are U(-a, a) per coordinate, a standard
-  // deviation of a / sqrt(3); the homing offsets are given the same.
-  settings.attachmentTolerance = settings.offsetTolerance = std::stod(offset) / std::sqrt(3.0);
+  // deviation of a / sqrt(3); the homing offsets are given the same (the default).
+  settings.attachmentTolerance = std::stod(offset) / std::sqrt(3.0);
   Recovery r;
   r.result = calibrate(*ex.model, readCalibrationLogs({path}, *ex.model, 400), settings);
   const VecX t = truthOf(truth, r.result.parameters);
@@ -282,10 +282,12 @@ TEST(BadInput, ErrorsNameTheFileAndTheProblem) {
   expectError(dir + "/still.csv", "no excitation");
   // A negative tolerance or draw count, from any front end (the CLI and Python pass them through).
   const CalibrationSamples samples = readCalibrationLogs({good}, *ex.model, 400);
-  CalibrationSettings build, homing, draws;
+  CalibrationSettings build, homing, draws, buildAsHoming;
   build.attachmentTolerance = -1e-4;
+  build.offsetTolerance = 0.0;  // the build tolerance checked on its own
   homing.offsetTolerance = -1e-4;
   draws.considerDraws = -1;
-  for (const CalibrationSettings& s : {build, homing, draws})
+  buildAsHoming.attachmentTolerance = -1e-4;  // the homing tolerance not given: the build's, negative too
+  for (const CalibrationSettings& s : {build, homing, draws, buildAsHoming})
     EXPECT_THROW(calibrate(*ex.model, samples, s), ConfigError);
 }

@@ -7,6 +7,7 @@
 // matrix at the prior says which parameter directions the data fix; the others are held at the
 // prior and reported, never fitted.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,9 @@ struct CalibrationSettings {
   // this uncertainty, and it reaches the identified ones at second order; the covariance takes
   // it in by drawing it (considerDraws refits from the solution, seeded; docs/calibration.md).
   // 0: the held directions are taken as exact, and the covariance is the noise's alone.
-  double attachmentTolerance = 0.0, offsetTolerance = 0.0;
+  // The homing tolerance, when not given, is the build tolerance.
+  double attachmentTolerance = 0.0;
+  std::optional<double> offsetTolerance;
   int considerDraws = 30;
   unsigned considerSeed = 1;
   int maxIterations = 50;
