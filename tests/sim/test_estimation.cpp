@@ -14,6 +14,12 @@
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/simulation.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TRISPACE_KALMAN_NECK_SEEDS 1
+#else
+#define TRISPACE_KALMAN_NECK_SEEDS 3
+#endif
+
 namespace trispace {
 namespace {
 
@@ -454,13 +460,16 @@ struct EstimateError : RunRecorder {
 TEST(KalmanFilter, VelocityErrorBelowTheFiniteDifferenceInClosedLoop) {
   for (const std::string name : {"bmarm_star_row1", "spiderarm_rose", "neck_head"}) {
     // The first 3 s of each (the sanitized build runs this test about 18 times slower: the whole
-    // trajectories took 610 s of CI's hour there).
+    // trajectories took 610 s of CI's hour there), and there the neck, 98 % of the test's time
+    // (146 s), with one seed: its memory is checked on the same path, and the comparison holds
+    // for that seed alone by far (Release, 2026-12-21: qdot RMSE 0.0019 filtered, 1.02 by the
+    // finite difference).
     Experiment ex = loadExperiment(std::string(TRISPACE_SOURCE_DIR) + "/experiments/" + name + ".yaml", {"duration=3"});
     ASSERT_EQ(ex.sensing.estimator, EstimatorType::Kalman) << name;
     ASSERT_TRUE(ex.sensing.kalman.adaptive) << name;
     EstimateError fd, kf;
     int fdSuccess = 0, kfSuccess = 0;
-    const int seeds = 3;
+    const int seeds = name == "neck_head" ? TRISPACE_KALMAN_NECK_SEEDS : 3;
     for (int seed = 1; seed <= seeds; ++seed) {
       Simulation b(ex);
       kfSuccess += b.run(ex.theta0, seed, &kf).success;
