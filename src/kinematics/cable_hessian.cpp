@@ -26,14 +26,14 @@ bool precedes(const Model& model, int k, int i) {
 
 CableHessianWorkspace::CableHessianWorkspace(const Model& model)
     : dL(model.n, MatX::Zero(model.m, model.n)),
-      pointJac(maxAttachments(model), MatX::Zero(3, model.n)),
-      unitJac(maxAttachments(model), MatX::Zero(3, model.n)),
+      pointJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
+      unitJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
       unit(maxAttachments(model), Vec3::Zero()),
       length(maxAttachments(model), 0.0),
       pull(maxAttachments(model), Vec3::Zero()),
-      segmentJac(MatX::Zero(3, model.n)),
-      pullJac(MatX::Zero(3, model.n)),
-      pullCrossAxis(MatX::Zero(3, model.n)),
+      segmentJac(Eigen::Matrix3Xd::Zero(3, model.n)),
+      pullJac(Eigen::Matrix3Xd::Zero(3, model.n)),
+      pullCrossAxis(Eigen::Matrix3Xd::Zero(3, model.n)),
       precedes(model.n, model.n),
       wanted(model.n, 0) {
   for (int k = 0; k < model.n; ++k)
@@ -85,7 +85,7 @@ void forEachHessianEntry(const Model& model, const Data& data, CableHessianWorks
     for (int s = 0; s < count; ++s) {
       if (points[s].link == 0) continue;
       const Vec3& pull = ws.pull[s];
-      const MatX& jp = ws.pointJac[s];
+      const Eigen::Matrix3Xd& jp = ws.pointJac[s];
       ws.pullJac.setZero();
       if (s > 0) ws.pullJac += ws.unitJac[s - 1];
       if (s + 1 < count) ws.pullJac -= ws.unitJac[s];

@@ -62,7 +62,13 @@ Vec3 pointWorld(const Data& data, int link, const Vec3& local) {
 }
 
 void pointJacobian(const Model& model, const Data& data, int link, const Vec3& p, Eigen::Ref<MatX> out) {
-  out.setZero();
+  // One fill when the columns are contiguous (a whole 3 x n matrix, as every caller passes):
+  // setZero through the Ref's run-time stride became a memset per 3-element column, about half
+  // of this function's instructions (18 calls a time on the SpiderArm).
+  if (out.outerStride() == out.rows())
+    std::fill_n(out.data(), out.size(), 0.0);
+  else
+    out.setZero();
   if (link == 0) return;
   for (int i : model.linkSupport[link - 1]) {
     out.col(i) = data.S.col(i).tail<3>() + data.S.col(i).head<3>().cross(p);

@@ -12,14 +12,15 @@ namespace trispace {
 struct CableHessianWorkspace {
   explicit CableHessianWorkspace(const Model& model);
   std::vector<MatX> dL;          // dL[k] = dL/dq_k (m x n)
-  std::vector<MatX> pointJac;    // per attachment of one cable: 3 x n
-  std::vector<MatX> unitJac;     // per segment of one cable: d(u)/dq, 3 x n
+  // 3 x n with the row count fixed: their columns are fixed-size 3-vectors in the inner loops.
+  std::vector<Eigen::Matrix3Xd> pointJac;  // per attachment of one cable: 3 x n
+  std::vector<Eigen::Matrix3Xd> unitJac;   // per segment of one cable: d(u)/dq, 3 x n
   std::vector<Vec3> unit;        // per segment: unit direction
   std::vector<double> length;    // per segment
   std::vector<Vec3> pull;        // per attachment: u_in - u_out
-  MatX segmentJac;               // 3 x n scratch
-  MatX pullJac;                  // 3 x n: d(pull)/dq at one attachment
-  MatX pullCrossAxis;            // 3 x n: pull x w_k (w_k the rotation axis of dof k) at one attachment
+  Eigen::Matrix3Xd segmentJac;     // 3 x n scratch
+  Eigen::Matrix3Xd pullJac;        // 3 x n: d(pull)/dq at one attachment
+  Eigen::Matrix3Xd pullCrossAxis;  // 3 x n: pull x w_k (w_k the rotation axis of dof k) at one attachment
   // precedes(k, i): dof k lies before dof i on the path from the base, so that i's axis moves with q_k.
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> precedes;
   std::vector<char> wanted;                 // per dof: a column asked for (scratch)
