@@ -22,26 +22,6 @@ bool precedes(const Model& model, int k, int i) {
   return std::binary_search(support.begin(), support.end(), k);
 }
 
-}  // namespace
-
-CableHessianWorkspace::CableHessianWorkspace(const Model& model)
-    : dL(model.n, MatX::Zero(model.m, model.n)),
-      pointJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
-      unitJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
-      unit(maxAttachments(model), Vec3::Zero()),
-      length(maxAttachments(model), 0.0),
-      pull(maxAttachments(model), Vec3::Zero()),
-      segmentJac(Eigen::Matrix3Xd::Zero(3, model.n)),
-      pullJac(Eigen::Matrix3Xd::Zero(3, model.n)),
-      pullCrossAxis(Eigen::Matrix3Xd::Zero(3, model.n)),
-      precedes(model.n, model.n),
-      wanted(model.n, 0) {
-  for (int k = 0; k < model.n; ++k)
-    for (int i = 0; i < model.n; ++i) precedes(k, i) = trispace::precedes(model, k, i);
-}
-
-namespace {
-
 // Every non-zero entry of every dL/dq_k, each handed to visit(c, k, i, value) (an entry can come
 // in several parts, one per attachment: the visitor adds them), for the columns ws.wanted marks.
 template <class Visit>
@@ -115,11 +95,27 @@ void markColumns(CableHessianWorkspace& ws, const std::vector<int>* columns) {
 
 }  // namespace
 
-void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
+CableHessianWorkspace::CableHessianWorkspace(const Model& model)
+    : pointJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
+      unitJac(maxAttachments(model), Eigen::Matrix3Xd::Zero(3, model.n)),
+      unit(maxAttachments(model), Vec3::Zero()),
+      length(maxAttachments(model), 0.0),
+      pull(maxAttachments(model), Vec3::Zero()),
+      segmentJac(Eigen::Matrix3Xd::Zero(3, model.n)),
+      pullJac(Eigen::Matrix3Xd::Zero(3, model.n)),
+      pullCrossAxis(Eigen::Matrix3Xd::Zero(3, model.n)),
+      precedes(model.n, model.n),
+      wanted(model.n, 0) {
+  for (int k = 0; k < model.n; ++k)
+    for (int i = 0; i < model.n; ++i) precedes(k, i) = trispace::precedes(model, k, i);
+}
+
+void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws, std::vector<MatX>& dL,
                               const std::vector<int>* columns) {
-  for (auto& d : ws.dL) d.setZero();
+  dL.resize(model.n);
+  for (auto& d : dL) d.setZero(model.m, model.n);
   markColumns(ws, columns);
-  forEachHessianEntry(model, data, ws, [&](int c, int k, int i, double v) { ws.dL[k](c, i) += v; });
+  forEachHessianEntry(model, data, ws, [&](int c, int k, int i, double v) { dL[k](c, i) += v; });
 }
 
 void cableJacobianContraction(const Model& model, const Data& data, CableHessianWorkspace& ws, const MatX& weights,

@@ -11,11 +11,12 @@ namespace {
 void checkHessians(const Model& model, std::mt19937& rng, const std::string& label) {
   Data data(model), plus(model), minus(model);
   CableHessianWorkspace ws(model);
+  std::vector<MatX> dL;
   const double h = 1e-6;
   for (int s = 0; s < 20; ++s) {
     const VecX q = test::randomState(rng, model);
     updateCableKinematics(model, data, q);
-    cableJacobianDerivatives(model, data, ws);
+    cableJacobianDerivatives(model, data, ws, dL);
     for (int k = 0; k < model.n; ++k) {
       VecX qp = q, qm = q;
       qp[k] += h;
@@ -23,7 +24,7 @@ void checkHessians(const Model& model, std::mt19937& rng, const std::string& lab
       updateCableKinematics(model, plus, qp);
       updateCableKinematics(model, minus, qm);
       const MatX fd = (plus.L - minus.L) / (2 * h);
-      EXPECT_LT((ws.dL[k] - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << label << " dof " << k;
+      EXPECT_LT((dL[k] - fd).norm(), 1e-6 * std::max(1.0, fd.norm())) << label << " dof " << k;
     }
   }
 }
@@ -51,20 +52,21 @@ TEST(CableHessian, ColumnSubset) {
   const Model model = loadModelYaml(test::shippedModelPath("spiderarm"));
   Data data(model);
   CableHessianWorkspace all(model), some(model);
+  std::vector<MatX> allDL, someDL;
   const std::vector<int> columns = model.passiveDofs;
   ASSERT_GT(columns.size(), 0u);
   ASSERT_LT(static_cast<int>(columns.size()), model.n);
   for (int s = 0; s < 5; ++s) {
     updateCableKinematics(model, data, test::randomState(rng, model));
-    cableJacobianDerivatives(model, data, all);
-    cableJacobianDerivatives(model, data, some, &columns);
+    cableJacobianDerivatives(model, data, all, allDL);
+    cableJacobianDerivatives(model, data, some, someDL, &columns);
     for (int k = 0; k < model.n; ++k)
       for (int i = 0; i < model.n; ++i) {
         const bool asked = std::find(columns.begin(), columns.end(), i) != columns.end();
-        if (asked) EXPECT_EQ((some.dL[k].col(i) - all.dL[k].col(i)).norm(), 0.0) << k << " " << i;
-        else EXPECT_EQ(some.dL[k].col(i).norm(), 0.0) << k << " " << i;
+        if (asked) EXPECT_EQ((someDL[k].col(i) - allDL[k].col(i)).norm(), 0.0) << k << " " << i;
+        else EXPECT_EQ(someDL[k].col(i).norm(), 0.0) << k << " " << i;
       }
-    ASSERT_GT(all.dL[0].norm(), 0.0);
+    ASSERT_GT(allDL[0].norm(), 0.0);
   }
 }
 
@@ -77,6 +79,7 @@ TEST(CableHessian, ContractionEqualsTheFormedDerivatives) {
     const Model model = loadModelYaml(test::shippedModelPath(name));
     Data data(model);
     CableHessianWorkspace formed(model), contracted(model);
+    std::vector<MatX> dL;
     std::vector<int> columns;
     for (int i = 0; i < model.n; i += 2) columns.push_back(i);
     for (int s = 0; s < 3; ++s) {
@@ -84,13 +87,13 @@ TEST(CableHessian, ContractionEqualsTheFormedDerivatives) {
       const MatX weights = MatX::NullaryExpr(model.m, model.n, [&] { return normal(rng); });
       const std::vector<int>* subsets[] = {nullptr, &columns};
       for (const std::vector<int>* subset : subsets) {
-        cableJacobianDerivatives(model, data, formed, subset);
+        cableJacobianDerivatives(model, data, formed, dL, subset);
         VecX out(model.n);
         cableJacobianContraction(model, data, contracted, weights, out, subset);
         double scale = 0.0;
         for (int k = 0; k < model.n; ++k) {
-          const double expected = (formed.dL[k].array() * weights.array()).sum();
-          scale = std::max(scale, formed.dL[k].norm() * weights.norm());
+          const double expected = (dL[k].array() * weights.array()).sum();
+          scale = std::max(scale, dL[k].norm() * weights.norm());
           EXPECT_NEAR(out[k], expected, 1e-12 * std::max(1.0, scale)) << name << " dof " << k;
         }
         ASSERT_GT(out.norm(), 0.0) << name;

@@ -8,10 +8,10 @@
 
 namespace trispace {
 
-// Buffers for cableJacobianDerivatives, sized once from a Model, with the tables it needs.
+// Buffers for cableJacobianDerivatives and cableJacobianContraction, sized once from a Model, with
+// the tables they need.
 struct CableHessianWorkspace {
   explicit CableHessianWorkspace(const Model& model);
-  std::vector<MatX> dL;          // dL[k] = dL/dq_k (m x n)
   // 3 x n with the row count fixed: their columns are fixed-size 3-vectors in the inner loops.
   std::vector<Eigen::Matrix3Xd> pointJac;  // per attachment of one cable: 3 x n
   std::vector<Eigen::Matrix3Xd> unitJac;   // per segment of one cable: d(u)/dq, 3 x n
@@ -26,10 +26,10 @@ struct CableHessianWorkspace {
   std::vector<char> wanted;                 // per dof: a column asked for (scratch)
 };
 
-// Fills ws.dL. Requires cableLengths (and so linkPoses) at the current q. Allocation-free.
-// `columns` (optional) restricts the work to those columns i of every dL[k]; the others
-// are left zero.
-void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws,
+// Fills dL[k] = dL/dq_k (n matrices of m x n; resized when they are not, allocation-free once they
+// are). Requires cableLengths (and so linkPoses) at the current q. `columns` (optional) restricts
+// the work to those columns i of every dL[k]; the others are left zero.
+void cableJacobianDerivatives(const Model& model, const Data& data, CableHessianWorkspace& ws, std::vector<MatX>& dL,
                               const std::vector<int>* columns = nullptr);
 
 // The same derivatives contracted with one m x n matrix W, without forming them:
