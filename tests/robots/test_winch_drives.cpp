@@ -93,10 +93,18 @@ struct Spread {
   double lo = 1e300, hi = -1e300, mean = 0.0;
 };
 
-// Over the sensor noise's seeds 1-4.
+// Over the sensor noise's seeds 1-4. Under AddressSanitizer seeds 1-2: the memory is checked on the
+// same path, the four seeds' separation is Release's claim, and the sanitized build took 65-82 s a
+// test with four.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSeeds = 2;
+#else
+constexpr int kSeeds = 4;
+#endif
+
 Spread overSeeds(const Experiment& ex) {
   Spread s;
-  const int seeds = 4;
+  const int seeds = kSeeds;
   for (int seed = 1; seed <= seeds; ++seed) {
     const double e = trackingError(ex, seed);
     s.lo = std::min(s.lo, e);

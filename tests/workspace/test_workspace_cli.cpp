@@ -102,12 +102,20 @@ std::string withoutTimings(const std::string& table) {
   return std::regex_replace(t, std::regex(R"(Whole study: .*)"), "");
 }
 
+// Under AddressSanitizer one learned row and the baseline (one row on each rank, the same
+// distribution and gathering; the three learned rows took 113 s there).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr const char* kLearnedRows[] = {"bmarm_star"};
+#else
+constexpr const char* kLearnedRows[] = {"bmarm_star", "fastkit_star", "bmarm_toroidal"};
+#endif
+
 TEST(StudyCli, TwoRanksGiveTheOneProcessTable) {
   if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (Debian: openmpi-bin)";
   const std::string dir = scratchDir("study_mpi");
   const std::string ex = paths::sourceDir() + "/experiments/table2/";
   std::string study = "name: tiny\nrows:\n";
-  for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
+  for (const char* row : kLearnedRows)
     study += std::string("  - name: ") + row + "\n    experiment: " + ex + row + ".yaml\n    set: [learning.iterations=1]\n";
   // A baseline row (not learned) on the second rank.
   study += "  - name: bmarm_star_ct\n    experiment: " + ex + "bmarm_star.yaml\n    set: [control.type=computed_torque_joint]\n"
@@ -121,7 +129,7 @@ TEST(StudyCli, TwoRanksGiveTheOneProcessTable) {
   const std::string a = readFile(dir + "/one/table.md"), b = readFile(dir + "/two/table.md");
   EXPECT_NE(a.find("| bmarm_star | "), std::string::npos) << a;
   EXPECT_EQ(withoutTimings(a), withoutTimings(b));
-  for (const char* row : {"bmarm_star", "fastkit_star", "bmarm_toroidal"})
+  for (const char* row : kLearnedRows)
     EXPECT_EQ(readFile(dir + "/one/" + row + "/iterations.csv"), readFile(dir + "/two/" + row + "/iterations.csv")) << row;
 }
 
