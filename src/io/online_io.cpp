@@ -36,6 +36,7 @@ nlohmann::json onlineRunSummary(const Experiment& experiment, const VecX& theta,
   s["feedback"]["mocap_gaps"] = r.feedback.mocapGaps;
   s["feedback"]["imu_fused"] = r.feedback.imuFused;
   s["feedback"]["joints_fused"] = r.feedback.jointsFused;
+  s["feedback"]["joints_unpaired"] = r.feedback.jointsUnpaired;
   s["feedback"]["imu_stale"] = r.feedback.imuStale;
   s["safe_stop"] = {{"triggered", r.safeStop.triggered},
                     {"reason", r.safeStop.triggered ? nlohmann::json(r.safeStop.reason) : nlohmann::json(nullptr)},

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trispace/online/joint_pairing.hpp"
+
 namespace trispace {
 
 namespace {
@@ -208,6 +210,8 @@ class OnlineRunner::Loop {
     }
     if (hasGyroPending_) ++result_.feedback.imuFused;
     if (f.hasJoints && fusesJoints_) ++result_.feedback.jointsFused;
+    if (f.active.size() > 0 && f.sourceStamp > 0.0 && !JointPairing::sameStamp(f.activeStamp, f.stamp))
+      ++result_.feedback.jointsUnpaired;
     hasMocapPending_ = hasGyroPending_ = false;
     const bool converged = estimator.estimate(f.lengths, f.active, dt, arm);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample

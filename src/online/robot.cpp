@@ -34,15 +34,21 @@ std::vector<std::string> wireCableNames(const Model& model) {
   return names;
 }
 
-std::vector<std::string> wireActiveJointNames(const Model& model) {
+std::vector<std::string> wireDofNames(const Model& model) {
   std::vector<std::string> names;
-  for (int j = 0; j < model.p; ++j) {
-    const int dof = model.activeDofs[j];
+  for (int dof = 0; dof < model.n; ++dof) {
     const int link = model.dofLink[dof];
     const std::string& name = model.links[link].name;
     names.push_back(model.linkNumDofs[link] == 1 ? name
                                                  : name + "_" + std::to_string(dof - model.linkFirstDof[link] + 1));
   }
+  return names;
+}
+
+std::vector<std::string> wireActiveJointNames(const Model& model) {
+  const std::vector<std::string> dofs = wireDofNames(model);
+  std::vector<std::string> names;
+  for (int j = 0; j < model.p; ++j) names.push_back(dofs[static_cast<size_t>(model.activeDofs[j])]);
   return names;
 }
 

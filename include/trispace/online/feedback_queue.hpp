@@ -14,9 +14,9 @@ class FeedbackQueue {
   FeedbackQueue(const Model& model, int capacity) : ring_(Feedback(model), capacity) {}
 
   // Receive thread: the slot to fill, then commit(); null when the ring is full (the sample is
-  // dropped and counted). `arrival` and `activeStamp` on CLOCK_MONOTONIC; `stamp` too, unless
-  // the sample carries its robot's own stamp (sourceStamp > 0): that one stays on the robot's
-  // clock, where only its differences are used (the sampling interval).
+  // dropped and counted). `arrival` on CLOCK_MONOTONIC; `stamp`, `activeStamp`, `mocapStamp`
+  // and `imuStamp` too, unless the sample carries its robot's own stamp (sourceStamp > 0): they
+  // then stay on the robot's clock, where only their differences are used.
   Feedback* claim() noexcept { return ring_.claim(); }
   void commit() noexcept { ring_.commit(); }
   long long dropped() const noexcept { return ring_.dropped(); }
@@ -28,12 +28,12 @@ class FeedbackQueue {
     out = *sample;
     ring_.release();
     out.arrival -= origin_;
-    if (!(out.sourceStamp > 0.0)) {
+    if (!(out.sourceStamp > 0.0)) {  // on the stamp's clock: the adapter gives them the same one
       out.stamp -= origin_;
-      out.mocapStamp -= origin_;  // on the stamp's clock: the adapter gives them the same one
+      out.activeStamp -= origin_;  // kNoTime stays kNoTime
+      out.mocapStamp -= origin_;
       out.imuStamp -= origin_;
     }
-    out.activeStamp -= origin_;  // kNoTime stays kNoTime
     return true;
   }
 

@@ -54,6 +54,9 @@ struct FeedbackStats {
   // The arm's sensors (judged apart from the lengths: none of these stops the run).
   long long mocapFused = 0, imuFused = 0;  // frames and readings handed to the estimator
   long long jointsFused = 0;  // samples whose arm encoders were handed to it (read with the lengths)
+  // Samples estimated from with active joints of another stamp than the lengths' (a robot that
+  // stamps its joint_states apart: ROS 1, ROS 2; JointPairing), the joints of that tick not come.
+  long long jointsUnpaired = 0;
   long long mocapStale = 0, imuStale = 0;  // not fused: older than watchdog.armMaxAge, or not finite
   int mocapGaps = 0;  // times the newest fused frame became older than armMaxAge (a dropout or lag)
 };

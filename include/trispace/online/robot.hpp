@@ -30,6 +30,9 @@ struct Feedback {
   VecX tensions;   // m: measured cable tensions, N (NaN without load cells)
   bool hasTensions = false;
   VecX active;     // p: active-joint positions, rad or m
+  // When they were read, on the stamp's clock: the robot's own (ROS: joint_states' header.stamp)
+  // when the sample carries one (sourceStamp > 0), else the runner's. Read with the lengths when
+  // it is the sample's stamp (a robot that sends them apart may not pair them: JointPairing).
   Seconds activeStamp = kNoTime;
   // n: encoders a lab fitted on the arm's joints (passive ones too), per dof in the model's order:
   // NaN on a dof without one; read with the lengths. docs/estimation.md, "Sensors on the arm".
@@ -85,6 +88,8 @@ const char* sendStatusName(SendStatus status);
 // for a joint of several degrees of freedom.
 std::vector<std::string> wireCableNames(const Model& model);
 std::vector<std::string> wireActiveJointNames(const Model& model);
+// Every dof's name, as the active ones are named (encoders on the arm's joints, in joint_states).
+std::vector<std::string> wireDofNames(const Model& model);
 // What a transport's TF frames start with under the topic namespace `ns`: "trispace/" for
 // "/trispace" (frames "trispace/base", "trispace/<link>"), "" for "/" or "".
 std::string wireFramePrefix(const std::string& ns);

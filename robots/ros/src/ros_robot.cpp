@@ -21,6 +21,7 @@
 #include "trispace/model/spatial.hpp"
 #include "trispace/online/realtime.hpp"
 #include "trispace/online/feedback_queue.hpp"
+#include "trispace/online/joint_pairing.hpp"
 #include "trispace/online/triple_buffer.hpp"
 
 namespace trispace {
@@ -86,17 +87,6 @@ geometry_msgs::Point point(const Vec3& v) {
 
 }  // namespace
 
-std::vector<std::string> wireDofNames(const Model& model) {
-  std::vector<std::string> names;
-  for (int dof = 0; dof < model.n; ++dof) {
-    const int link = model.dofLink[dof];
-    const std::string& name = model.links[link].name;
-    names.push_back(model.linkNumDofs[link] == 1 ? name
-                                                 : name + "_" + std::to_string(dof - model.linkFirstDof[link] + 1));
-  }
-  return names;
-}
-
 bool rosMocapSupported(const Model& model) { return model.opSpaces.size() == 1; }
 
 void operationalToPose(const Model& model, const VecX& x, Vec3& position, Eigen::Quaterniond& orientation) {
@@ -122,9 +112,7 @@ void poseToOperational(const Model& model, const Vec3& position, const Eigen::Qu
 
 struct RosRobot::Impl {
   Impl(const Model& m, const std::string& n, const RosRobotSettings& s)
-      : model(m), ns(n), settings(s), feedback(m, 512),
-        activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())),
-        jointsLatest(VecX::Constant(m.n, std::numeric_limits<double>::quiet_NaN())),
+      : model(m), ns(n), settings(s), feedback(m, 512), pairing(m),
         mocapLatest(VecX::Constant(m.r, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
         data(m) {}
   const Model& model;
@@ -139,28 +127,14 @@ struct RosRobot::Impl {
   // read), and control loop -> publisher thread (the newest command): wait-free both ways.
   FeedbackQueue feedback;
   unsigned long long sequence = 0;
-  VecX activeLatest;
-  Seconds activeStamp = kNoTime;
-  // The arm's sensors, on their own topics and rates (spinner thread only): the encoders'
-  // newest values go with every cable sample; a motion-capture frame or IMU reading with the
-  // next cable sample only, once. Their stamps: the message's own (the robot's clock), or the
-  // raw arrival when the cable samples are unstamped.
+  // The arm's sensors, on their own topics and rates (spinner thread only): the joints go with
+  // the cable sample of their stamp (JointPairing: ROS 1 keeps no order between topics, and
+  // through the virtual robot, which publishes the joints first, 3200 of 3270 cable samples found
+  // the previous tick's joints newest); a motion-capture frame or IMU reading with the next cable
+  // sample only, once. Their stamps: the message's own (the robot's clock), or the raw arrival
+  // when the cable samples are unstamped.
   std::vector<std::string> dofNames;
-  VecX jointsLatest;
-  bool haveJoints = false;
-  double jointsStamp = 0.0;  // the robot's stamp of jointsLatest
-  // Joints and cables read together carry the same stamp; 0.1 ms allows a driver's rounding, not
-  // a tick (at 1 kHz) between them.
-  static constexpr double kJointPairing = 1e-4;  // s
-  // ROS 1 keeps no order between topics: the joint_states of a tick mostly arrive after its
-  // cable_states (measured through the virtual robot, which publishes the joints first: 3200 of
-  // 3270 cable samples found the previous tick's joints newest). A cable sample whose joints have
-  // not arrived is therefore held, claimed and not committed, until joint_states of its stamp
-  // comes (the same tick's, just behind) or the next cable sample does (it then goes without the arm's
-  // encoders, with the newest active joints). Held only while the joints keep pace with the
-  // cables (the previous sample found its own), so a robot that sends them slower is not delayed.
-  Feedback* pending = nullptr;
-  double lastCableStamp = 0.0;
+  JointPairing pairing;
   VecX mocapLatest;
   bool mocapFresh = false;
   double mocapStamp = 0.0, mocapArrival = 0.0;
@@ -185,10 +159,7 @@ struct RosRobot::Impl {
 
   void onCableStates(const sensor_msgs::JointState::ConstPtr& msg) {
     const Seconds arrival = monotonicNow();  // raw: converted to the runner's clock in next()
-    if (pending) {  // its joints never came
-      pending = nullptr;
-      feedback.commit();
-    }
+    pairing.beforeCables(feedback);
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
     Feedback& sample = *slot;
@@ -206,12 +177,6 @@ struct RosRobot::Impl {
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // differences of it give the sampling interval
                                                    // (no stamp: the raw arrival, converted in next())
     sample.sequence = ++sequence;
-    // The joints come on their own topic: the arm's encoders go with this sample only when read
-    // with it (by the stamps), since encoders fused with lengths read a tick apart put the arm's
-    // motion in that tick into the estimate.
-    const bool jointsKeepPace = haveJoints && std::abs(jointsStamp - lastCableStamp) <= kJointPairing;
-    lastCableStamp = stamp;
-    const bool paired = attachJoints(sample);
     // A frame without a stamp of its own is as old as the cable sample it comes with.
     sample.hasMocap = mocapFresh;
     if (mocapFresh) {
@@ -226,36 +191,18 @@ struct RosRobot::Impl {
       sample.imuStamp = stamped ? (imuStamp > 0.0 ? imuStamp : stamp) : imuArrival;
       imuFresh = false;
     }
-    if (stamped && !paired && jointsKeepPace && jointsStamp < stamp) pending = slot;
-    else feedback.commit();
-  }
-
-  // The newest joints into the sample: the active joints always (the newest the robot sent), the
-  // arm's encoders only when read with it (or when the cable samples are unstamped). Returns
-  // whether they were.
-  bool attachJoints(Feedback& sample) {
-    sample.active = activeLatest;
-    sample.activeStamp = activeStamp;
-    const bool paired = !(sample.sourceStamp > 0.0) || std::abs(jointsStamp - sample.sourceStamp) <= kJointPairing;
-    sample.hasJoints = haveJoints && paired;
-    if (paired) sample.joints = jointsLatest;
-    else sample.joints.setConstant(std::numeric_limits<double>::quiet_NaN());
-    return haveJoints && paired;
+    pairing.afterCables(feedback, sample);  // committed, or held for its joints
   }
 
   void onJointStates(const sensor_msgs::JointState::ConstPtr& msg) {
-    activeLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
-    rosByName(jointNames, msg->name, msg->position, activeLatest);
-    activeStamp = monotonicNow();  // raw, as the cable sample's arrival
+    VecX& active = pairing.active();
+    active.setConstant(std::numeric_limits<double>::quiet_NaN());
+    rosByName(jointNames, msg->name, msg->position, active);
     // Every named joint's encoder (the filter fuses the dofs the experiment gives it).
-    jointsLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
-    if (!msg->name.empty()) rosByName(dofNames, msg->name, msg->position, jointsLatest);
-    haveJoints = !msg->name.empty();
-    jointsStamp = msg->header.stamp.toSec();
-    if (pending && attachJoints(*pending)) {
-      pending = nullptr;
-      feedback.commit();
-    }
+    VecX& joints = pairing.joints();
+    joints.setConstant(std::numeric_limits<double>::quiet_NaN());
+    if (!msg->name.empty()) rosByName(dofNames, msg->name, msg->position, joints);
+    pairing.onJoints(feedback, msg->header.stamp.toSec(), !msg->name.empty(), monotonicNow());
   }
 
   void onMocap(const geometry_msgs::PoseStamped::ConstPtr& msg) {

@@ -11,6 +11,7 @@
 #include "trispace/model/data.hpp"
 #include "trispace/online/realtime.hpp"
 #include "trispace/online/feedback_queue.hpp"
+#include "trispace/online/joint_pairing.hpp"
 #include "trispace/online/triple_buffer.hpp"
 
 namespace trispace {
@@ -19,9 +20,9 @@ using namespace ros2;
 
 struct Ros2Robot::Impl {
   Impl(const Model& m, const std::string& ns, const Ros2RobotSettings& s)
-      : model(m), settings(s), feedback(m, 512),
-        activeLatest(VecX::Constant(m.p, std::numeric_limits<double>::quiet_NaN())), commands(Command(m)),
-        cableNames(wireCableNames(m)), jointNames(wireActiveJointNames(m)), cableView(cableNames),
+      : model(m), settings(s), feedback(m, 512), pairing(m), commands(Command(m)),
+        cableNames(wireCableNames(m)), jointNames(wireActiveJointNames(m)), dofNames(wireDofNames(m)),
+        cableView(cableNames),
         jointView(jointNames), data(m), framePrefix(wireFramePrefix(ns)) {}
   const Model& model;
   Ros2RobotSettings settings;
@@ -34,11 +35,12 @@ struct Ros2Robot::Impl {
   // newest command): wait-free both ways, as in RosRobot.
   FeedbackQueue feedback;
   unsigned long long sequence = 0;
-  VecX activeLatest;
-  Seconds activeStamp = kNoTime;
+  // The joints go with the cable sample of their stamp, by the ROS 1 adapter's rule: DDS keeps no
+  // order between topics either (a driver's joint_states may come after its tick's cable_states).
+  JointPairing pairing;
   TripleBuffer<Command> commands;
 
-  std::vector<std::string> cableNames, jointNames;
+  std::vector<std::string> cableNames, jointNames, dofNames;
   JointStateView cableView, jointView;
   bool holdPublished = false;
   std::atomic<bool> stopping{false};
@@ -47,6 +49,7 @@ struct Ros2Robot::Impl {
   std::thread readerThread, publisher, monitor;
 
   void onCableStates(const JointStateMsg& msg, Seconds arrival) {
+    pairing.beforeCables(feedback);
     Feedback* slot = feedback.claim();
     if (!slot) return;  // the control loop has not read the last 512: dropped
     Feedback& sample = *slot;
@@ -57,23 +60,27 @@ struct Ros2Robot::Impl {
     sample.tensions.setConstant(std::numeric_limits<double>::quiet_NaN());
     if (sample.hasTensions) byName(cableNames, msg.name, msg.effort, sample.tensions.data());
     const double stamp = stampSeconds(msg.header.stamp);
-    sample.active = activeLatest;
-    sample.activeStamp = activeStamp;
     sample.arrival = arrival;
     sample.sourceStamp = stamp;
     sample.stamp = stamp > 0.0 ? stamp : arrival;  // no stamp: the raw arrival, converted in next()
     sample.sequence = ++sequence;
-    feedback.commit();
+    pairing.afterCables(feedback, sample);  // committed, or held for its joints
   }
 
   void onJointStates(const JointStateMsg& msg, Seconds arrival) {
-    activeLatest.setConstant(std::numeric_limits<double>::quiet_NaN());
-    byName(jointNames, msg.name, msg.position, activeLatest.data());
-    activeStamp = arrival;
+    VecX& active = pairing.active();
+    active.setConstant(std::numeric_limits<double>::quiet_NaN());
+    byName(jointNames, msg.name, msg.position, active.data());
+    // Every named joint's encoder, as through ROS 1 (the filter fuses the dofs the experiment gives it).
+    VecX& joints = pairing.joints();
+    joints.setConstant(std::numeric_limits<double>::quiet_NaN());
+    const bool named = msg.name._length > 0;
+    if (named) byName(dofNames, msg.name, msg.position, joints.data());
+    pairing.onJoints(feedback, stampSeconds(msg.header.stamp), named, arrival);
   }
 
-  // One thread for both readers, joint states first: a cable sample carries the joints published
-  // just before it (the order the virtual robot and a driver publish in).
+  // One thread for both readers, joint states first: the joints that came with or before a cable
+  // sample are there when it is taken (a tick's joints that come after it complete it when they do).
   void readLoop() {
     while (!stopping.load()) {
       dds_waitset_wait(waitset, nullptr, 0, DDS_MSECS(100));

@@ -71,7 +71,7 @@ struct UdpRobot::Impl {
           slot->sourceStamp = stamp;
           slot->stamp = stamp > 0.0 ? stamp : arrival;  // no stamp: the raw arrival, converted in next()
           slot->arrival = arrival;
-          slot->activeStamp = model.p > 0 ? arrival : kNoTime;
+          slot->activeStamp = model.p > 0 ? slot->stamp : kNoTime;  // read with the lengths, in one datagram
           slot->sequence = h.sequence;
           feedback.commit();
           samples.fetch_add(1, std::memory_order_relaxed);

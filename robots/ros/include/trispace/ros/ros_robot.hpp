@@ -27,16 +27,12 @@
 
 namespace trispace {
 
-// Names on the topics: wireCableNames and wireActiveJointNames (online/robot.hpp).
+// Names on the topics: wireCableNames, wireActiveJointNames and wireDofNames (online/robot.hpp).
 
 // Copies a JointState field into `out` (sized to `names`) by name; a message without names must
 // list every entry in the model's order. Entries the message does not give are left as they were.
 void rosByName(const std::vector<std::string>& names, const std::vector<std::string>& msgNames,
                const std::vector<double>& values, VecX& out);
-
-// Every dof's name on the wire, as wireActiveJointNames names the active ones: its link's name,
-// with "_1", "_2", ... for a joint of several dofs.
-std::vector<std::string> wireDofNames(const Model& model);
 
 // The operational pose x to a pose (position, orientation) and back, for NS/mocap: only for a
 // model with one operational space (rosMocapSupported); position rows go to their axes (the
