@@ -97,7 +97,10 @@ if(TRISPACE_ROS2_FOUND)
     COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros2/test_ros2_wire.py)
   add_test(NAME ros2.faults
     COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros/test_ros_faults.py)
-  set_tests_properties(ros2.online ros2.wire ros2.faults PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
+  # An HCDR (the FASTKIT star, its bases driven): the joints estimated from are the lengths' tick's.
+  add_test(NAME ros2.hcdr
+    COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/ros2/test_ros2_hcdr.py)
+  set_tests_properties(ros2.online ros2.wire ros2.faults ros2.hcdr PROPERTIES RUN_SERIAL TRUE TIMEOUT 600
     ENVIRONMENT "${TRISPACE_ROS2_TEST_ENV}")
 else()
   message(STATUS "trispace: ROS 2 tests skipped (Cyclone DDS not found)")

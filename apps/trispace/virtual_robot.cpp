@@ -25,12 +25,22 @@ struct VirtualRobotCliOptions {
   std::string experiment, transport = "ros", ns = "/trispace", stats;
   std::vector<std::string> overrides;
   double rate = 0.0, duration = 0.0, commandTimeout = 0.25, faultAfter = 1.0;
+  double jointStatesDelay = 0.0;  // s (ros2)
   std::string fault;
   UdpTransportSettings udp;
 };
 
 // The robot's side of the chosen transport.
 std::unique_ptr<VirtualRobotTransport> makeTransport(const Experiment& ex, const VirtualRobotCliOptions& opts) {
+  if (opts.jointStatesDelay > 0.0) {
+    if (opts.transport != "ros2")
+      throw ConfigError("virtual-robot --joint-states-delay: only with --transport ros2 (" + opts.transport +
+                        " publishes a tick's joints just before its cables)");
+    const double tick = 1.0 / (opts.rate > 0.0 ? opts.rate : ex.robot.rate);
+    if (opts.jointStatesDelay >= tick)
+      throw ConfigError("virtual-robot --joint-states-delay " + std::to_string(opts.jointStatesDelay) +
+                        ": must be below one tick of the robot (" + std::to_string(tick) + " s)");
+  }
   if (opts.transport == "ros") {
 #ifdef TRISPACE_WITH_ROS
     return makeRosVirtualRobotTransport(*ex.model, opts.ns, ex.robot.sensors);
@@ -42,7 +52,7 @@ std::unique_ptr<VirtualRobotTransport> makeTransport(const Experiment& ex, const
   }
   if (opts.transport == "ros2") {
 #ifdef TRISPACE_WITH_ROS2
-    return makeRos2VirtualRobotTransport(*ex.model, opts.ns);
+    return makeRos2VirtualRobotTransport(*ex.model, opts.ns, opts.jointStatesDelay);
 #else
     throw ConfigError("virtual-robot --transport ros2: this trispace was built without the ROS 2 adapter (install "
                       "Debian's cyclonedds-dev and cyclonedds-tools, then rebuild)");
@@ -88,6 +98,10 @@ void registerVirtualRobot(CLI::App& app) {
                   "Inject a fault to test the controller's watchdog: values-frozen, stamps-frozen, stamps-backwards, "
                   "nan, missing-cable, unknown-names, jump, clock-jump, no-subscriber, queued (docs/ros.md)");
   cmd->add_option("--fault-after", opts->faultAfter, "Seconds after the first command the fault begins (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--joint-states-delay", opts->jointStatesDelay,
+                  "--transport ros2: publish each tick's joint_states this many seconds after its cable_states "
+                  "(below one tick; default 0: just before them), to test the runner's pairing by stamp")
       ->check(CLI::NonNegativeNumber);
   addOverridesOption(cmd, opts->overrides);
   cmd->callback([opts] {

@@ -86,10 +86,10 @@ def ros_env():
         os.killpg(core.pid, signal.SIGKILL)
 
 
-def start_virtual_robot(env, *extra):
+def start_virtual_robot(env, *extra, experiment=STAR):
     stats = os.path.join(env["TRISPACE_TEST_HOME"], "virtual_robot.json")
     transport = ["--transport", TRANSPORT] if TRANSPORT != "ros" else []
-    proc = subprocess.Popen([CLI, "virtual-robot", STAR, *transport, "--stats", stats, *extra], env=env,
+    proc = subprocess.Popen([CLI, "virtual-robot", experiment, *transport, "--stats", stats, *extra], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     # Ready when it has said so (its publishers are then advertised).
     line = proc.stdout.readline()
@@ -125,8 +125,8 @@ def run_star(env, out_dir):
     return summary, stats
 
 
-def run_online(env, out, *extra, limit=LIMIT, **popen):
-    return subprocess.Popen([CLI, "run", STAR, "--robot", TRANSPORT, "-o", out, "-q", "--max-feedback-age", limit,
+def run_online(env, out, *extra, limit=LIMIT, experiment=STAR, **popen):
+    return subprocess.Popen([CLI, "run", experiment, "--robot", TRANSPORT, "-o", out, "-q", "--max-feedback-age", limit,
                              *extra], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **popen)
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "dds_common.hpp"
+#include "trispace/online/realtime.hpp"
 #include "trispace/ros2/ros2_robot.hpp"
 
 namespace trispace {
@@ -17,8 +18,8 @@ namespace {
 
 class Ros2Transport : public VirtualRobotTransport {
  public:
-  Ros2Transport(const Model& model, const std::string& ns)
-      : model_(model), cableNames_(wireCableNames(model_)), jointNames_(wireActiveJointNames(model_)),
+  Ros2Transport(const Model& model, const std::string& ns, double jointStatesDelay)
+      : model_(model), jointStatesDelay_(jointStatesDelay), cableNames_(wireCableNames(model_)), jointNames_(wireActiveJointNames(model_)),
         cableView_(cableNames_), wrongView_(cableNames_), jointView_(jointNames_),
         activePositions_(VecX::Constant(model_.p, std::numeric_limits<double>::quiet_NaN())),
         activeEfforts_(VecX::Zero(model_.p)), lengths_(model_.m), tensions_(model_.m), active_(model_.p) {
@@ -77,10 +78,11 @@ class Ros2Transport : public VirtualRobotTransport {
 
   void publish(const Feedback& sample, WireFault fault) noexcept override {
     const double stamp = sample.sourceStamp;
-    if (model_.p > 0) {  // before the cables: the controller pairs them
-      for (int j = 0; j < model_.p; ++j) active_[j] = sample.active[j];
+    if (model_.p > 0) for (int j = 0; j < model_.p; ++j) active_[j] = sample.active[j];
+    // Before the cables (the controller pairs them by stamp whatever the order), or after them.
+    const bool jointsAfter = jointStatesDelay_ > 0.0;
+    if (model_.p > 0 && !jointsAfter)
       dds_write(jointWriter_, &jointView_.fill(stamp, active_.data(), nullptr, nullptr, model_.p));
-    }
     for (int i = 0; i < model_.m; ++i) lengths_[i] = sample.lengths[i];
     const double* effort = nullptr;
     if (sample.hasTensions) {
@@ -90,6 +92,10 @@ class Ros2Transport : public VirtualRobotTransport {
     const size_t count = fault == WireFault::MissingCable ? model_.m - 1 : model_.m;
     JointStateView& view = fault == WireFault::UnknownNames ? wrongView_ : cableView_;
     dds_write(cableWriter_, &view.fill(stamp, lengths_.data(), nullptr, effort, count));
+    if (model_.p > 0 && jointsAfter) {
+      sleepUntil(monotonicNow() + jointStatesDelay_);
+      dds_write(jointWriter_, &jointView_.fill(stamp, active_.data(), nullptr, nullptr, model_.p));
+    }
   }
 
   void close() override {
@@ -146,6 +152,7 @@ class Ros2Transport : public VirtualRobotTransport {
   }
 
   const Model& model_;
+  const double jointStatesDelay_;  // s: joint_states this long after cable_states (0: just before)
   std::vector<std::string> cableNames_, jointNames_;
   JointStateView cableView_, wrongView_, jointView_;
   struct {
@@ -165,8 +172,9 @@ class Ros2Transport : public VirtualRobotTransport {
 
 }  // namespace
 
-std::unique_ptr<VirtualRobotTransport> makeRos2VirtualRobotTransport(const Model& model, const std::string& ns) {
-  return std::make_unique<Ros2Transport>(model, ns);
+std::unique_ptr<VirtualRobotTransport> makeRos2VirtualRobotTransport(const Model& model, const std::string& ns,
+                                                                     double jointStatesDelay) {
+  return std::make_unique<Ros2Transport>(model, ns, jointStatesDelay);
 }
 
 }  // namespace trispace

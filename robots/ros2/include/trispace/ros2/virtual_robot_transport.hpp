@@ -11,7 +11,10 @@
 
 namespace trispace {
 
-// The model must outlive the transport.
-std::unique_ptr<VirtualRobotTransport> makeRos2VirtualRobotTransport(const Model& model, const std::string& ns);
+// The model must outlive the transport. jointStatesDelay (s, below one tick): each tick's
+// joint_states written this long after its cable_states rather than just before (a driver whose
+// joints come from another node or bus; the test of the runner's pairing by stamp).
+std::unique_ptr<VirtualRobotTransport> makeRos2VirtualRobotTransport(const Model& model, const std::string& ns,
+                                                                     double jointStatesDelay = 0.0);
 
 }  // namespace trispace
