@@ -10,7 +10,8 @@
 //     joint_states of its stamp arrives, or until the next cable_states does: it then goes with
 //     the newest joints (the active ones; the arm's encoders not, hasJoints false);
 //   - it is held only while the joints keep pace with the cables (the previous sample found
-//     its own), so a robot that sends them at a lower rate is not delayed;
+//     its own), so joints sent at a lower rate delay only the sample after each of theirs, by
+//     one tick;
 //   - an unstamped sample (stamp 0) takes the newest, there being nothing to pair by.
 // Receive thread only; allocation-free (the adapters parse into active() and joints()).
 
