@@ -38,6 +38,7 @@ class OnlineRunner::Loop {
         qdotTrue_(VecX::Zero(model_.n)) {}
 
   int steps() const { return steps_; }
+  void setReferenceCorrection(const ReferenceCorrection* c) noexcept { step_.setReferenceCorrection(c); }
 
   OnlineResult run(const VecX& theta, RunRecorder* recorder) {
     start(recorder);
@@ -432,5 +433,6 @@ OnlineRunner::~OnlineRunner() = default;
 int OnlineRunner::steps() const { return loop_->steps(); }
 
 OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder) { return loop_->run(theta, recorder); }
+void OnlineRunner::setReferenceCorrection(const ReferenceCorrection* c) noexcept { loop_->setReferenceCorrection(c); }
 
 }  // namespace trispace

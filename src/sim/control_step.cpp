@@ -25,6 +25,7 @@ ControlStep::ControlStep(const RunSetup& setup)
       estimator_(model_, setup.sensing),
       data_(model_),
       ref_(model_.r),
+      tracked_(model_.r),
       out_(model_),
       e_(VecX::Zero(model_.r)),
       interference_(interferenceMetric(model_, setup.controller.interference)),
@@ -48,7 +49,13 @@ void ControlStep::reset(const VecX& q0, const VecX& qdot0) {
 
 const StepOutput& ControlStep::control(double t, const VecX& theta, double Ts) noexcept {
   trajectory_.evaluate(t, ref_.x, ref_.xd, ref_.xdd);
-  controller_->step(estimator_.q(), estimator_.qdot(), ref_, theta, Ts, out_);
+  if (correction_) {
+    tracked_.x = ref_.x;
+    tracked_.xd = ref_.xd;
+    tracked_.xdd = ref_.xdd;
+    correction_->addTo(t, tracked_.x, tracked_.xd, tracked_.xdd);
+  }
+  controller_->step(estimator_.q(), estimator_.qdot(), correction_ ? tracked_ : ref_, theta, Ts, out_);
   estimator_.setCommandedAcceleration(out_.qdd);  // the filter's process input until the next sample
   return out_;
 }

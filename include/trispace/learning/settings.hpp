@@ -6,6 +6,20 @@
 
 namespace trispace {
 
+// Trial-to-trial learning of the operational reference (issue 26; docs/learning.md, "Reference
+// learning"): u_{k+1} = Q (u_k + L e_k), the correction added to x_d(t) in trial k + 1, from trial
+// k's error e_k = x_d - x as the controller knows x (its estimate, or the motion capture).
+struct ReferenceLearningSettings {
+  bool enabled = false;
+  VecX gain;              // L per operational row (r); a scalar in the file applies to every row
+  int lead = 0;           // samples: L e_k(t + lead Ts), a phase lead that offsets the loop's delay
+  double qCutoffHz = 2.0; // Q: the zero-phase (forward-backward) 2nd-order Butterworth's cutoff
+  enum class Source { Estimate, Mocap } source = Source::Estimate;
+  // With theta learning: the correction carries on across theta changes (false), or restarts
+  // from zero whenever theta changes (true).
+  bool resetOnTheta = false;
+};
+
 struct LearningSettings {
   enum class Method { PatternSearch, ParticleSwarm } method = Method::PatternSearch;
   int iterations = 15;
@@ -26,6 +40,7 @@ struct LearningSettings {
   // an iteration are compared on the same noise, repetitions differ), or one per evaluation.
   // Streams are keyed by (seed, iteration or evaluation), never by the thread.
   enum class Noise { Common, PerIteration, PerEvaluation } noise = Noise::Common;
+  ReferenceLearningSettings reference;  // `learning.reference`; off unless given
 };
 
 }  // namespace trispace

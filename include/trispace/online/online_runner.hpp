@@ -88,6 +88,8 @@ class OnlineRunner {
   // One trajectory with parameters theta. The recorder receives every step from the loop thread;
   // give it an AsyncRecorder so that writing never delays a period.
   OnlineResult run(const VecX& theta, RunRecorder* recorder);
+  // The reference correction the following runs track on top of x_d (ControlStep's; null: none).
+  void setReferenceCorrection(const ReferenceCorrection* correction) noexcept;
   int steps() const;
 
  private:

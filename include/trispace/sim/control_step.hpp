@@ -15,6 +15,7 @@
 #include "trispace/sim/estimation.hpp"
 #include "trispace/sim/recorder.hpp"
 #include "trispace/sim/run_setup.hpp"
+#include "trispace/trajectory/reference_correction.hpp"
 
 namespace trispace {
 
@@ -37,6 +38,11 @@ class ControlStep {
 
   // The reference at trajectory time t and the controller at the estimate, period Ts.
   const StepOutput& control(double t, const VecX& theta, double Ts) noexcept;
+  // A learned correction u(t) the controller tracks on top of x_d(t) (null: none; it must stay
+  // valid while set). The error, the metrics and the record stay against x_d itself.
+  void setReferenceCorrection(const ReferenceCorrection* correction) noexcept {
+    correction_ = correction != nullptr && !correction->empty() && correction->dim() == model_.r ? correction : nullptr;
+  }
   // Scores step k (time t) at the pose (q, qdot): the error, the metrics, the record handed to
   // `recorder` (with the online columns when given). Returns why the run must stop (empty: it
   // need not), valid until the next score().
@@ -75,6 +81,8 @@ class ControlStep {
   StateEstimator estimator_;
   Data data_;
   Reference ref_;
+  Reference tracked_;  // ref_ plus the correction, when there is one
+  const ReferenceCorrection* correction_ = nullptr;
   StepOutput out_;
   VecX e_;
   std::unique_ptr<InterferenceTerm> interference_;
