@@ -14,6 +14,28 @@
 
 namespace trispace::cli {
 
+namespace {
+
+// DIR/trial_NNN/correction.csv: the reference correction u the trial tracked on top of x_d.
+void writeCorrectionCsv(const std::string& dir, const TrialRecord& t, double Ts) {
+  std::ostringstream name;
+  name << dir << "/trial_" << std::setw(3) << std::setfill('0') << t.index;
+  createOutputDirectory(name.str());
+  const std::string path = name.str() + "/correction.csv";
+  std::ofstream out(path);
+  if (!out) throw ConfigError(SourceLocation{path, 0, 0, ""}, "cannot write file");
+  out << "t";
+  for (Eigen::Index i = 0; i < t.correction.rows(); ++i) out << ",u_" << i + 1;
+  out << "\n" << std::setprecision(10);
+  for (Eigen::Index j = 0; j < t.correction.cols(); ++j) {
+    out << static_cast<double>(j) * Ts;
+    for (Eigen::Index i = 0; i < t.correction.rows(); ++i) out << "," << t.correction(i, j);
+    out << "\n";
+  }
+}
+
+}  // namespace
+
 int runTrials(const Experiment& ex, Robot& robot, const OnlineSettings& settings, const TrialCliOptions& o,
               const std::string& dir, const std::string& robotKind) {
   if (o.learn && !ex.hasLearning)
@@ -54,12 +76,17 @@ int runTrials(const Experiment& ex, Robot& robot, const OnlineSettings& settings
   cb.afterTrial = [&](const std::vector<TrialRecord>& trials, const LearningResult& scores) {
     const TrialRecord& t = trials.back();
     std::ofstream(csvPath, std::ios::app) << trialsCsvRow(t) << "\n";
+    if (t.correction.size() > 0) writeCorrectionCsv(dir, t, 1.0 / ex.run.frequency);
     writeJson(dir + "/learn.json", trialSessionJson(ex, trials, scores, false, o.learn));
     if (!o.quiet)
       std::cout << std::setprecision(4) << "  trial " << t.index << " (iteration " << t.iteration << "): "
                 << (t.success ? "ok" : "FAILED " + t.failureReason) << ", max |e| " << t.maxErrorNorm
                 << ", P " << t.P << " (P_E " << t.PE << ", P_C " << t.PC << "), forces [" << t.minCableForce << ", "
-                << t.maxCableForce << "] N, " << t.wallTimeS << " s" << std::endl;
+                << t.maxCableForce << "] N, " << t.wallTimeS << " s";
+    if (!o.quiet && ex.learning.reference.enabled)
+      std::cout << std::setprecision(4) << "; reference learning: max |u| " << t.correctionMax << ", learned P_E "
+                << t.learnedPE << ", |Q(1-LP)| " << t.contraction;
+    if (!o.quiet) std::cout << std::endl;
   };
   const TrialSessionResult r = runTrialSession(ex, ex.learning, robot, settings, ts, previous, cb);
   nlohmann::json j = trialSessionJson(ex, r.trials, r.scores, r.learned, o.learn);

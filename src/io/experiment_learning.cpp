@@ -2,6 +2,8 @@
 // produces).
 #include "experiment_sections.hpp"
 
+#include <cmath>
+
 #include "trispace/learning/learning.hpp"
 
 namespace trispace::io {
@@ -12,11 +14,47 @@ VecX readBound(const YamlNode& node, int size) {
   if (node.isScalar()) return VecX::Constant(size, node.asDouble());
   return node.asVector(size);
 }
+// learning.reference: the reference correction learned between trials (docs/learning.md).
+void readReferenceLearning(const YamlNode& node, const Model& model, Experiment& ex) {
+  node.allowKeys({"gain", "lead", "q_cutoff_hz", "error", "reset_on_theta"});
+  ReferenceLearningSettings& r = ex.learning.reference;
+  r.enabled = true;
+  if (!node.has("gain")) node.fail("learning.reference needs a gain (a number, or one per operational row)");
+  const YamlNode g = node["gain"];
+  r.gain = g.isScalar() ? VecX::Constant(model.r, g.asNonNegative()) : g.asVector(model.r);
+  for (Eigen::Index i = 0; i < r.gain.size(); ++i)
+    if (!(r.gain[i] >= 0.0) || r.gain[i] > 2.0)
+      g.fail("each reference-learning gain must be in [0, 2] (above 2, |1 - L P| > 1 at the loop's unit gain)");
+  if (node.has("lead")) {
+    const double lead = node["lead"].asNonNegative();
+    if (lead != std::floor(lead) || lead > 1000) node["lead"].fail("lead is a whole number of samples in [0, 1000]");
+    r.lead = static_cast<int>(lead);
+  }
+  if (node.has("q_cutoff_hz")) {
+    r.qCutoffHz = node["q_cutoff_hz"].asPositive();
+    const double nyquist = 0.5 * ex.run.frequency;
+    if (!(r.qCutoffHz < nyquist))
+      node["q_cutoff_hz"].fail("the Q-filter's cutoff must be below half the control rate (" + std::to_string(nyquist) +
+                              " Hz)");
+  }
+  if (node.has("error")) {
+    const std::string e = node["error"].asString();
+    if (e == "estimate") r.source = ReferenceLearningSettings::Source::Estimate;
+    else if (e == "mocap") {
+      if (!ex.robot.sensors.mocap)
+        node["error"].fail("error: mocap needs a motion capture on the robot (robot.mocap)");
+      r.source = ReferenceLearningSettings::Source::Mocap;
+    }
+    else node["error"].fail("unknown error source '" + e + "' (expected estimate or mocap)");
+  }
+  if (node.has("reset_on_theta")) r.resetOnTheta = node["reset_on_theta"].asBool();
+}
+
 }  // namespace
 
 void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
   node.allowKeys({"method", "iterations", "step", "min_step", "rho_ilc", "particles", "inertia", "phi_p", "phi_g",
-                  "theta_min", "theta_max", "weights", "normalisation", "noise"});
+                  "theta_min", "theta_max", "weights", "normalisation", "noise", "reference"});
   LearningSettings& l = ex.learning;
   ex.hasLearning = true;
   if (node.has("method")) {
@@ -65,6 +103,7 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
     else if (n == "per_evaluation") l.noise = LearningSettings::Noise::PerEvaluation;
     else node["noise"].fail("unknown noise mode '" + n + "' (expected common, per_iteration or per_evaluation)");
   }
+  if (node.has("reference")) readReferenceLearning(node["reference"], model, ex);
 }
 
 }  // namespace trispace::io

@@ -51,6 +51,15 @@ nlohmann::json trialJson(const TrialRecord& t) {
           {"return_error_norm", toJson(t.returnErrorNorm)}};
 }
 
+// Reference learning's view of a trial (only when the session learns the reference).
+nlohmann::json referenceJson(const TrialRecord& t) {
+  return {{"correction_max", toJson(t.correctionMax)},
+          {"learned_P_E", toJson(t.learnedPE)},
+          {"contraction", toJson(t.contraction)},
+          {"contraction_per_row", t.contractionPerRow.size() ? toJson(t.contractionPerRow) : nlohmann::json(nullptr)},
+          {"contraction_band_hz", toJson(t.contractionBandHz)}};
+}
+
 }  // namespace
 
 std::string trialsCsvHeader(int thetaSize) {
@@ -140,7 +149,7 @@ nlohmann::json theta0Spread(const std::vector<TrialRecord>& trials, const Learni
   std::vector<const TrialRecord*> same;
   std::vector<double> P;
   for (size_t k = 0; k < scored; ++k)
-    if (trials[k].success && trials[k].theta == scores.theta0) {
+    if (trials[k].success && trials[k].theta == scores.theta0 && !(trials[k].correctionMax > 0.0)) {
       same.push_back(&trials[k]);
       P.push_back(scores.evaluations[k].P);
     }
@@ -192,6 +201,7 @@ nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRec
     if (best < 0 || p < scores.evaluations[best].P) best = static_cast<int>(k);
     nlohmann::json t = trialJson(trials[k]);
     t["P"] = toJson(p);
+    if (s.reference.enabled) t["reference_learning"] = referenceJson(trials[k]);
     list.push_back(t);
   }
   for (double p : scores.PHistory) history.push_back(toJson(p));
@@ -216,6 +226,31 @@ nlohmann::json trialSessionJson(const Experiment& ex, const std::vector<TrialRec
   if (!trials.empty()) {
     j["before"] = list[0];
     j["after"] = list[best >= 0 ? best : 0];
+  }
+  if (s.reference.enabled) {
+    const ReferenceLearningSettings& r = s.reference;
+    nlohmann::json pe = nlohmann::json::array(), learned = nlohmann::json::array(), contraction = nlohmann::json::array();
+    bool monotonic = true;
+    int checked = 0;
+    for (size_t k = 0; k < scored; ++k) {
+      pe.push_back(toJson(trials[k].PE));
+      learned.push_back(toJson(trials[k].learnedPE));
+      contraction.push_back(toJson(trials[k].contraction));
+      if (std::isfinite(trials[k].contraction)) {
+        ++checked;
+        monotonic = monotonic && trials[k].contraction < 1.0;
+      }
+    }
+    j["reference_learning"] = {{"gain", toJson(r.gain)},
+                               {"lead", r.lead},
+                               {"q_cutoff_hz", r.qCutoffHz},
+                               {"error", r.source == ReferenceLearningSettings::Source::Mocap ? "mocap" : "estimate"},
+                               {"reset_on_theta", r.resetOnTheta},
+                               {"P_E", pe},
+                               {"learned_P_E", learned},
+                               {"contraction", contraction},
+                               {"contraction_checked", checked},
+                               {"monotonic", checked > 0 ? nlohmann::json(monotonic) : nlohmann::json(nullptr)}};
   }
   j["trials"] = list;
   return j;

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "trispace/dynamics/dynamics.hpp"
+#include "trispace/kinematics/kinematics.hpp"
+#include "trispace/learning/reference_learning.hpp"
 #include "trispace/qp/qp.hpp"
 #include "trispace/sim/estimation.hpp"
 
@@ -33,6 +35,14 @@ class TrialMonitor final : public RunRecorder {
   }
   void record(const StepRecord& step) override {
     maxError_ = std::max(maxError_, step.e->norm());
+    if (step.k >= 0 && step.k < qEst_.cols()) {  // sized before the trial: no allocation here
+      qEst_.col(step.k) = *step.qEst;
+      xd_.col(step.k) = *step.xd;
+      if (step.mocap && step.mocap->size() == mocap_.rows()) {
+        mocap_.col(step.k) = *step.mocap;
+        hasMocap_[step.k] = 1;
+      }
+    }
     const int m = static_cast<int>(forces_);
     if (m > 0) {
       minForce_ = std::min(minForce_, step.a->head(m).minCoeff());
@@ -47,12 +57,25 @@ class TrialMonitor final : public RunRecorder {
     if (inner_) inner_->flush();
   }
   void setCables(int m) { forces_ = m; }
+  // Keep what reference learning needs, per step: the estimate, the reference, the motion capture.
+  void keepTrace(int n, int r, int steps) {
+    qEst_ = MatX::Zero(n, steps);
+    xd_ = MatX::Zero(r, steps);
+    mocap_ = MatX::Zero(r, steps);
+    hasMocap_.assign(static_cast<size_t>(steps), 0);
+  }
+  const MatX& qEst() const { return qEst_; }
+  const MatX& xd() const { return xd_; }
+  const MatX& mocap() const { return mocap_; }
+  bool hasMocap(int k) const { return hasMocap_[static_cast<size_t>(k)] != 0; }
   double maxError() const { return maxError_; }
   double minForce() const { return minForce_; }
   double maxForce() const { return maxForce_; }
 
  private:
   RunRecorder* inner_;
+  MatX qEst_, xd_, mocap_;
+  std::vector<char> hasMocap_;
   int forces_ = 0;
   double maxError_ = 0.0, minForce_ = 0.0, maxForce_ = 0.0;
 };
@@ -148,6 +171,29 @@ class ForceReturnLaw {
   qp::Result result_;
   VecX qdd_, qddModel_, w_, a_;
 };
+
+// The error reference learning learns from, x_d - x over the trial's first `steps` steps, with x
+// what the controller is given: forward kinematics of its estimate, or the motion capture (the
+// last frame held; before the first, the estimate's pose). Later steps (a shortened trial) are 0.
+MatX learnedError(const Model& model, const TrialMonitor& m, int steps, ReferenceLearningSettings::Source source) {
+  Data data(model);
+  const Eigen::Index total = m.xd().cols();
+  MatX e = MatX::Zero(model.r, total);
+  VecX col(model.r);
+  int lastFrame = -1;
+  for (int k = 0; k < steps && k < total; ++k) {
+    if (source == ReferenceLearningSettings::Source::Mocap && m.hasMocap(k)) lastFrame = k;
+    if (lastFrame >= 0) {
+      e.col(k) = m.xd().col(k) - m.mocap().col(lastFrame);
+      continue;
+    }
+    linkPoses(model, data, m.qEst().col(k));
+    operationalPose(model, data);
+    operationalError(model, data, m.xd().col(k), col);
+    e.col(k) = col;
+  }
+  return e;
+}
 
 }  // namespace
 
@@ -353,6 +399,17 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
   std::vector<TrialRecord>& trials = out.trials;
   bool ranOne = false;
   Scorer running(learning, true);
+  // Reference learning: the correction the next trial tracks, and the last trial's u and e.
+  const ReferenceLearningSettings& rl = learning.reference;
+  const double rate = setup.run.frequency;
+  if (rl.enabled && !previous.empty())
+    throw ConfigError("--resume: a session with learning.reference cannot resume (its correction is not in trials.csv)");
+  if (rl.enabled && rl.gain.size() != model.r)
+    throw ConfigError("learning.reference.gain: expected " + std::to_string(model.r) + " values (one per operational row)");
+  MatX u = MatX::Zero(model.r, runner.steps()), uLast, eLast;
+  ReferenceCorrection table;
+  ConvergenceEstimator convergence(rl, rate);
+  VecX lastTheta;
 
   // One online trial with theta (or the record of it, resuming).
   auto trial = [&](const VecX& theta, int iteration) -> TrialRecord {
@@ -382,7 +439,21 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     }
     TrialMonitor monitor(callbacks.recorderFor ? callbacks.recorderFor(index) : nullptr);
     monitor.setCables(model.m);
+    if (rl.enabled) {
+      if (rl.resetOnTheta && lastTheta.size() > 0 && !sameTheta(lastTheta, theta)) {
+        u.setZero();
+        uLast.resize(0, 0);
+        convergence.clear();
+      }
+      lastTheta = theta;
+      monitor.keepTrace(model.n, model.r, runner.steps());
+      table = ReferenceCorrection(u, 1.0 / rate);
+      runner.setReferenceCorrection(&table);
+      rec.correction = u;
+      rec.correctionMax = u.size() ? u.cwiseAbs().maxCoeff() : 0.0;
+    }
     const OnlineResult r = runner.run(theta, &monitor);
+    runner.setReferenceCorrection(nullptr);
     if (callbacks.trialDone) callbacks.trialDone(index);
     if (!ranOne) out.firstOnline = r;
     ranOne = true;
@@ -409,6 +480,24 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     running.observe(e);
     rec.P = running.P(e);
     rec.scoreTimeUs = std::chrono::duration<double, std::micro>(Clock::now() - scoreStart).count();
+    // Reference learning (after P is timed: the paper's figure is P's evaluation alone).
+    if (rl.enabled) {
+      const MatX e = learnedError(model, monitor, r.run.metrics.steps, rl.source);
+      rec.learnedPE = e.norm();
+      if (uLast.size() > 0 && rec.success) {  // the map from u to e, from this trial's change and the last's
+        convergence.add(u - uLast, e - eLast);
+        const ConvergenceCheck c = convergence.check();
+        rec.contractionPerRow = c.factor;
+        for (Eigen::Index i = 0; i < c.factor.size(); ++i)
+          if (std::isfinite(c.factor[i]) && !(rec.contraction >= c.factor[i])) rec.contraction = c.factor[i];
+        rec.contractionBandHz = c.bandHz;
+      }
+      if (rec.success) {  // a failed trial's error is not the task's: keep the correction
+        uLast = u;
+        eLast = e;
+        u = nextReferenceCorrection(u, e, rl, rate);
+      }
+    }
     trials.push_back(rec);
     if (callbacks.afterTrial) callbacks.afterTrial(trials, scoreTrials(trials, learning, setup.theta0));
     return rec;

@@ -27,6 +27,8 @@ struct TrialSettings {
   double settleDuration = 1.0;   // s: holding at the start before the next trial
 };
 
+inline constexpr double kTrialNaN = std::numeric_limits<double>::quiet_NaN();
+
 // One trial, as trials.csv keeps it.
 struct TrialRecord {
   int index = 0;       // 0-based
@@ -44,6 +46,13 @@ struct TrialRecord {
   double scoreTimeUs = 0;           // the time to evaluate P from the finished trial
   double wallTimeS = 0;             // the trial's loop
   double returnErrorNorm = 0;       // rad: ||q_est - q0|| after the return move (NaN on the first)
+  // Reference learning (learning.reference; empty/NaN without it; not in trials.csv).
+  MatX correction;                  // r x planned steps: the u added to x_d in this trial
+  double correctionMax = 0;         // max |u| over rows and samples
+  double learnedPE = kTrialNaN;     // ||E||_F of the error learned from (estimate or mocap), not the truth
+  double contraction = kTrialNaN;   // the largest estimated |Q (1 - L P)| over rows and the band, from the trial pairs so far
+  VecX contractionPerRow;           // per operational row
+  double contractionBandHz = kTrialNaN;
 };
 
 struct TrialSessionResult {
@@ -75,6 +84,10 @@ LearningResult scoreTrials(const std::vector<TrialRecord>& trials, const Learnin
                            const VecX& theta0);
 
 // Runs the session on `robot`, wherever it is (every trial begins with the move to the start).
+// With learning.reference enabled, each successful trial's error (x_d minus the pose the
+// controller knows: forward kinematics of its estimate, or the motion capture) updates the
+// reference correction of the next (learning/reference_learning.hpp); a failed trial leaves it.
+// Such a session does not resume (ConfigError: the correction is not in trials.csv).
 // Throws ConfigError when a resumed record does not match the experiment (a different theta
 // asked for).
 TrialSessionResult runTrialSession(const RunSetup& setup, const LearningSettings& learning, Robot& robot,

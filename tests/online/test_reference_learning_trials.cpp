@@ -1,0 +1,62 @@
+// Reference learning in a trial session (learning.reference, issue 26): on the hardware-like
+// BMArm with winch drives, the error the controller knows (its estimate's pose) falls over the
+// trials far below the spread of repeated trials without learning, and so does the true P_E.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "trispace/io/experiment_io.hpp"
+#include "trispace/online/trials.hpp"
+#include "trispace/robots/sim/sim_robot.hpp"
+
+using namespace trispace;
+
+namespace {
+
+// The first 2 s of the Section IX helix on the drives robot.
+TrialSessionResult session(double gain, int trials) {
+  const Experiment ex =
+      loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml",
+                     {"duration=2", "learning.reference={gain: " + std::to_string(gain) + ", lead: 2, q_cutoff_hz: 3}"});
+  SimulatedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
+  robot.reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
+  OnlineSettings online;
+  online.realtime = false;
+  online.simulation = &robot;
+  TrialSettings ts;
+  ts.trials = trials;
+  ts.returnDuration = 1.0;
+  ts.settleDuration = 0.5;
+  return runTrialSession(ex, ex.learning, robot, online, ts, {});
+}
+
+}  // namespace
+
+TEST(ReferenceLearningTrials, ErrorFallsOverTrialsFarBelowTheRepeatSpread) {
+  // Gain 0: every trial tracks x_d itself, so these are repeats at theta0 (the noise floor).
+  const TrialSessionResult repeats = session(0.0, 4);
+  const TrialSessionResult learned = session(0.5, 5);
+  ASSERT_EQ(repeats.trials.size(), 4u);
+  ASSERT_EQ(learned.trials.size(), 5u);
+  double lo = 1e9, hi = 0, loTrue = 1e9, hiTrue = 0;
+  for (const TrialRecord& t : repeats.trials) {
+    ASSERT_TRUE(t.success) << t.failureReason;
+    EXPECT_EQ(t.correctionMax, 0.0);
+    lo = std::min(lo, t.learnedPE);
+    hi = std::max(hi, t.learnedPE);
+    loTrue = std::min(loTrue, t.PE);
+    hiTrue = std::max(hiTrue, t.PE);
+  }
+  for (const TrialRecord& t : learned.trials) ASSERT_TRUE(t.success) << t.failureReason;
+  const TrialRecord& last = learned.trials.back();
+  std::cout << "repeats: learned P_E [" << lo << ", " << hi << "], true [" << loTrue << ", " << hiTrue
+            << "]; learning: learned P_E";
+  for (const TrialRecord& t : learned.trials) std::cout << " " << t.learnedPE << " (" << t.PE << ", " << t.contraction << ")";
+  std::cout << std::endl;
+  EXPECT_GT(last.correctionMax, 0.0);
+  // The first learned trial is a repeat; the last is below every repeat by many spreads.
+  EXPECT_LT(last.learnedPE, lo - 5.0 * (hi - lo));
+  EXPECT_LT(last.PE, loTrue - 5.0 * (hiTrue - loTrue));
+  // The check from the trials' own changes says the update contracts.
+  EXPECT_LT(last.contraction, 1.0);
+}
