@@ -29,7 +29,7 @@ EXPERIMENT = os.path.join(ROOT, "experiments", "hardware", "bmarm_helix_drives.y
 
 GAIN = 0.5
 LEAD = 4
-CUTOFF = 3.0
+CUTOFF = 2.0
 MOCAP = "robot.mocap={noise_std: 0.0002, rate: 100, latency: 0.005}"
 
 

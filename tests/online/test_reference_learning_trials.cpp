@@ -1,6 +1,7 @@
 // Reference learning in a trial session (learning.reference, issue 26): on the hardware-like
-// BMArm with winch drives, the error the controller knows (its estimate's pose) falls over the
-// trials far below the spread of repeated trials without learning, and so does the true P_E.
+// BMArm with winch drives and a motion capture, learning from the motion capture's error, the
+// learned error and the true P_E fall over the trials far below the spread of repeated trials
+// without learning (gain 0: the same session, each trial tracking x_d itself).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,11 +14,12 @@ using namespace trispace;
 
 namespace {
 
-// The first 2 s of the Section IX helix on the drives robot.
+// The first 2 s of the Section IX helix on the drives robot, with a motion capture (not fused).
 TrialSessionResult session(double gain, int trials) {
   const Experiment ex =
       loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml",
-                     {"duration=2", "learning.reference={gain: " + std::to_string(gain) + ", lead: 2, q_cutoff_hz: 3}"});
+                     {"duration=2", "robot.mocap={noise_std: 0.0002, rate: 100, latency: 0.005}",
+                      "learning.reference={gain: " + std::to_string(gain) + ", lead: 4, q_cutoff_hz: 2, error: mocap}"});
   SimulatedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
   robot.reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
   OnlineSettings online;
