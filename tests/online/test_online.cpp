@@ -21,6 +21,7 @@
 #include "trispace/online/online_runner.hpp"
 #include "trispace/robots/sim/sim_robot.hpp"
 #include "trispace/online/triple_buffer.hpp"
+#include "trispace/trajectory/reference_correction.hpp"
 #include "trispace/online/watchdog.hpp"
 
 namespace trispace {
@@ -362,11 +363,16 @@ TEST(OnlineRunner, NoFeedbackAtAllIsASafeStopNotAHang) {
 }
 
 TEST(OnlineRunner, TheLoopAllocatesNothing) {
-  for (int variant = 0; variant < 3; ++variant) {
-    const EstimatorType estimator = variant == 0 ? EstimatorType::FiniteDifference : EstimatorType::Kalman;
+  double uncorrectedPE = 0.0;
+  for (int variant = 0; variant < 4; ++variant) {
+    const EstimatorType estimator =
+        variant == 0 || variant == 3 ? EstimatorType::FiniteDifference : EstimatorType::Kalman;
     Experiment ex = experiment("spiderarm_rose", {"duration=2"});
     ex.sensing.estimator = estimator;
-    const char* which = variant == 0 ? "finite_difference" : variant == 1 ? "kalman" : "kalman with the arm's sensors";
+    const char* which = variant == 0   ? "finite_difference"
+                        : variant == 1 ? "kalman"
+                        : variant == 2 ? "kalman with the arm's sensors"
+                                       : "finite_difference with a reference correction (learning.reference)";
     if (variant == 2) {  // every arm sensor on the robot and fused: a late, lossy tracker, encoders, a gyro
       RobotSensors& r = ex.robot.sensors;
       r.jointEncoderDofs = ex.model->passiveDofs;
@@ -387,6 +393,13 @@ TEST(OnlineRunner, TheLoopAllocatesNothing) {
     OnlineSettings settings = asFastAsPossible(&robot);
     settings.periodsDone = &periodsDone;
     OnlineRunner counted(ex, robot, settings);
+    ReferenceCorrection correction;
+    if (variant == 3) {  // a smooth millimetre-sized correction on every row, looked up each period
+      MatX u(ex.model->r, counted.steps());
+      for (Eigen::Index j = 0; j < u.cols(); ++j) u.col(j).setConstant(1e-3 * std::sin(0.05 * static_cast<double>(j)));
+      correction = ReferenceCorrection(u, 1.0 / ex.run.frequency);
+      counted.setReferenceCorrection(&correction);
+    }
     struct Counter : RunRecorder {
       void record(const StepRecord& step) override {
         ++rows;
@@ -403,6 +416,9 @@ TEST(OnlineRunner, TheLoopAllocatesNothing) {
       counter.scope = &scope;
       const OnlineResult r = counted.run(ex.theta0, &counter);
       EXPECT_TRUE(r.run.success) << which << ": " << r.run.failureReason;
+      if (variant == 0) uncorrectedPE = r.run.metrics.PE;
+      // The correction was tracked: the error against x_d itself moves by its size.
+      if (variant == 3) EXPECT_GT(std::abs(r.run.metrics.PE - uncorrectedPE), 1e-3) << which;
     }
     EXPECT_EQ(periodsDone.load(), 200) << which;
     EXPECT_EQ(counter.rows, 200) << which;
