@@ -9,6 +9,7 @@
 #include <string>
 
 #include "trispace/io/experiment_io.hpp"
+#include "trispace/trajectory/fourier.hpp"
 #include "yaml_node.hpp"
 
 namespace trispace::io {
@@ -21,6 +22,8 @@ int readCount(const YamlNode& node);
 // A noise seed: an integer >= 0 (a negative one would wrap round to a huge unsigned number).
 std::uint64_t readSeed(const YamlNode& node);
 
+// A joint_fourier trajectory section's series (its keys checked), for model's n joints.
+std::unique_ptr<JointFourier> readJointFourierSeries(const YamlNode& node, const Model& model);
 std::shared_ptr<const Trajectory> readTrajectory(const YamlNode& node, const std::string& baseDir, const Model& model);
 void readController(const YamlNode& node, const Model& model, Experiment& ex);
 void readPlant(const YamlNode& node, Experiment& ex);

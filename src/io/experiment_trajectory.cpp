@@ -4,6 +4,7 @@
 
 #include "trispace/io/caspr.hpp"
 #include "trispace/model/spatial.hpp"
+#include "trispace/trajectory/fourier.hpp"
 #include "trispace/trajectory/paper.hpp"
 #include "trispace/trajectory/pose.hpp"
 #include "trispace/trajectory/shape_table.hpp"
@@ -124,13 +125,22 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
     return readShape(node, type);
   }
   std::string expected = "spline, bmarm_star, caspr";
-  for (size_t i = 0; i < shapeTypes().size(); ++i)
-    expected += (i + 1 == shapeTypes().size() ? " or " : ", ") + shapeTypes()[i].type;
+  for (const auto& shape : shapeTypes()) expected += ", " + shape.type;
+  expected += " or joint_fourier";
   node["type"].fail("unknown trajectory type '" + type + "' (expected " + expected + ")");
+}
+
+// A joint Fourier series (an excitation trajectory, trispace excite), tracked in operational
+// space: the pose of the joint trajectory by forward kinematics, with its derivatives.
+std::shared_ptr<const Trajectory> readJointFourier(const YamlNode& node, const Model& model) {
+  const std::unique_ptr<JointFourier> joint = readJointFourierSeries(node, model);
+  const double knotStep = node.has("knot_step") ? node["knot_step"].asPositive() : 0.01;
+  return std::make_shared<QuinticSpline>(operationalReference(model, *joint, knotStep));
 }
 
 std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, const std::string& baseDir,
                                                        const Model& model) {
+  if (node["type"].asString() == "joint_fourier") return readJointFourier(node, model);
   // A pose space (r = 6): a position part plus a constant or spline orientation.
   const bool pose = model.r == 6 && model.opSpaces.size() == 1 && model.opSpaces[0].kind == OpSpaceKind::Pose;
   const bool hasOrientation = node.has("orientation_euler") || node.has("orientation_spline");
@@ -157,6 +167,22 @@ std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, con
   return readPositionTrajectory(node, baseDir, model.r);
 }
 }  // namespace
+
+std::unique_ptr<JointFourier> readJointFourierSeries(const YamlNode& node, const Model& model) {
+  node.allowKeys({"type", "repeat", "period", "periods", "q0", "a", "b", "knot_step"}, "for a joint_fourier trajectory");
+  FourierCoefficients c;
+  c.period = node["period"].asPositive();
+  c.q0 = node["q0"].asVector(model.n);
+  c.a = node["a"].asMatrix(model.n, -1);
+  c.b = node["b"].asMatrix(model.n, static_cast<int>(c.a.cols()));
+  const int periods = node.has("periods") ? readCount(node["periods"]) : 1;
+  try {
+    return std::make_unique<JointFourier>(std::move(c), periods);
+  } catch (const ConfigError& e) {
+    if (!e.where().file.empty()) throw;
+    node.fail(e.message());
+  }
+}
 
 // Any trajectory, optionally run `repeat` times back to back.
 std::shared_ptr<const Trajectory> readTrajectory(const YamlNode& node, const std::string& baseDir, const Model& model) {
