@@ -16,6 +16,7 @@ void registerStudy(CLI::App& app);
 void registerWorkspace(CLI::App& app);
 void registerCalibrate(CLI::App& app);
 void registerIdentify(CLI::App& app);
+void registerExcite(CLI::App& app);
 
 // Runs tools/plot.py on a directory (see plot.cpp); returns its exit code.
 int runPlotScript(const std::string& directory, const std::string& output);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   trispace::cli::registerWorkspace(app);
   trispace::cli::registerCalibrate(app);
   trispace::cli::registerIdentify(app);
+  trispace::cli::registerExcite(app);
   trispace::cli::registerExportMjcf(app);
   trispace::cli::registerExportUrdf(app);
   trispace::cli::registerConvert(app);

@@ -130,6 +130,18 @@ Model withInertialParameters(const Model& model, const VecX& pi) {
   return out;
 }
 
+VecX inertialParameterScale(const Model& model) {
+  VecX scale(kP * model.numLinks());
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Link& l = model.links[static_cast<size_t>(k)];
+    const double m = std::max(l.mass, 1e-3), len = linkLength(l);
+    scale[kP * k] = m;
+    scale.segment<3>(kP * k + 1).setConstant(m * len);
+    scale.segment<6>(kP * k + 4).setConstant(m * len * len);
+  }
+  return scale;
+}
+
 std::vector<std::string> inertialParameterNames(const Model& model) {
   static const char* names[kP] = {"m", "mcx", "mcy", "mcz", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
   std::vector<std::string> out;
@@ -233,15 +245,7 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   IdentificationResult res;
   res.samples = static_cast<int>(N);
   const VecX pi0 = inertialParameters(model);
-  // Scales: the mass, its moment over the link's length, its inertia over the length squared.
-  res.scale.resize(P);
-  for (int k = 0; k < L; ++k) {
-    const Link& l = model.links[static_cast<size_t>(k)];
-    const double m = std::max(l.mass, 1e-3), len = linkLength(l);
-    res.scale[kP * k] = m;
-    res.scale.segment<3>(kP * k + 1).setConstant(m * len);
-    res.scale.segment<6>(kP * k + 4).setConstant(m * len * len);
-  }
+  res.scale = inertialParameterScale(model);
   // Weights: per joint, the residual standard deviation of an unweighted least-squares fit.
   auto perJointRms = [&](const VecX& pi) {
     const VecX r = Y * pi - tau;

@@ -30,6 +30,10 @@ VecX inertialParameters(const Model& model);
 // Throws ModelError when a link's mass is not positive or its inertia about the com not
 // positive semi-definite.
 Model withInertialParameters(const Model& model, const VecX& pi);
+// The scale each parameter is compared in: per link its mass, its mass times its length (the
+// first moments) and its mass times its length squared (the inertias); the length is how far the
+// link's mass lies from its origin, at least 5 cm.
+VecX inertialParameterScale(const Model& model);
 // "upper_arm.m", "upper_arm.mcx", ..., "upper_arm.Iyz".
 std::vector<std::string> inertialParameterNames(const Model& model);
 
