@@ -73,13 +73,17 @@ void registerExcite(CLI::App& app) {
         << " identifiable combinations; condition number " << r.initialCondition << " (seeded start) -> "
         << r.condition << " on the design grid (" << s.samples << " samples per period), " << check.condition
         << " on a " << o->checkStep * 1e3 << " ms grid over " << o->periods << " period(s); " << r.evaluations
-        << " evaluations, " << r.search.iterationsRun << " iterations (" << r.search.stopReason << "), "
+        << " evaluations (cost " << r.cost << "), " << r.search.iterationsRun << " iterations (" << r.search.stopReason << "), "
         << std::setprecision(3) << seconds << " s\n"
         << "limits on the " << o->checkStep * 1e3 << " ms grid: joint excess " << check.jointExcess
         << ", speed excess " << check.speedExcess << ", samples without feasible tensions "
         << check.infeasibleSamples << " of " << check.samples << ", smallest singular value of J "
         << check.minJacobianSigma << "\n";
     std::cout << msg.str();
+    if (!r.feasible)
+      throw ConfigError("excite: no trajectory within the limits was found (the search ended at cost " +
+                        std::to_string(r.cost) + ", a violation); the seeded start may already violate them: "
+                        "try another --seed, a shorter --period or fewer --harmonics, or wider limits");
     std::ostringstream header;
     header << "Excitation trajectory for " << model.name << ", written by trispace excite " << o->experiment
            << "\n(seed " << s.seed << ", " << s.harmonics << " harmonics, period " << s.period << " s, " << o->method

@@ -17,7 +17,8 @@ namespace trispace {
 
 namespace {
 
-constexpr int kLimitRefinement = 10;
+constexpr int kLimitRefinement = 20;
+constexpr double kInfeasibleCost = 11.0;  // above 1 + log10(cond) for any cond below 1e10
 
 // The regressor of one sample, column-scaled, into rows [k n, k n + n) of Ys; data.B is left valid.
 void scaledRegressorRows(const Model& model, Data& data, const VecX& scale, const VecX& q, const VecX& qd,
@@ -169,26 +170,29 @@ ExcitationResult designExcitation(const Model& model, const ExcitationSettings& 
   auto cost = [&](const VecX& theta, double& condition) {
     JointFourier traj(coefficientsOf(theta, settings, start));
     double violation = 0.0;
-    // The joint and speed limits on a grid kLimitRefinement times finer (a peak between the
-    // samples would pass unseen); the regressor and the tensions at the samples.
+    // The joint and speed limits and the singularities on a grid kLimitRefinement times finer (a
+    // peak between the samples would pass unseen: a 100-sample grid missed an elbow crossing
+    // straight, sigma_min(J) 1e-6); the regressor and the tensions at the samples.
     for (int i = 0; i < settings.samples * kLimitRefinement; ++i) {
       traj.evaluate(i * settings.period / (settings.samples * kLimitRefinement), q, qd, qdd);
       for (int j = 0; j < n; ++j) {
         violation += std::max({0.0, q[j] - hi[j], lo[j] - q[j]}) / (model.qMax[j] - model.qMin[j]) / kLimitRefinement;
         violation += std::max(0.0, std::abs(qd[j]) - settings.maxJointSpeed) / settings.maxJointSpeed / kLimitRefinement;
       }
+      linkPoses(model, data, q);
+      violation += std::max(0.0, settings.minJacobianSigma - jacobianSigma(model, data)) / settings.minJacobianSigma /
+                   kLimitRefinement;
     }
     for (int k = 0; k < settings.samples; ++k) {
       traj.evaluate(k * settings.period / settings.samples, q, qd, qdd);
       scaledRegressorRows(model, data, scale, q, qd, qdd, y, Ys, k);
       const VecX tau = y * pi0;
       if (dist->solve(data.B, tau, a) != DistributionStatus::Optimal) violation += 1.0;
-      violation += std::max(0.0, settings.minJacobianSigma - jacobianSigma(model, data)) / settings.minJacobianSigma;
     }
     violation /= settings.samples;
     condition = conditionOf(Ys, rank);
     const double c = std::isfinite(condition) ? 1.0 + std::log10(condition) : 1e3;
-    return violation > 0.0 ? 11.0 + c + 100.0 * violation : c;
+    return violation > 0.0 ? kInfeasibleCost + c + 100.0 * violation : c;
   };
 
   const int dim = 2 * n * (H - 1);
@@ -221,6 +225,7 @@ ExcitationResult designExcitation(const Model& model, const ExcitationSettings& 
   out.search = optimiseTheta(search, theta0, lower, upper, false, settings.seed, evaluate);
   out.coefficients = coefficientsOf(out.search.thetaStar, settings, start);
   out.cost = cost(out.search.thetaStar, out.condition);
+  out.feasible = out.cost < kInfeasibleCost;
   return out;
 }
 

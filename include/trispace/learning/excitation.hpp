@@ -76,6 +76,7 @@ struct ExcitationResult {
   FourierCoefficients coefficients;
   double initialCondition = 0.0, condition = 0.0;  // on the design grid, at the start and the end
   double cost = 0.0;
+  bool feasible = false;  // every limit held on the design grid (else the cost is the least violation found)
   int rank = 0;
   int evaluations = 0;
   LearningResult search;
