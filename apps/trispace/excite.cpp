@@ -73,21 +73,24 @@ void registerExcite(CLI::App& app) {
         << " identifiable combinations; condition number " << r.initialCondition << " (seeded start) -> "
         << r.condition << " on the design grid (" << s.samples << " samples per period), " << check.condition
         << " on a " << o->checkStep * 1e3 << " ms grid over " << o->periods << " period(s); " << r.evaluations
-        << " evaluations (cost " << r.cost << "), " << r.search.iterationsRun << " iterations (" << r.search.stopReason << "), "
-        << std::setprecision(3) << seconds << " s\n"
+        << " evaluations (cost " << r.cost << "), " << r.search.iterationsRun << " iterations (" << r.search.stopReason
+        << ")\n"
         << "limits on the " << o->checkStep * 1e3 << " ms grid: joint excess " << check.jointExcess
         << ", speed excess " << check.speedExcess << ", samples without feasible tensions "
         << check.infeasibleSamples << " of " << check.samples << ", smallest singular value of J "
         << check.minJacobianSigma << "\n";
-    std::cout << msg.str();
+    std::cout << msg.str() << "designed in " << std::setprecision(3) << seconds << " s\n";
     if (!r.feasible)
       throw ConfigError("excite: no trajectory within the limits was found (the search ended at cost " +
                         std::to_string(r.cost) + ", a violation); the seeded start may already violate them: "
                         "try another --seed, a shorter --period or fewer --harmonics, or wider limits");
     std::ostringstream header;
     header << "Excitation trajectory for " << model.name << ", written by trispace excite " << o->experiment
-           << "\n(seed " << s.seed << ", " << s.harmonics << " harmonics, period " << s.period << " s, " << o->method
-           << ", " << o->iterations << " iterations; docs/calibration.md, \"Excitation trajectory\"):\n"
+           << "\n(--seed " << s.seed << " --harmonics " << s.harmonics << " --period " << s.period << " --periods "
+           << o->periods << " --max-speed " << s.maxJointSpeed << " --joint-margin " << s.jointMargin
+           << " --tension-margin " << s.tensionMargin << " --min-jacobian-sigma " << s.minJacobianSigma << " --samples "
+           << s.samples << " --method " << o->method << " --iterations " << o->iterations
+           << "; docs/calibration.md, \"Excitation trajectory\"):\n"
            << msg.str();
     writeExcitationExperiment(o->experiment, r.coefficients, o->periods, o->output, header.str());
     std::cout << "wrote " << o->output << "\n";

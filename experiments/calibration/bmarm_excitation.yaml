@@ -1,7 +1,7 @@
 # Excitation trajectory for BMArm, written by trispace excite experiments/calibration/bmarm_identification.yaml
-# (seed 1, 6 harmonics, period 5 s, pattern_search, 150 iterations; docs/calibration.md, "Excitation trajectory"):
-# excitation for BMArm: 16 identifiable combinations; condition number 2148 (seeded start) -> 740 on the design grid (100 samples per period), 740 on a 1 ms grid over 2 period(s); 5752 evaluations (cost 3.869), 71 iterations (step below min_step), 20.7 s
-# limits on the 1 ms grid: joint excess 0, speed excess 0, samples without feasible tensions 0 of 10001, smallest singular value of J 0.0599
+# (--seed 1 --harmonics 6 --period 5 --periods 2 --max-speed 1.5 --joint-margin 0.15 --tension-margin 0.1 --min-jacobian-sigma 0.05 --samples 100 --method pattern_search --iterations 150; docs/calibration.md, "Excitation trajectory"):
+# excitation for BMArm: 16 identifiable combinations; condition number 2148 (seeded start) -> 740 on the design grid (100 samples per period), 740 on a 1 ms grid over 2 period(s); 5752 evaluations (cost 3.869), 71 iterations (step below min_step)
+# limits on the 1 ms grid: joint excess 0, speed excess 0, samples without feasible tensions 0 of 10001, smallest singular value of J 0.05986
 name: bmarm_identification_excitation
 description: the experiment bmarm_identification with an excitation trajectory for dynamic identification (trispace excite)
 model: ../../models/bmarm.yaml

@@ -243,3 +243,27 @@ TEST(Excitation, BadJointFourierSectionsNameTheFileLineAndKey) {
   const std::string noPeriod = message("  q0: [0, 0, 0, 0]\n  a: [[0, 0], [0, 0], [0, 0], [0, 0]]\n  b: [[0, 0], [0, 0], [0, 0], [0, 0]]\n");
   EXPECT_NE(noPeriod.find("period"), std::string::npos) << noPeriod;
 }
+
+// trispace excite writes an experiment that loads, starts where its series does, keeps the
+// robot section, and names the problem when the search finds nothing within the limits.
+TEST(Excitation, CliWritesAnExperimentThatLoads) {
+  const std::string dir = scratchDir("excitation_cli");
+  const CliResult c = runCli({"excite", paths::sourceDir() + kHelix, "-o", dir + "/exc.yaml", "--harmonics", "3",
+                              "--samples", "40", "--iterations", "2", "--period", "5"},
+                             dir);
+  ASSERT_EQ(c.exitCode, 0) << c.err;
+  EXPECT_NE(c.out.find("condition number"), std::string::npos) << c.out;
+  const Experiment ex = loadExperiment(dir + "/exc.yaml");
+  const JointFourier joint = loadJointFourier(dir + "/exc.yaml");
+  VecX q(ex.model->n), qd(ex.model->n), qdd(ex.model->n);
+  joint.evaluate(0.0, q, qd, qdd);
+  EXPECT_LT((ex.run.q0 - q).norm(), 1e-12);
+  EXPECT_EQ(joint.coefficients().a.cols(), 3);
+  EXPECT_GT(ex.robot.mismatch.massScale.size(), 0) << "the robot section was kept";
+  // A singular-value bound no pose of the arm reaches (5 m/rad): every trajectory violates it.
+  const CliResult bad = runCli({"excite", paths::sourceDir() + kHelix, "-o", dir + "/bad.yaml", "--harmonics", "3",
+                                "--samples", "40", "--iterations", "1", "--min-jacobian-sigma", "5"},
+                               dir);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.err.find("no trajectory within the limits"), std::string::npos) << bad.err;
+}
