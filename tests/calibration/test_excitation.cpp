@@ -190,9 +190,9 @@ IdentifiedRun runAndIdentify(const std::string& experiment, const std::string& f
 // The excitation run (the shipped trajectory on the hardware-like robot, as
 // bmarm_identification.yaml's helix: the same robot, sensors and duration) against the helix: the
 // regressor of what identification sees (qest and its Savitzky-Golay derivatives) is better
-// conditioned. Measured 2026-12-21: helix 2479, excitation 1365 (factor 1.82; 740 along the
-// series itself: the controller does not track the twist, a null-space motion); the bound is a
-// factor 1.5. The identified combinations are printed against the robot's truth
+// conditioned. Measured 2026-12-21: helix 2479, excitation 1365 (factor 1.82, 1.81-1.93 over
+// the robot's seeds 1-4; 740 along the series itself: the controller does not track the twist, a
+// null-space motion); the bound is a factor 1.5. The identified combinations are printed against the robot's truth
 // (docs/calibration.md has them); not checked: the run recovers them no better than the helix.
 TEST(Excitation, RunIsBetterConditionedThanTheHelix) {
   const Model model = loadModel(paths::sourceDir() + "/models/bmarm.yaml");
