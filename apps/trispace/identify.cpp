@@ -24,7 +24,9 @@ void printReport(const Model& model, const IdentificationResult& r) {
   std::cout << std::setprecision(4) << "identified " << model.name << " from " << r.samples << " samples ("
             << r.iterations << " iterations" << (r.converged ? "" : ", not converged") << "): " << r.base.size()
             << " of " << r.parameters.size() << " parameter combinations identified, " << r.held.size()
-            << " held at the prior; variance factor " << r.varianceFactor << "\n";
+            << " held at the prior; variance factor " << r.varianceFactor << "\n"
+            << "  regressor condition number " << r.condition << " over the " << r.structuralRank
+            << " structurally identifiable combinations (trispace excite designs runs that lower it)\n";
   std::cout << "  parameter              prior       estimate    sigma\n";
   for (const auto& p : r.parameters)
     std::cout << "  " << std::left << std::setw(20) << p.name << std::right << std::setw(12) << p.prior << std::setw(12)

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include "trispace/base/errors.hpp"
@@ -198,6 +199,52 @@ void savitzkyGolay(const MatX& x, double dt, int window, int order, MatX& value,
   }
 }
 
+namespace {
+
+// The regressor stacked over the rows of (q, qdot, qdd), its columns scaled by inertialParameterScale.
+MatX scaledRegressor(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd) {
+  const VecX scale = inertialParameterScale(model);
+  Data data(model);
+  MatX y, Ys(q.rows() * model.n, kP * model.numLinks());
+  for (Eigen::Index k = 0; k < q.rows(); ++k) {
+    inertialRegressor(model, data, q.row(k).transpose(), qdot.row(k).transpose(), qdd.row(k).transpose(), y);
+    Ys.middleRows(k * model.n, model.n) = y * scale.asDiagonal();
+  }
+  return Ys;
+}
+
+}  // namespace
+
+double conditionNumber(const MatX& Ys, int rank) {
+  const Eigen::JacobiSVD<MatX> svd(Ys);
+  const VecX& s = svd.singularValues();
+  if (rank < 1 || rank > s.size() || !(s[rank - 1] > 0.0)) return std::numeric_limits<double>::infinity();
+  return s[0] / s[rank - 1];
+}
+
+int structuralRank(const Model& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int N = 400;
+  MatX q(N, model.n), qd(N, model.n), qdd(N, model.n);
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < model.n; ++j) {
+      q(k, j) = model.qMin[j] + u(rng) * (model.qMax[j] - model.qMin[j]);
+      qd(k, j) = g(rng);
+      qdd(k, j) = g(rng);
+    }
+  const Eigen::JacobiSVD<MatX> svd(scaledRegressor(model, q, qd, qdd));
+  const VecX& s = svd.singularValues();
+  int r = 0;
+  while (r < s.size() && s[r] > 1e-9 * s[0]) ++r;
+  return r;
+}
+
+double regressorCondition(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd, int rank) {
+  return conditionNumber(scaledRegressor(model, q, qdot, qdd), rank);
+}
+
 VecX baseValues(const IdentificationResult& result, const VecX& pi) {
   VecX v(static_cast<Eigen::Index>(result.base.size()));
   const VecX s = pi.cwiseQuotient(result.scale);
@@ -255,6 +302,8 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   };
   res.rmsBefore = perJointRms(pi0);
   const MatX Ys = Y * res.scale.asDiagonal();
+  res.structuralRank = structuralRank(model);
+  res.condition = conditionNumber(Ys, res.structuralRank);
   {
     const VecX ls = Ys.completeOrthogonalDecomposition().solve(tau);
     res.jointSigma = perJointRms(res.scale.cwiseProduct(ls));

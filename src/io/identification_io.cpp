@@ -148,6 +148,8 @@ nlohmann::json identificationJson(const Model& model, const IdentificationResult
   j["iterations"] = r.iterations;
   j["converged"] = r.converged;
   j["variance_factor"] = r.varianceFactor;
+  j["regressor_condition"] = r.condition;
+  j["structural_rank"] = r.structuralRank;
   j["constraint_distance"] = r.unconstrainedDistance;
   auto vec = [](const VecX& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
   j["residual_rms_before"] = vec(r.rmsBefore);

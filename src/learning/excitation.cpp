@@ -35,12 +35,6 @@ double jacobianSigma(const Model& model, Data& data) {
   return svd.singularValues().size() ? svd.singularValues().minCoeff() : 0.0;
 }
 
-double conditionOf(const MatX& Ys, int rank) {
-  const Eigen::JacobiSVD<MatX> svd(Ys);
-  const VecX& s = svd.singularValues();
-  if (rank < 1 || rank > s.size() || !(s[rank - 1] > 0.0)) return std::numeric_limits<double>::infinity();
-  return s[0] / s[rank - 1];
-}
 
 // The joint coefficients of theta: a_jl and b_jl for l = 2..H, joint after joint; the first
 // harmonic follows from the rest at the start.
@@ -61,40 +55,6 @@ FourierCoefficients coefficientsOf(const VecX& theta, const ExcitationSettings& 
 }
 
 }  // namespace
-
-int structuralRank(const Model& model, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::normal_distribution<double> g(0.0, 1.0);
-  const int N = 400, P = kInertialParameters * model.numLinks();
-  const VecX scale = inertialParameterScale(model);
-  Data data(model);
-  MatX y, Ys(N * model.n, P);
-  VecX q(model.n), qd(model.n), qdd(model.n);
-  for (int k = 0; k < N; ++k) {
-    for (int j = 0; j < model.n; ++j) {
-      q[j] = model.qMin[j] + u(rng) * (model.qMax[j] - model.qMin[j]);
-      qd[j] = g(rng);
-      qdd[j] = g(rng);
-    }
-    scaledRegressorRows(model, data, scale, q, qd, qdd, y, Ys, k);
-  }
-  const Eigen::JacobiSVD<MatX> svd(Ys);
-  const VecX& s = svd.singularValues();
-  int r = 0;
-  while (r < s.size() && s[r] > 1e-9 * s[0]) ++r;
-  return r;
-}
-
-double regressorCondition(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd, int rank) {
-  const VecX scale = inertialParameterScale(model);
-  Data data(model);
-  MatX y, Ys(q.rows() * model.n, kInertialParameters * model.numLinks());
-  for (Eigen::Index k = 0; k < q.rows(); ++k)
-    scaledRegressorRows(model, data, scale, q.row(k).transpose(), qdot.row(k).transpose(), qdd.row(k).transpose(), y,
-                        Ys, k);
-  return conditionOf(Ys, rank);
-}
 
 ExcitationCheck checkExcitation(const Model& model, const Trajectory& joint, const ExcitationSettings& settings,
                                 double step, int rank) {
@@ -190,7 +150,7 @@ ExcitationResult designExcitation(const Model& model, const ExcitationSettings& 
       if (dist->solve(data.B, tau, a) != DistributionStatus::Optimal) violation += 1.0;
     }
     violation /= settings.samples;
-    condition = conditionOf(Ys, rank);
+    condition = conditionNumber(Ys, rank);
     const double c = std::isfinite(condition) ? 1.0 + std::log10(condition) : 1e3;
     return violation > 0.0 ? kInfeasibleCost + c + 100.0 * violation : c;
   };

@@ -202,6 +202,9 @@ TEST(Excitation, RunIsBetterConditionedThanTheHelix) {
   std::cout << "structural rank " << rank << "; condition number: helix " << helix.condition << ", excitation "
             << exc.condition << " (factor " << helix.condition / exc.condition << ")\n";
   EXPECT_LT(exc.condition * 1.5, helix.condition);
+  // identify reports the same number for its run.
+  EXPECT_NEAR(exc.result.condition, exc.condition, 1e-9 * exc.condition);
+  EXPECT_EQ(exc.result.structuralRank, rank);
   for (const IdentifiedRun* r : {&helix, &exc}) {
     const Model truth = robotTruthModel(*r->ex.model, r->ex.plant, r->ex.robot.mismatch);
     const VecX t = baseValues(r->result, inertialParameters(truth));

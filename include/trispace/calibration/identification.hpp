@@ -12,6 +12,7 @@
 // positive definite (and satisfies the triangle inequalities); Levenberg-Marquardt on the
 // weighted residuals.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -94,11 +95,26 @@ struct IdentificationResult {
   VecX rmsBefore, rmsAfter;         // per joint, of tau - Y pi, at the prior and at the estimate
   VecX jointSigma;                  // per joint: the residual standard deviation used as weight
   double varianceFactor = 1.0;
+  // How well the run excites the model: the condition number of the column-scaled regressor
+  // (unweighted) over the structurally identifiable combinations (structuralRank).
+  double condition = 0.0;
+  int structuralRank = 0;
   double unconstrainedDistance = 0.0;  // |pi_lm - pi_ls| in scaled units: 0 unless a constraint acts
   int samples = 0, iterations = 0;
   bool converged = false;
   Model model;  // the corrected model
 };
+
+// The number of base (identifiable) combinations of the model's inertial parameters: the rank of
+// the column-scaled regressor stacked over 400 random states (seeded), at 1e-9 of the largest
+// singular value.
+int structuralRank(const Model& model, std::uint64_t seed = 1);
+
+// The condition number sigma_1 / sigma_rank of a stacked, column-scaled regressor Ys (infinity
+// when sigma_rank is zero), and of the one over the samples (rows of q, qdot, qdd): how well a
+// run excites the base combinations (docs/calibration.md, "Excitation trajectory").
+double conditionNumber(const MatX& Ys, int rank);
+double regressorCondition(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd, int rank);
 
 // Base combinations of pi, given a scale: value = V^T (pi / scale).
 VecX baseValues(const IdentificationResult& result, const VecX& pi);

@@ -57,15 +57,6 @@ struct ExcitationCheck {
   int samples = 0;
 };
 
-// The number of base (identifiable) combinations of the model's inertial parameters: the rank of
-// the column-scaled regressor stacked over 400 random states (seeded), at 1e-9 of the largest
-// singular value.
-int structuralRank(const Model& model, std::uint64_t seed = 1);
-
-// The condition number sigma_1 / sigma_rank of the column-scaled regressor stacked over the
-// samples (rows of q, qdot, qdd); infinity when sigma_rank is zero.
-double regressorCondition(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd, int rank);
-
 // The condition and the limits of a joint trajectory, sampled every `step` seconds over its
 // duration: joint limits as the model gives them, the speed limit of the settings, tensions
 // within the model's [f_min, f_max] (the margins are the design's, not checked here).
