@@ -135,7 +135,11 @@ std::shared_ptr<const Trajectory> readPositionTrajectory(const YamlNode& node, c
 std::shared_ptr<const Trajectory> readJointFourier(const YamlNode& node, const Model& model) {
   const std::unique_ptr<JointFourier> joint = readJointFourierSeries(node, model);
   const double knotStep = node.has("knot_step") ? node["knot_step"].asPositive() : 0.01;
-  return std::make_shared<QuinticSpline>(operationalReference(model, *joint, knotStep));
+  try {
+    return std::make_shared<QuinticSpline>(operationalReference(model, *joint, knotStep));
+  } catch (const ConfigError& e) {
+    node.fail(e.message());
+  }
 }
 
 std::shared_ptr<const Trajectory> readSingleTrajectory(const YamlNode& node, const std::string& baseDir,

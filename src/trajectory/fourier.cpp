@@ -88,6 +88,11 @@ QuinticSpline operationalReference(const Model& model, const Trajectory& joint, 
                       " but the model has n = " + std::to_string(model.n));
   if (!(knotStep > 0.0)) throw ConfigError("operational reference: the knot step must be positive");
   const double T = joint.duration();
+  // A bound on the knots (a file's duration and knot step alone could ask for 1e12 of them).
+  constexpr double kMaxKnots = 1e7;
+  if (!(T / knotStep < kMaxKnots))
+    throw ConfigError("operational reference: " + std::to_string(T) + " s at a knot step of " + std::to_string(knotStep) +
+                      " s makes more than 1e7 knots; take a longer knot step or fewer periods");
   const int knots = std::max(2, static_cast<int>(std::ceil(T / knotStep - 1e-9)) + 1);
   std::vector<double> times(static_cast<size_t>(knots));
   Eigen::MatrixXd x(model.r, knots), xd(model.r, knots), xdd(model.r, knots);

@@ -243,6 +243,9 @@ TEST(Excitation, BadJointFourierSectionsNameTheFileLineAndKey) {
   const std::string moving = message("  period: 5\n  q0: [0, 0, 0, 0]\n  a: [[0.1, 0], [0, 0], [0, 0], [0, 0]]\n  b: [[0, 0], [0, 0], [0, 0], [0, 0]]\n");
   EXPECT_NE(moving.find("does not start at rest"), std::string::npos) << moving;
   EXPECT_NE(moving.find("bad.yaml:4"), std::string::npos) << moving;
+  const std::string tooMany = message(good + "  periods: 1000000\n  knot_step: 1.0e-6\n");
+  EXPECT_NE(tooMany.find("1e7 knots"), std::string::npos) << tooMany;
+  EXPECT_NE(tooMany.find("bad.yaml:4"), std::string::npos) << tooMany;
   const std::string noPeriod = message("  q0: [0, 0, 0, 0]\n  a: [[0, 0], [0, 0], [0, 0], [0, 0]]\n  b: [[0, 0], [0, 0], [0, 0], [0, 0]]\n");
   EXPECT_NE(noPeriod.find("period"), std::string::npos) << noPeriod;
 }

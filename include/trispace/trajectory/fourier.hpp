@@ -56,7 +56,7 @@ class JointFourier final : public Trajectory {
 // The operational reference of a joint trajectory (dim model.r): knots every knotStep seconds
 // (the last at the duration) at which x, xdot and xddot are exact (forward kinematics, J qd,
 // J qdd + Jdot qd), a quintic spline between them. Throws ConfigError when the joint trajectory's
-// dim is not model.n or knotStep is not positive.
+// dim is not model.n, knotStep is not positive, or the knots would be more than 1e7.
 QuinticSpline operationalReference(const Model& model, const Trajectory& joint, double knotStep);
 
 }  // namespace trispace
