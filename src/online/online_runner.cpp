@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trispace/online/joint_pairing.hpp"
+
 namespace trispace {
 
 namespace {
@@ -38,6 +40,7 @@ class OnlineRunner::Loop {
         qdotTrue_(VecX::Zero(model_.n)) {}
 
   int steps() const { return steps_; }
+  void setReferenceCorrection(const ReferenceCorrection* c) noexcept { step_.setReferenceCorrection(c); }
 
   OnlineResult run(const VecX& theta, RunRecorder* recorder) {
     start(recorder);
@@ -208,6 +211,8 @@ class OnlineRunner::Loop {
     }
     if (hasGyroPending_) ++result_.feedback.imuFused;
     if (f.hasJoints && fusesJoints_) ++result_.feedback.jointsFused;
+    if (f.active.size() > 0 && f.sourceStamp > 0.0 && !JointPairing::sameStamp(f.activeStamp, f.stamp))
+      ++result_.feedback.jointsUnpaired;
     hasMocapPending_ = hasGyroPending_ = false;
     const bool converged = estimator.estimate(f.lengths, f.active, dt, arm);
     if (!haveValid_) estimator.setExact(estimator.q(), setup_.run.qdot0);  // no velocity from a single sample
@@ -432,5 +437,6 @@ OnlineRunner::~OnlineRunner() = default;
 int OnlineRunner::steps() const { return loop_->steps(); }
 
 OnlineResult OnlineRunner::run(const VecX& theta, RunRecorder* recorder) { return loop_->run(theta, recorder); }
+void OnlineRunner::setReferenceCorrection(const ReferenceCorrection* c) noexcept { loop_->setReferenceCorrection(c); }
 
 }  // namespace trispace
