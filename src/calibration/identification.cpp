@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 
 #include "trispace/base/errors.hpp"
@@ -130,6 +131,18 @@ Model withInertialParameters(const Model& model, const VecX& pi) {
   return out;
 }
 
+VecX inertialParameterScale(const Model& model) {
+  VecX scale(kP * model.numLinks());
+  for (int k = 0; k < model.numLinks(); ++k) {
+    const Link& l = model.links[static_cast<size_t>(k)];
+    const double m = std::max(l.mass, 1e-3), len = linkLength(l);
+    scale[kP * k] = m;
+    scale.segment<3>(kP * k + 1).setConstant(m * len);
+    scale.segment<6>(kP * k + 4).setConstant(m * len * len);
+  }
+  return scale;
+}
+
 std::vector<std::string> inertialParameterNames(const Model& model) {
   static const char* names[kP] = {"m", "mcx", "mcy", "mcz", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"};
   std::vector<std::string> out;
@@ -186,6 +199,52 @@ void savitzkyGolay(const MatX& x, double dt, int window, int order, MatX& value,
   }
 }
 
+namespace {
+
+// The regressor stacked over the rows of (q, qdot, qdd), its columns scaled by inertialParameterScale.
+MatX scaledRegressor(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd) {
+  const VecX scale = inertialParameterScale(model);
+  Data data(model);
+  MatX y, Ys(q.rows() * model.n, kP * model.numLinks());
+  for (Eigen::Index k = 0; k < q.rows(); ++k) {
+    inertialRegressor(model, data, q.row(k).transpose(), qdot.row(k).transpose(), qdd.row(k).transpose(), y);
+    Ys.middleRows(k * model.n, model.n) = y * scale.asDiagonal();
+  }
+  return Ys;
+}
+
+}  // namespace
+
+double conditionNumber(const MatX& Ys, int rank) {
+  const Eigen::JacobiSVD<MatX> svd(Ys);
+  const VecX& s = svd.singularValues();
+  if (rank < 1 || rank > s.size() || !(s[rank - 1] > 0.0)) return std::numeric_limits<double>::infinity();
+  return s[0] / s[rank - 1];
+}
+
+int structuralRank(const Model& model, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int N = 400;
+  MatX q(N, model.n), qd(N, model.n), qdd(N, model.n);
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < model.n; ++j) {
+      q(k, j) = model.qMin[j] + u(rng) * (model.qMax[j] - model.qMin[j]);
+      qd(k, j) = g(rng);
+      qdd(k, j) = g(rng);
+    }
+  const Eigen::JacobiSVD<MatX> svd(scaledRegressor(model, q, qd, qdd));
+  const VecX& s = svd.singularValues();
+  int r = 0;
+  while (r < s.size() && s[r] > 1e-9 * s[0]) ++r;
+  return r;
+}
+
+double regressorCondition(const Model& model, const MatX& q, const MatX& qdot, const MatX& qdd, int rank) {
+  return conditionNumber(scaledRegressor(model, q, qdot, qdd), rank);
+}
+
 VecX baseValues(const IdentificationResult& result, const VecX& pi) {
   VecX v(static_cast<Eigen::Index>(result.base.size()));
   const VecX s = pi.cwiseQuotient(result.scale);
@@ -233,15 +292,7 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   IdentificationResult res;
   res.samples = static_cast<int>(N);
   const VecX pi0 = inertialParameters(model);
-  // Scales: the mass, its moment over the link's length, its inertia over the length squared.
-  res.scale.resize(P);
-  for (int k = 0; k < L; ++k) {
-    const Link& l = model.links[static_cast<size_t>(k)];
-    const double m = std::max(l.mass, 1e-3), len = linkLength(l);
-    res.scale[kP * k] = m;
-    res.scale.segment<3>(kP * k + 1).setConstant(m * len);
-    res.scale.segment<6>(kP * k + 4).setConstant(m * len * len);
-  }
+  res.scale = inertialParameterScale(model);
   // Weights: per joint, the residual standard deviation of an unweighted least-squares fit.
   auto perJointRms = [&](const VecX& pi) {
     const VecX r = Y * pi - tau;
@@ -251,6 +302,8 @@ IdentificationResult identifyInertia(const Model& model, const IdentificationSam
   };
   res.rmsBefore = perJointRms(pi0);
   const MatX Ys = Y * res.scale.asDiagonal();
+  res.structuralRank = structuralRank(model);
+  res.condition = conditionNumber(Ys, res.structuralRank);
   {
     const VecX ls = Ys.completeOrthogonalDecomposition().solve(tau);
     res.jointSigma = perJointRms(res.scale.cwiseProduct(ls));
