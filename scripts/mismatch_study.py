@@ -22,12 +22,8 @@ import csv
 import json
 import math
 import os
-import subprocess
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-EXPERIMENT = os.path.join(ROOT, "experiments", "hardware", "bmarm_helix_drives.yaml")
+from helix_trials import ROOT, run_trials
 
 NONE = ["robot.mismatch.mass_scale=[1,1]", "robot.mismatch.inertia_scale=[1,1]",
         "robot.mismatch.com_offset=[0,0,0]", "robot.mismatch.attachment_offset=0",
@@ -46,16 +42,7 @@ def cells():
 
 
 def run(cli, out, sets, trials, learn):
-    cmd = [cli, "run", EXPERIMENT, "--robot", "sim", "--trials", str(trials), "-o", out, "-q"]
-    if learn:
-        cmd.append("--learn")
-    for s in sets:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode not in (0, 3):  # 3: a run failed (a trial's outcome), which the table reports
-        sys.exit(f"mismatch_study: {' '.join(cmd)} exited {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    with open(os.path.join(out, "trials.csv")) as f:
-        return list(csv.DictReader(f))
+    return run_trials(cli, out, sets, trials, learn, "mismatch_study")[0]
 
 
 def mean_sd(v):

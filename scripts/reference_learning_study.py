@@ -16,16 +16,11 @@ learned from; learn.json also has the learned error's ||E||_F per trial.
   scripts/reference_learning_study.py build/apps/trispace/trispace [--out DIR] [--figure docs/reference_learning.png]
 """
 import argparse
-import csv
 import json
 import math
 import os
-import subprocess
-import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
-EXPERIMENT = os.path.join(ROOT, "experiments", "hardware", "bmarm_helix_drives.yaml")
+from helix_trials import run_trials
 
 GAIN = 0.5
 LEAD = 4
@@ -47,16 +42,7 @@ def variants(repeats, trials):
 
 
 def run(cli, out, sets, trials, learn):
-    cmd = [cli, "run", EXPERIMENT, "--robot", "sim", "--trials", str(trials), "-o", out, "-q"]
-    if learn:
-        cmd.append("--learn")
-    for s in sets:
-        cmd += ["--set", s]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode not in (0, 3):
-        sys.exit(f"reference_learning_study: {' '.join(cmd)} exited {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
-    with open(os.path.join(out, "trials.csv")) as f:
-        rows = list(csv.DictReader(f))
+    rows, cmd = run_trials(cli, out, sets, trials, learn, "reference_learning_study")
     with open(os.path.join(out, "learn.json")) as f:
         session = json.load(f)
     return rows, session, " ".join(cmd[1:])
