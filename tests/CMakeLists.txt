@@ -19,11 +19,29 @@ foreach(area ${TEST_AREAS})
       target_link_libraries(${target} PRIVATE trispace::trispace GTest::gtest GTest::gtest_main)
       # Paths come from the environment at run time (support/paths.hpp), not compiled in.
       target_compile_options(${target} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/support/paths.hpp)
-      gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60
+      # The tests paced to the wall clock through a transport are run serially (below), not
+      # discovered into the parallel set.
+      set(filter "")
+      if(area STREQUAL "online")
+        set(filter TEST_FILTER "-TrialsRos.*")
+      endif()
+      gtest_discover_tests(${target} TEST_PREFIX "${area}." DISCOVERY_TIMEOUT 60 ${filter}
         PROPERTIES TIMEOUT 1800 ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
     endif()
   endif()
 endforeach()
+
+# A Section IX session in real time through ROS against the virtual robot (test_trials_ros.cpp):
+# serial like the other real-time runs. Beside the sanitized build's CPU-bound tests its robot
+# fell 201 ms behind its own clock (limit 200 ms) and the session stopped (a CI rehearsal,
+# 2026-12-21).
+if(TARGET test_online)
+  add_test(NAME online.TrialsRos.ShortSectionNineSessionThroughTheVirtualRobot
+    COMMAND test_online --gtest_filter=TrialsRos.ShortSectionNineSessionThroughTheVirtualRobot)
+  set_tests_properties(online.TrialsRos.ShortSectionNineSessionThroughTheVirtualRobot PROPERTIES
+    RUN_SERIAL TRUE TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]"
+    ENVIRONMENT TRISPACE_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+endif()
 
 # The reader fuzz harnesses, replayed over their corpora (fuzz/CMakeLists.txt).
 if(NOT TRISPACE_FUZZ)

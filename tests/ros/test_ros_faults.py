@@ -165,7 +165,10 @@ def test_robot_frozen(ros_env, tmp_path):
     result = fault_case(ros_env, tmp_path, inject=freeze)
     # Through ROS 2 the latched safe_stop lives in the runner's DDS writer, which is gone when the
     # runner exits, before the robot is thawed (ROS 1's TCP connection left it in the robot's socket
-    # buffer): there the thawed robot must brake by its own watchdog, on the controller's silence.
+    # buffer): there the thawed robot brakes by its own watchdog, on the controller's silence, or on
+    # the safe_stop sample when DDS had put it in the robot's socket buffer before the writer went
+    # (a sanitized CI rehearsal, 2026-12-21: holds 1, command_timeouts 0: the hold on the safe
+    # stop). Either is the hold reaching the robot, which `holds` counts.
     dds = TRANSPORT == "ros2"
     check("robot frozen (SIGSTOP)", result, silent, limit + 2, robot_alive=not dds, silence=True)
     summary, stats = result[2], result[4]
@@ -175,7 +178,8 @@ def test_robot_frozen(ros_env, tmp_path):
     # a sanitized CI run 250.4 ms by the stamp were 24.98 periods by the arrival. A period covers it.
     assert summary["safe_stop"]["periods_after_last_feedback"] > limit - 1
     if dds:
-        assert stats is not None and stats["holds"] >= 1 and stats["command_timeouts"] >= 1, stats
+        assert stats is not None and stats["holds"] >= 1, stats
+        print(f"the thawed robot held {stats['holds']} time(s), {stats['command_timeouts']} on the controller's silence")
 
 
 @pytest.mark.parametrize("fault", ["stamps-frozen", "stamps-backwards", "nan", "missing-cable", "unknown-names",
