@@ -2,12 +2,15 @@
 """Table I rows 1-3 on the hardware-like BMArm (docs/reproduction.md): each row's experiment with
 the robot section of experiments/hardware/bmarm_helix.yaml, over 20 seeds (the experiment's seed
 drives the sensor noise, the mismatch seed the attachment offsets), run online against the
-simulated robot. Usage: scripts/hardware_table1.py TRISPACE_BINARY OUTDIR"""
+simulated robot. Usage: scripts/hardware_table1.py TRISPACE_BINARY OUTDIR [ROBOT_EXPERIMENT]
+ROBOT_EXPERIMENT: the file whose robot section is used (default experiments/hardware/bmarm_helix.yaml;
+experiments/hardware/bmarm_helix_drives.yaml for the winches as drives)."""
 import json, os, subprocess, sys
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 cli, out = sys.argv[1], sys.argv[2]
-helix = open(os.path.join(root, "experiments/hardware/bmarm_helix.yaml")).read()
+robot_file = sys.argv[3] if len(sys.argv) > 3 else os.path.join(root, "experiments/hardware/bmarm_helix.yaml")
+helix = open(robot_file).read()
 robot = helix[helix.index("robot:\n"):helix.index("learning:")]
 os.makedirs(out, exist_ok=True)
 for row in (1, 2, 3):

@@ -33,6 +33,27 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// h = scale P^T P for the reduced QP's Hessian, from Pt = P^T: the lower triangle by axpys down
+// Pt's contiguous columns, then mirrored, so h is symmetric to the bit and costs half the full
+// product (the SpiderArm's 14 x 14 from 14 x 12). Never allocates.
+void gramOfRows(const MatX& pt, double scale, MatX& h) noexcept {
+  const Eigen::Index rows = pt.rows(), cols = pt.cols(), ps = pt.outerStride(), hs = h.outerStride();
+  const double* P = pt.data();
+  double* H = h.data();
+  for (Eigen::Index j = 0; j < rows; ++j) {
+    double* hj = H + j * hs;
+    for (Eigen::Index i = j; i < rows; ++i) hj[i] = 0.0;
+    for (Eigen::Index k = 0; k < cols; ++k) {
+      const double* pk = P + k * ps;
+      const double pjk = pk[j];
+      for (Eigen::Index i = j; i < rows; ++i) hj[i] += pk[i] * pjk;
+    }
+    for (Eigen::Index i = j; i < rows; ++i) hj[i] *= scale;
+  }
+  for (Eigen::Index j = 0; j < rows; ++j)
+    for (Eigen::Index i = j + 1; i < rows; ++i) H[j + i * hs] = H[i + j * hs];
+}
+
 VecX orDefault(const VecX& v, int size, double value, const char* name) {
   if (v.size() == 0) return VecX::Constant(size, value);
   if (v.size() != size)
@@ -104,7 +125,7 @@ ReactiveController::ReactiveController(const Model& model, const ControllerSetti
       reduced_(model.m + model.p, 0, 3),
       reducedSolver_(model.m + model.p, 0, 3, settings.qp),
       reducedResult_(model.m + model.p, 0, 3),
-      P_(MatX::Zero(model.n, model.m + model.p)),
+      Pt_(MatX::Zero(model.m + model.p, model.n)),
       g_(VecX::Zero(model.n)),
       target_(VecX::Zero(model.n)),
       lastFeasible_(restingActuation(model)),
@@ -316,27 +337,27 @@ void ReactiveController::fallback(StepStatus status, bool modelValid, StepOutput
 
 qp::Status ReactiveController::solveReduced(double alpha, double beta, int n) noexcept {
   // qdd = P a - g from M qdd + C + G = B a, with the factor of M the model update computed.
-  P_ = data_.B;
-  data_.Mllt.solveInPlace(P_);
+  // Held transposed, Pt = B^T M^-1 ((m + p) x n): the solve and the products below then run down
+  // contiguous columns of m + p entries.
+  Pt_ = data_.B.transpose();
+  choleskySolveRightInPlace(data_.Mllt.matrixLLT(), Pt_);
   g_ = data_.C + data_.G;
-  data_.Mllt.solveInPlace(g_);
+  choleskySolveInPlace(data_.Mllt.matrixLLT(), g_);
   // ||qdd - qdd_T||^2 + beta ||qdd - qdd_A||^2 = (1 + beta) ||qdd - target||^2 + const, with
   // target = (qdd_T + beta qdd_A) / (1 + beta); substituted: 1/2 a^T H a + c^T a with
   // H = 2 (1 + beta) P^T P + 2 alpha W_a and c = -2 (1 + beta) P^T (g + target).
   target_ = qddT_;
   if (beta > 0.0) target_ += beta * qddA_;
   target_ /= 1.0 + beta;
-  // Coefficient-based products: for these small sizes Eigen's blocked kernel costs more in packing.
-  reduced_.H.noalias() = P_.transpose().lazyProduct(P_);
-  reduced_.H *= 2.0 * (1.0 + beta);
+  gramOfRows(Pt_, 2.0 * (1.0 + beta), reduced_.H);
   reduced_.H.diagonal() += (2.0 * alpha) * settings_.wa;
   tmpN_ = g_ + target_;
-  reduced_.c.noalias() = P_.transpose() * tmpN_;
+  reduced_.c.noalias() = Pt_ * tmpN_;
   reduced_.c *= -2.0 * (1.0 + beta);
   // Hard rows on qdd, A_q qdd <= b, become (A_q P) a <= b + A_q g.
   reduced_.nin = problem_.nin;
   for (int i = 0; i < problem_.nin; ++i) {
-    reduced_.Ain.row(i).noalias() = problem_.Ain.row(i).head(n) * P_;
+    reduced_.Ain.row(i).transpose().noalias() = Pt_ * problem_.Ain.row(i).head(n).transpose();
     reduced_.bin[i] = problem_.bin[i] + problem_.Ain.row(i).head(n).dot(g_);
   }
   lastProblem_ = &reduced_;
@@ -458,7 +479,7 @@ StepStatus ReactiveController::step(const VecX& q, const VecX& qdot, const Refer
     if (full) {
       out.qdd = z.head(n);
     } else {
-      out.qdd.noalias() = P_ * z;
+      out.qdd.noalias() = Pt_.transpose() * z;
       out.qdd -= g_;
     }
   }

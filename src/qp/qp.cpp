@@ -204,14 +204,20 @@ bool Solver::factorizeHessian(const Problem& p) noexcept {
       L_(i, j) = t / ljj;
     }
   }
-  // J0 = L^-T, upper triangular: column j of L^-1 by forward substitution, stored as row j.
+  const Eigen::Index ld = L_.outerStride();
+  const double* A = L_.data();
+  // J0 = L^-T, upper triangular: column i solves L^T x = e_i, by back substitution on its top
+  // i + 1 entries; row k of L^T is column k of L below the diagonal, contiguous.
   J0_.setZero();
-  for (int j = 0; j < nv_; ++j) {
-    J0_(j, j) = 1.0 / L_(j, j);
-    for (int i = j + 1; i < nv_; ++i) {
+  const Eigen::Index jd = J0_.outerStride();
+  for (int i = 0; i < nv_; ++i) {
+    double* x = J0_.data() + i * jd;
+    x[i] = 1.0 / A[i + i * ld];
+    for (int k = i - 1; k >= 0; --k) {
+      const double* lk = A + k * ld;
       double t = 0;
-      for (int k = j; k < i; ++k) t -= L_(i, k) * J0_(j, k);
-      J0_(j, i) = t / L_(i, i);
+      for (int l = k + 1; l <= i; ++l) t -= lk[l] * x[l];
+      x[k] = t / lk[k];
     }
   }
   j0Diagonal_ = true;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <limits>
 #include <random>
 
 #include "trispace/model/linalg.hpp"
@@ -75,6 +76,41 @@ TEST(SymmetricEigen, RepeatedEigenvalues) {
   work = a;
   symmetricEigenWarm(work, values, vectors, scratch);
   expectDecomposition(a, values, vectors);
+}
+
+// The control step's M^-1 B (model/linalg.hpp, choleskySolveInPlace, and from the right on B^T,
+// choleskySolveRightInPlace) from Eigen's factor:
+// the residual M X - B, and Eigen's own solve, for sizes 1-30 and condition numbers to about 1e5, with
+// NaN in the factor's strictly upper triangle, which must not be read.
+TEST(CholeskySolve, SolvesFromTheLeftAndFromTheRight) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  for (int n : {1, 2, 3, 8, 14, 30}) {
+    for (double spread : {1.0, 3.0, 10.0}) {
+      const Eigen::MatrixXd m = randomSymmetric(rng, n, spread);  // positive eigenvalues spread^N(0,1)
+      const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m).eigenvalues();
+      const double cond = eig.maxCoeff() / eig.minCoeff();
+      const Eigen::LLT<Eigen::MatrixXd> llt(m);
+      ASSERT_EQ(llt.info(), Eigen::Success);
+      // The strictly upper triangle is not part of the factor: NaN there must not reach X.
+      Eigen::MatrixXd packed = llt.matrixLLT();
+      packed.triangularView<Eigen::StrictlyUpper>().setConstant(std::numeric_limits<double>::quiet_NaN());
+      const Eigen::MatrixXd b = Eigen::MatrixXd::NullaryExpr(n, 14, [&] { return normal(rng); });
+      Eigen::MatrixXd x = b;
+      choleskySolveInPlace(packed, x);
+      const Eigen::MatrixXd reference = llt.solve(b);
+      EXPECT_LT((m * x - b).norm(), 1e-13 * cond * m.norm() * x.norm() + 1e-14) << n << " " << spread;
+      EXPECT_LT((x - reference).norm(), 1e-12 * cond * reference.norm()) << n << " " << spread;
+      Eigen::VectorXd v = b.col(3);
+      choleskySolveInPlace(packed, v);
+      EXPECT_EQ(v, x.col(3));
+      // From the right, on B^T: X M = B^T, so X = (M^-1 B)^T.
+      Eigen::MatrixXd xt = b.transpose();
+      choleskySolveRightInPlace(packed, xt);
+      EXPECT_LT((xt * m - b.transpose()).norm(), 1e-13 * cond * m.norm() * xt.norm() + 1e-14) << n << " " << spread;
+      EXPECT_LT((xt.transpose() - reference).norm(), 1e-12 * cond * reference.norm()) << n << " " << spread;
+    }
+  }
 }
 
 }  // namespace

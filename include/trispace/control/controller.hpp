@@ -254,7 +254,7 @@ class ReactiveController final : public Controller {
   bool reducedQp_ = true;  // the reduced QP first (chosen from the sizes, see the constructor)
   const qp::Problem* lastProblem_ = &problem_;
   const qp::Result* lastResult_ = &result_;
-  MatX P_;
+  MatX Pt_;  // (M^-1 B)^T of the reduced QP: qdd = Pt^T a - g
   VecX g_, target_;
   double lastAlpha_ = -1.0, lastBeta_ = -1.0;
   VecX lastFeasible_;

@@ -107,4 +107,66 @@ inline void symmetricEigenWarm(Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::
   detail::jacobiSweeps(a, values, vectors);
 }
 
+// Solves (L L^T) X = B in place for every column of B, L the lower triangle of `llt` (as
+// Eigen::LLT::matrixLLT() holds it). Plain column-oriented substitutions: for the small sizes of
+// the control step (n up to ~30) Eigen's blocked triangular kernel for a matrix right-hand side
+// spends more in blocking and packing than in arithmetic (the SpiderArm's M^-1 B, 8 x 14: 17.8 k
+// instructions against about 3 k here; docs/performance.md). Never allocates.
+inline void choleskySolveInPlace(const Eigen::MatrixXd& llt, Eigen::Ref<Eigen::MatrixXd> b) noexcept {
+  const Eigen::Index n = llt.rows(), ld = llt.outerStride();
+  const double* L = llt.data();
+  for (Eigen::Index j = 0; j < b.cols(); ++j) {
+    double* x = b.col(j).data();
+    // L y = b: column i of L, below its diagonal, carries x[i] into the rows under it.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double* Li = L + i * ld;
+      const double xi = x[i] / Li[i];
+      x[i] = xi;
+      for (Eigen::Index k = i + 1; k < n; ++k) x[k] -= xi * Li[k];
+    }
+    // L^T z = y: row i of L^T is column i of L below the diagonal.
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      const double* Li = L + i * ld;
+      double s = x[i];
+      for (Eigen::Index k = i + 1; k < n; ++k) s -= Li[k] * x[k];
+      x[i] = s / Li[i];
+    }
+  }
+}
+
+// Solves X (L L^T) = B in place, B's rows being right-hand sides: X = B M^-1 for M = L L^T, L the
+// lower triangle of `llt`. For the control step's reduced QP, which needs (M^-1 B)^T = B^T M^-1
+// with B = [-L^T A] of n rows and m + p columns: on B^T held as (m + p) x n, every operation is an
+// axpy down a contiguous column of m + p entries, where the same solve on B's n-long columns runs
+// short loops of varying length (the SpiderArm, n = 12, m + p = 14: about 4 k instructions
+// against Eigen's blocked triangular solve's 11.6 k; docs/performance.md). Never allocates.
+inline void choleskySolveRightInPlace(const Eigen::MatrixXd& llt, Eigen::Ref<Eigen::MatrixXd> x) noexcept {
+  const Eigen::Index n = llt.rows(), ld = llt.outerStride(), rows = x.rows(), xs = x.outerStride();
+  const double* L = llt.data();
+  double* X = x.data();
+  // Y L^T = B: column j of Y from the columns before it, L(j, i) for i < j (row j of L).
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double* yj = X + j * xs;
+    for (Eigen::Index i = 0; i < j; ++i) {
+      const double lji = L[j + i * ld];
+      const double* yi = X + i * xs;
+      for (Eigen::Index r = 0; r < rows; ++r) yj[r] -= lji * yi[r];
+    }
+    const double inv = 1.0 / L[j + j * ld];
+    for (Eigen::Index r = 0; r < rows; ++r) yj[r] *= inv;
+  }
+  // X L = Y: column j of X from the columns after it, L(i, j) for i > j (column j of L).
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    double* xj = X + j * xs;
+    const double* Lj = L + j * ld;
+    for (Eigen::Index i = j + 1; i < n; ++i) {
+      const double lij = Lj[i];
+      const double* xi = X + i * xs;
+      for (Eigen::Index r = 0; r < rows; ++r) xj[r] -= lij * xi[r];
+    }
+    const double inv = 1.0 / Lj[j];
+    for (Eigen::Index r = 0; r < rows; ++r) xj[r] *= inv;
+  }
+}
+
 }  // namespace trispace
