@@ -113,9 +113,14 @@ void readRobot(const YamlNode& node, Experiment& ex) {
   }
   if (node.has("load_cells")) {
     const YamlNode l = node["load_cells"];
-    l.allowKeys({"noise_std"});
+    l.allowKeys({"noise_std", "average"});
     r.sensors.loadCells = true;
     if (l.has("noise_std")) r.sensors.loadCellNoiseStd = l["noise_std"].asNonNegative();
+    if (l.has("average")) {
+      r.sensors.loadCellAverage = l["average"].asPositive();
+      if (!r.elastic())
+        l["average"].fail("average integrates the cables' tension: give cables.stiffness (elastic cables)");
+    }
   }
   // The arm's sensors (docs/experiment-format.md): each reaches the controller's Kalman filter,
   // which fuses it with the noise given here (sensing.arm); the finite difference cannot.

@@ -32,6 +32,34 @@ Model robotTruthModel(const Model& model, const PlantSettings& plant, const Robo
   return truth;
 }
 
+LoadCellFilter::LoadCellFilter(int cables, int length)
+    : first_(MatX::Zero(cables, std::max(length, 1))),
+      second_(MatX::Zero(cables, std::max(length, 1))),
+      sum1_(VecX::Zero(cables)),
+      sum2_(VecX::Zero(cables)),
+      mean1_(VecX::Zero(cables)),
+      out_(VecX::Zero(cables)) {}
+
+void LoadCellFilter::reset(const VecX& value) noexcept {
+  const double n = static_cast<double>(first_.cols());
+  for (Eigen::Index j = 0; j < first_.cols(); ++j) first_.col(j) = value, second_.col(j) = value;
+  sum1_ = n * value;
+  sum2_ = n * value;
+  out_ = value;
+  head_ = 0;
+}
+
+void LoadCellFilter::push(const VecX& stepMean) noexcept {
+  const double n = static_cast<double>(first_.cols());
+  sum1_ += stepMean - first_.col(head_);
+  first_.col(head_) = stepMean;
+  mean1_ = sum1_ / n;
+  sum2_ += mean1_ - second_.col(head_);
+  second_.col(head_) = mean1_;
+  out_ = sum2_ / n;
+  head_ = (head_ + 1) % static_cast<int>(first_.cols());
+}
+
 WinchDrives::WinchDrives(const RobotDrive& drive, int cables)
     : theta(VecX::Zero(cables)), omega(VecX::Zero(cables)), z(VecX::Zero(cables)), tau(VecX::Zero(cables)),
       w0(VecX::Zero(cables)), d_(drive) {}

@@ -78,6 +78,28 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
     elastic_ = std::make_unique<ElasticCableArm>(*truth_, robot_);
     if (robot_.winch.drive.enabled) drives_ = std::make_unique<WinchDrives>(robot_.winch.drive, model.m);
   }
+  if (sensors.loadCellAverage > 0.0) {
+    if (!elastic_)
+      throw ConfigError("robot: load_cells.average integrates the cables' tension: it needs elastic cables");
+    const double steps = sensors.loadCellAverage * robot_.physicsRate;
+    if (!(steps >= 1.0) || std::abs(steps - std::round(steps)) > 1e-6 * steps)
+      throw ConfigError("robot: load_cells.average (" + std::to_string(sensors.loadCellAverage) +
+                        " s) must be a whole number of physics steps (1 / physics_rate = " +
+                        std::to_string(1.0 / robot_.physicsRate) + " s)");
+    loadCells_ = std::make_unique<LoadCellFilter>(model.m, static_cast<int>(std::round(steps)));
+    loadStart_ = loadEnd_ = loadArm_ = VecX::Zero(model.m);
+  }
+}
+
+void RobotPlant::loadCellStart() noexcept {
+  if (loadCells_) elastic_->forces(data_, qdot_, w_, wdot_, loadStart_, loadArm_);
+}
+
+void RobotPlant::loadCellEnd() noexcept {
+  if (!loadCells_) return;
+  elastic_->forces(data_, qdot_, w_, wdot_, loadEnd_, loadArm_);
+  loadStart_ = 0.5 * (loadStart_ + loadEnd_);  // the step's mean, by the trapezoid
+  loadCells_->push(loadStart_);
 }
 
 RobotPlant::~RobotPlant() = default;
@@ -116,6 +138,7 @@ void RobotPlant::reset(const VecX& q0, const VecX& qdot0, std::uint64_t seed) {
     w_ = lengthNow_;
     wdot_.setZero();
     if (drives_) drives_->reset(w_);
+    if (loadCells_) loadCells_->reset(VecX::Zero(model_.m));  // filled while the arm settles
     // The arm settles on its cables (it sags until they carry it), then the clock starts.
     const long long settleTicks = std::llround(robot_.settleTime * robot_.rate);
     for (long long k = 0; k < settleTicks; ++k) tickElastic();
@@ -174,10 +197,20 @@ bool RobotPlant::tickDriven() noexcept {
     segmentAt(time_ + (s + 1) * h);
     winchTargetRate_ = (lengthNow_ - winchTarget_) / h;
     if (robot_.winch.forceFeedforward && !hold_) winchTarget_ -= a_.head(model_.m) / k;
+    if (loadCells_) {
+      drives_->lengths(drives_->theta, drives_->omega, w_, wdot_);
+      updateCableKinematics(*truth_, data_, q_);
+      loadCellStart();
+    }
     if (!elastic_->step(data_, q_, qdot_, *drives_, winchTarget_, winchTargetRate_, h)) {
       q_ = qPrev_;
       qdot_.setZero();
       return false;
+    }
+    if (loadCells_) {
+      drives_->lengths(drives_->theta, drives_->omega, w_, wdot_);
+      updateCableKinematics(*truth_, data_, q_);
+      loadCellEnd();
     }
   }
   drives_->lengths(drives_->theta, drives_->omega, w_, wdot_);
@@ -193,6 +226,7 @@ bool RobotPlant::tickElastic() noexcept {
   const RobotWinch& winch = robot_.winch;
   const double follow = winch.bandwidthHz > 0.0 ? 1.0 - std::exp(-2.0 * M_PI * winch.bandwidthHz * h) : 1.0;
   qPrev_ = q_;
+  if (loadCells_) updateCableKinematics(*truth_, data_, q_);  // the sensors may have moved data_ on
   for (int s = 0; s < substeps_; ++s) {
     // The driver's interpolated command at the end of the substep is its loop's target.
     segmentAt(time_ + (s + 1) * h);
@@ -204,6 +238,7 @@ bool RobotPlant::tickElastic() noexcept {
       if (winch.rateLimit > 0.0) dw = std::clamp(dw, -winch.rateLimit * h, winch.rateLimit * h);
       wdot_[i] = dw / h;
     }
+    loadCellStart();
     if (!elastic_->step(data_, q_, qdot_, w_, wdot_, h)) {
       q_ = qPrev_;
       qdot_.setZero();
@@ -214,6 +249,7 @@ bool RobotPlant::tickElastic() noexcept {
     // The current limit: a winch pulled harder than tension_max yields (pays cable out).
     if (winch.tensionMax > 0.0)
       for (int i = 0; i < model_.m; ++i) w_[i] = std::max(w_[i], data_.l[i] - winch.tensionMax / k);
+    loadCellEnd();
   }
   elastic_->forces(data_, qdot_, w_, wdot_, tension_, armForce_);
   return true;
@@ -268,7 +304,8 @@ void RobotPlant::measure(Feedback& out) noexcept {
   out.hasTensions = s.loadCells;
   if (s.loadCells) {
     // Two assignments, not a ?: whose two sides would meet in a temporary vector (an allocation).
-    if (elastic_) out.tensions = tension_;
+    if (loadCells_) out.tensions = loadCells_->output();
+    else if (elastic_) out.tensions = tension_;
     else out.tensions = a_.head(model_.m);
     for (int i = 0; i < model_.m; ++i) out.tensions[i] += s.loadCellNoiseStd * normal_(hardwareRng_);
   }

@@ -94,6 +94,25 @@ class ElasticCableArm {
   void acceleration(Data& data, const VecX& q, const VecX& v, const VecX& w, const VecX& wdot, VecX& qdd) noexcept;
 };
 
+// The load cells' integrating converter (robot.sensors.load_cells.average): two cascaded moving
+// averages of `length` physics steps over the tension's per-step means, a sinc^2 filter. Its
+// reading is the tension under a triangular window of two averaging lengths, centred one length
+// back: the same window (a hat of half-width Ts) under which the second difference of q sampled
+// every Ts is the mean of qdd, so identification pairs the two exactly (docs/calibration.md,
+// "Where the bias came from"). An instantaneous sample would alias the arm's command-rate ripple.
+class LoadCellFilter {
+ public:
+  LoadCellFilter(int cables, int length);
+  void reset(const VecX& value) noexcept;  // as if the tension had been `value` for ever
+  void push(const VecX& stepMean) noexcept;  // one physics step's mean tension
+  const VecX& output() const { return out_; }
+
+ private:
+  MatX first_, second_;  // ring buffers, cables x length
+  VecX sum1_, sum2_, mean1_, out_;
+  int head_ = 0;
+};
+
 // A fixed-capacity delay line: items pushed at time t are released at t + delay. release(now)
 // gives the newest item due by now (older due items are passed over, as a robot acts on the
 // newest command it has). When full, the oldest item is dropped.

@@ -85,6 +85,10 @@ struct RobotSensors {
   bool stretchCompensation = false;  // elastic cables: report w + T / k (the drive corrects by its load cell)
   bool loadCells = false;          // publish measured tensions
   double loadCellNoiseStd = 0.0;   // N
+  // s: the load cells' integrating converter (robot.sensors.load_cells.average): two cascaded
+  // moving averages of this length (a sinc^2 filter: the tension under a triangular window of
+  // twice this length, centred this long before the reading). 0: the instantaneous tension.
+  double loadCellAverage = 0.0;
   bool mocap = false;              // motion capture: the true operational pose x plus noise
   double mocapNoiseStd = 0.0;      // m, per coordinate
   double mocapRate = 0.0;          // Hz: frames taken at this rate (0: one with every sample)

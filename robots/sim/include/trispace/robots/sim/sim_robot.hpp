@@ -86,6 +86,12 @@ class RobotPlant {
   VecX lengthsSample_, activeSample_;
   // Elastic cables: winch lengths and rates, tensions, arm-side forces, winch targets.
   VecX w_, wdot_, tension_, armForce_, winchTarget_, winchTargetRate_;
+  // The load cells' converter (robot.sensors.load_cells.average; null: instantaneous) and the
+  // tension at a physics step's start and end (their mean is what the step feeds it).
+  std::unique_ptr<LoadCellFilter> loadCells_;
+  VecX loadStart_, loadEnd_, loadArm_;
+  void loadCellStart() noexcept;  // at a physics step's start (data_ at q_, w_ and wdot_ of the step)
+  void loadCellEnd() noexcept;    // at its end (data_ at the new q_)
   std::mt19937_64 hardwareRng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   DelayLine<Command> commandDelay_;
