@@ -18,6 +18,7 @@ struct IdentifyOptions : ModelFitOptions {
   int maxSamples = 0;
   int window = 11, order = 3;
   double maxRelativeSigma = 0.05;
+  double tensionDelay = 0.0;
 };
 
 void printReport(const Model& model, const IdentificationResult& r) {
@@ -55,12 +56,17 @@ void registerIdentify(CLI::App& app) {
   cmd->add_option("--max-sigma", opts->maxRelativeSigma,
                   "A combination the data fix no better than this (relative to the parameter's scale) is held")
       ->capture_default_str();
+  cmd->add_option("--tension-delay", opts->tensionDelay,
+                  "s: the logged tensions are centred this long after the state (load cells that average: "
+                  "robot.sensors.load_cells.average)")
+      ->capture_default_str();
   cmd->callback([opts] {
     const Model model = loadModelWith(opts->model, opts->modelOptions);
     IdentificationSettings settings;
     settings.window = opts->window;
     settings.order = opts->order;
     settings.maxRelativeSigma = opts->maxRelativeSigma;
+    settings.tensionDelay = opts->tensionDelay;
     const IdentificationSamples samples = readIdentificationLogs(opts->logs, model, settings, opts->maxSamples);
     const IdentificationResult result = identifyInertia(model, samples, settings);
     printReport(model, result);

@@ -41,7 +41,7 @@ void bindIdentification(py::module_& m) {
 there are), as `trispace calibrate` does it, with its options under their Python names
 (`mocap=False` is --no-mocap; the stds and tolerances in m, 0 for the CLI's defaults, and
 homing_tolerance None for the build tolerance): returns
-the report (the JSON of --report, as a dict) with the corrected Model under "model"; writes the
+the report (the JSON of --report, as a dict) with the corrected Model under "model" (tension_delay: as --tension-delay, s); writes the
 corrected model's YAML to `output` when given. Raises ConfigError naming the file and the problem.)doc");
   m.def(
       "inertial_parameters", [](const ModelHandle& h) { return inertialParameters(*h.model); }, py::arg("model"),
@@ -63,8 +63,9 @@ link frame (tensor entries).)doc");
   m.def(
       "identify",
       [](const std::vector<std::string>& logs, const ModelHandle& h, const std::string& output, int window, int order,
-         double maxSigma, int maxSamples) {
+         double maxSigma, int maxSamples, double tensionDelay) {
         IdentificationSettings settings;
+        settings.tensionDelay = tensionDelay;
         settings.window = window;
         settings.order = order;
         settings.maxRelativeSigma = maxSigma;
@@ -76,10 +77,10 @@ link frame (tensor entries).)doc");
         return out;
       },
       py::arg("logs"), py::arg("model"), py::arg("output") = "", py::arg("window") = 11, py::arg("order") = 3,
-      py::arg("max_sigma") = 0.05, py::arg("max_samples") = 0,
+      py::arg("max_sigma") = 0.05, py::arg("max_samples") = 0, py::arg("tension_delay") = 0.0,
       R"doc(Dynamic identification from log.csv files with measured tensions (tm_<cable>), as
 `trispace identify` does it: returns the report (the JSON of --report, as a dict) with the
-corrected Model under "model"; writes the corrected model's YAML to `output` when given.
+corrected Model under "model" (tension_delay: as --tension-delay, s); writes the corrected model's YAML to `output` when given.
 Raises ConfigError naming the file and the problem (another robot's log, no load cells, too few
 samples, no excitation).)doc");
 }

@@ -88,17 +88,40 @@ void readOne(const std::string& path, const Model& model, const IdentificationSe
     if (std::abs(t[static_cast<size_t>(k)] - t[static_cast<size_t>(k - 1)] - dt) > 1e-3 * dt + 1e-9)
       throw ConfigError(SourceLocation{path, lines[static_cast<size_t>(k)], 0, "t"},
                         "the time step is not uniform (a gap in the log): the differentiation needs evenly spaced rows");
-  MatX Q(N, model.n), F(N, model.m), E(N, model.p);
-  for (int k = 0; k < N; ++k) {
-    Q.row(k) = qs[static_cast<size_t>(k)].transpose();
-    F.row(k) = fs[static_cast<size_t>(k)].transpose();
-    E.row(k) = es[static_cast<size_t>(k)].transpose();
+  // An averaging load cell (tension delay d rows > 0): the tensions of row k + d belong to the
+  // state of row k, under a triangular window of half-width d dt (two cascaded moving averages of
+  // d dt); the second difference (q[k+d] - 2 q[k] + q[k-d]) / (d dt)^2 is exactly the mean of qdd
+  // under that window, so it is the acceleration paired with them, not the Savitzky-Golay one
+  // (docs/calibration.md, "Where the bias came from"). Both are then smoothed by the same filter.
+  const double shift = settings.tensionDelay / dt;
+  const int d = static_cast<int>(std::lround(shift));
+  if (!(settings.tensionDelay >= 0.0) || std::abs(shift - d) > 1e-3)
+    throw ConfigError(SourceLocation{path, 0, 0, ""}, "the tension delay (" + std::to_string(settings.tensionDelay) +
+                                                          " s) is not a whole number of the log's time steps (" +
+                                                          std::to_string(dt) + " s)");
+  const int first = d, rows = N - 2 * d;  // rows k = d .. N - d - 1 have both q[k +- d] and tm[k + d]
+  if (rows < settings.window + 1)
+    throw ConfigError(SourceLocation{path, 0, 0, ""}, "too few samples: " + std::to_string(N) +
+                                                          " rows with measured tensions, with the tension delay of " +
+                                                          std::to_string(d) + " rows fewer than the differentiation window (" +
+                                                          std::to_string(settings.window) + ") and one");
+  MatX Q(rows, model.n), A(rows, model.n), F(rows, model.m), E(rows, model.p);
+  for (int r = 0; r < rows; ++r) {
+    const size_t k = static_cast<size_t>(first + r);
+    Q.row(r) = qs[k].transpose();
+    F.row(r) = fs[k + static_cast<size_t>(d)].transpose();
+    E.row(r) = es[k].transpose();
+    if (d > 0) A.row(r) = (qs[k + static_cast<size_t>(d)] - 2.0 * qs[k] + qs[k - static_cast<size_t>(d)]).transpose() / (d * d * dt * dt);
   }
   MatX q, qd, qdd, f, fd, fdd, e, ed, edd;
   savitzkyGolay(Q, dt, settings.window, settings.order, q, qd, qdd);
+  if (d > 0) {
+    MatX ad, add;
+    savitzkyGolay(A, dt, settings.window, settings.order, qdd, ad, add);
+  }
   savitzkyGolay(F, dt, settings.window, settings.order, f, fd, fdd);
   if (model.p > 0) savitzkyGolay(E, dt, settings.window, settings.order, e, ed, edd);
-  const int h = settings.window / 2, keep = N - 2 * h;
+  const int h = settings.window / 2, keep = rows - 2 * h;
   auto append = [&](MatX& dst, const MatX& src) {
     MatX m(dst.rows() + keep, src.cols());
     if (dst.rows()) m.topRows(dst.rows()) = dst;
@@ -115,7 +138,7 @@ void readOne(const std::string& path, const Model& model, const IdentificationSe
   append(out.tensions, f);
   if (model.p > 0) append(out.efforts, e);
   else out.efforts.resize(out.q.rows(), 0);
-  for (int k = h; k < h + keep; ++k) out.sources.push_back(path + ":" + std::to_string(lines[static_cast<size_t>(k)]));
+  for (int k = h; k < h + keep; ++k) out.sources.push_back(path + ":" + std::to_string(lines[static_cast<size_t>(first + k)]));
 }
 
 }  // namespace

@@ -57,6 +57,12 @@ struct IdentificationSamples {
 
 struct IdentificationSettings {
   int window = 11;        // samples of the Savitzky-Golay window (odd)
+  // s: how long after the joint state the logged tensions are centred (a load cell whose
+  // converter averages, robot.sensors.load_cells.average: its averaging length). The tension of
+  // row k + delay / dt is paired with the state of row k, and with the acceleration of the same
+  // window, the second difference of q over +-delay (docs/calibration.md); 0: instantaneous
+  // tensions, paired with the Savitzky-Golay acceleration.
+  double tensionDelay = 0.0;
   int order = 3;          // its polynomial order
   // A combination is held (unidentifiable) when its singular value, in the column-scaled
   // regressor, is below relativeRank times the largest, or when the data fix it no better than
