@@ -42,4 +42,4 @@ robot:
     resolution: 1.0e-5
     noise_std: 2.0e-6
     stretch_compensation: true
-  load_cells: {noise_std: 0.2}
+  load_cells: {noise_std: 0.2, average: 0.01}

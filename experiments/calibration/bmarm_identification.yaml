@@ -40,4 +40,8 @@ robot:
     resolution: 1.0e-5         # m
     noise_std: 2.0e-6          # m
     stretch_compensation: true
-  load_cells: {noise_std: 0.2} # N
+  # N; the load cells' converter averages over the control period (two cascaded 10 ms moving
+  # averages): an instantaneous sample catches the arm's ripple at the command rate, which the
+  # accelerations differentiated from q at 100 Hz do not show (docs/calibration.md, "Where the
+  # bias came from"). Identify with --tension-delay 0.01.
+  load_cells: {noise_std: 0.2, average: 0.01}

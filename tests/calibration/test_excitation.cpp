@@ -178,7 +178,8 @@ struct IdentifiedRun {
 IdentifiedRun runAndIdentify(const std::string& experiment, const std::string& folder, int rank) {
   IdentifiedRun out{loadExperiment(paths::sourceDir() + experiment), {}, {}, 0.0};
   const std::string log = runLogged(out.ex, folder);
-  const IdentificationSettings st;
+  IdentificationSettings st;
+  st.tensionDelay = out.ex.robot.sensors.loadCellAverage;  // the load cells' averaging (docs/calibration.md)
   out.samples = readIdentificationLogs({log}, *out.ex.model, st, 0);
   out.condition = regressorCondition(*out.ex.model, out.samples.q, out.samples.qdot, out.samples.qdd, rank);
   out.result = identifyInertia(*out.ex.model, out.samples, st);

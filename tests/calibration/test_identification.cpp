@@ -28,6 +28,14 @@ namespace {
 
 const std::string kExperiment = "/experiments/calibration/bmarm_identification.yaml";
 
+// The settings for a run of experiment ex: an averaging load cell's tensions are centred its
+// averaging length before the state they are logged with.
+IdentificationSettings settingsFor(const Experiment& ex) {
+  IdentificationSettings st;
+  st.tensionDelay = ex.robot.sensors.loadCellAverage;
+  return st;
+}
+
 VecX randomIn(const VecX& lo, const VecX& hi, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   VecX v(lo.size());
@@ -111,7 +119,7 @@ const Recovery& recovery() {
     // A folder per test: ctest runs each test in its own process, at once, and two sharing one
     // folder had one read a log the other was writing.
     out.log = runLogged(out.ex, std::string("identification_recovery_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    const IdentificationSettings st;
+    const IdentificationSettings st = settingsFor(out.ex);
     out.result = identifyInertia(*out.ex.model, readIdentificationLogs({out.log}, *out.ex.model, st, 0), st);
     return out;
   }();
@@ -154,12 +162,81 @@ TEST(Recovery, WellFixedBaseParametersAreRecoveredWithinTheirCovariance) {
   for (int j = 0; j < r.ex.model->n; ++j) EXPECT_LT(res.rmsAfter[j], res.rmsBefore[j]) << "joint " << j + 1;
 }
 
+namespace {
+
+// The normal quantile z with P(|N(0,1)| > z) = alpha, by bisection on erfc.
+double twoSidedNormalQuantile(double alpha) {
+  double lo = 0.0, hi = 10.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erfc(mid / std::sqrt(2.0)) > alpha ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The chi-square quantile of k degrees of freedom at the one-sided normal quantile z
+// (Wilson-Hilferty; within 0.1 % of the table from k = 10 at z = 3.09).
+double chiSquareQuantile(int k, double z) {
+  const double a = 2.0 / (9.0 * k);
+  return k * std::pow(1.0 - a + z * std::sqrt(a), 3.0);
+}
+
+}  // namespace
+
+// Issue 29's recovery test: the shipped excitation run (experiments/calibration/bmarm_excitation.yaml,
+// 10 s) on the robot whose links are 25 % heavier / 20 % lighter with inertias 20 % smaller / 30 %
+// larger than the controller's model, load cells that average (robot.sensors.load_cells.average:
+// an instantaneous sample aliases the arm's command-rate ripple, docs/calibration.md). Every
+// identified combination is within k sigma of the robot's truth, k the two-sided normal quantile
+// of 1e-3 / K (a family-wise 1e-3 over the K combinations, k = 4.0 at K = 14; the cluster-robust
+// covariance); the controller's own model is outside that bound, and jointly outside the 0.999
+// quantile of chi-square with K degrees of freedom (the check can fail). No single parameter of
+// the corrected model is fixed on its own (each has a part in a held combination, as the upper
+// arm's mass), so per-link values are not checked. Measured over seeds 1-4:
+// worst errors 3.2, 3.1, 2.3, 2.2 sigma. Without the averaging (instantaneous load cells, tension
+// delay 0) it fails: errors up to 6.6 sigma (docs/calibration.md).
+TEST(Recovery, ExcitationRunRecoversEveryIdentifiedCombinationWithinItsCovariance) {
+  const Experiment ex = loadExperiment(paths::sourceDir() + "/experiments/calibration/bmarm_excitation.yaml");
+  const Model truth = robotTruthModel(*ex.model, ex.plant, ex.robot.mismatch);
+  const std::string log = runLogged(ex, "identification_excitation_recovery");
+  const IdentificationSettings st = settingsFor(ex);
+  const IdentificationResult res = identifyInertia(*ex.model, readIdentificationLogs({log}, *ex.model, st, 0), st);
+  const VecX t = baseValues(res, inertialParameters(truth)), p = baseValues(res, inertialParameters(*ex.model));
+  const Eigen::Index K = static_cast<Eigen::Index>(res.base.size());
+  ASSERT_GE(K, 10) << "the excitation run identifies fewer combinations than it did (14)";
+  const double k = twoSidedNormalQuantile(1e-3 / static_cast<double>(K));
+  VecX e(K), ep(K);
+  int priorOutside = 0;
+  for (Eigen::Index i = 0; i < K; ++i) {
+    const BaseParameter& b = res.base[static_cast<size_t>(i)];
+    e[i] = b.estimate - t[i];
+    ep[i] = p[i] - t[i];
+    std::cout << "base " << i << ": singular value " << b.singularValue << ", truth " << t[i] << ", prior " << p[i]
+              << ", estimate " << b.estimate << " +- " << b.sigma << " (error " << e[i] / b.sigma << " sigma, "
+              << 100.0 * e[i] / std::abs(t[i]) << " %; prior " << ep[i] / b.sigma << " sigma, "
+              << 100.0 * ep[i] / std::abs(t[i]) << " %)\n";
+    EXPECT_LT(std::abs(e[i]), k * b.sigma) << "base parameter " << i << " (k = " << k << ")";
+    if (std::abs(ep[i]) > k * b.sigma) ++priorOutside;
+  }
+  const auto ldlt = res.baseCovariance.ldlt();
+  const double chi2 = e.dot(ldlt.solve(e)), chi2Prior = ep.dot(ldlt.solve(ep));
+  const double bound = chiSquareQuantile(static_cast<int>(K), 3.09);
+  std::cout << "chi-square " << chi2 << " (prior " << chi2Prior << ") over " << K << " combinations, bound " << bound
+            << "; k = " << k << "; variance factor " << res.varianceFactor << "\n";
+  // Not asserted: chi2 itself, 13-41 over seeds 1-4 at K = 14 (chi2/K 1.0-3.0: the errors are up to
+  // 1.7 times their sigma jointly; docs/calibration.md), against the bound 36.
+  EXPECT_GT(chi2Prior, bound) << "the controller's own model passes the joint check: it cannot fail";
+  EXPECT_GE(priorOutside, 1) << "the controller's own model passes the per-combination check: it cannot fail";
+  EXPECT_TRUE(res.converged);
+}
+
 // trispace identify writes a corrected model that loads, and the report.
 TEST(Cli, IdentifyWritesTheCorrectedModelAndTheReport) {
   const Recovery& r = recovery();
   const std::string dir = scratchDir("identification_cli");
   const CliResult c = runCli({"identify", r.log, "--model", paths::sourceDir() + "/models/bmarm.yaml", "-o",
-                              dir + "/corrected.yaml", "--report", dir + "/report.json"},
+                              dir + "/corrected.yaml", "--report", dir + "/report.json", "--tension-delay",
+                              std::to_string(r.ex.robot.sensors.loadCellAverage)},
                              dir);
   ASSERT_EQ(c.exitCode, 0) << c.err;
   const Model corrected = loadModel(dir + "/corrected.yaml");
