@@ -54,7 +54,7 @@ void readReferenceLearning(const YamlNode& node, const Model& model, Experiment&
 
 void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
   node.allowKeys({"method", "iterations", "step", "min_step", "rho_ilc", "particles", "inertia", "phi_p", "phi_g",
-                  "theta_min", "theta_max", "weights", "normalisation", "noise", "reference"});
+                  "theta_min", "theta_max", "weights", "normalisation", "noise", "reference", "tracking_error"});
   LearningSettings& l = ex.learning;
   ex.hasLearning = true;
   if (node.has("method")) {
@@ -104,6 +104,16 @@ void readLearning(const YamlNode& node, const Model& model, Experiment& ex) {
     else node["noise"].fail("unknown noise mode '" + n + "' (expected common, per_iteration or per_evaluation)");
   }
   if (node.has("reference")) readReferenceLearning(node["reference"], model, ex);
+  if (node.has("tracking_error")) {
+    const std::string e = node["tracking_error"].asString();
+    if (e == "run") l.trackingError = LearningSettings::TrackingError::Run;
+    else if (e == "mocap") {
+      if (!ex.robot.sensors.mocap)
+        node["tracking_error"].fail("tracking_error: mocap needs a motion capture on the robot (robot.mocap)");
+      l.trackingError = LearningSettings::TrackingError::Mocap;
+    }
+    else node["tracking_error"].fail("unknown tracking error source '" + e + "' (expected run or mocap)");
+  }
 }
 
 }  // namespace trispace::io

@@ -48,7 +48,20 @@ nlohmann::json trialJson(const TrialRecord& t) {
           {"step_mean_us", toJson(t.stepMeanUs)},
           {"step_max_us", toJson(t.stepMaxUs)},
           {"score_time_us", toJson(t.scoreTimeUs)},
-          {"return_error_norm", toJson(t.returnErrorNorm)}};
+          {"return_error_norm", toJson(t.returnErrorNorm)},
+          {"P_E_run", toJson(t.runPE)},
+          {"loop",
+           {{"deadline_misses", t.deadlineMisses},
+            {"overruns", t.overruns},
+            {"skipped_periods", t.skippedPeriods},
+            {"jitter_p99_us", toJson(t.jitterP99Us)},
+            {"jitter_max_us", toJson(t.jitterMaxUs)},
+            {"feedback_age_max_us", toJson(t.feedbackAgeMaxUs)},
+            {"feedback_samples", t.feedbackSamples},
+            {"feedback_rejected", t.feedbackRejected},
+            {"stale_events", t.staleEvents},
+            {"mocap_fused", t.mocapFused},
+            {"log_dropped", t.logDropped}}}};
 }
 
 // Reference learning's view of a trial (only when the session learns the reference).

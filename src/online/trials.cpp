@@ -439,6 +439,8 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     }
     TrialMonitor monitor(callbacks.recorderFor ? callbacks.recorderFor(index) : nullptr);
     monitor.setCables(model.m);
+    const bool mocapPE = learning.trackingError == LearningSettings::TrackingError::Mocap;
+    if (mocapPE && !rl.enabled) monitor.keepTrace(model.n, model.r, runner.steps());
     if (rl.enabled) {
       if (rl.resetOnTheta && lastTheta.size() > 0 && !sameTheta(lastTheta, theta)) {
         u.setZero();
@@ -462,6 +464,10 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     rec.success = r.run.success;
     rec.failureReason = r.run.failureReason;
     rec.PE = r.run.metrics.PE;
+    // P_E from the motion capture (learning.tracking_error: mocap): what a lab with a tracker
+    // scores, where the encoders' estimate misses the attachment errors and the cables' stretch.
+    if (mocapPE) rec.runPE = rec.PE;
+    if (mocapPE) rec.PE = learnedError(model, monitor, r.run.metrics.steps, ReferenceLearningSettings::Source::Mocap).norm();
     rec.PC = r.run.metrics.PC;
     rec.PD = r.run.metrics.PD;
     rec.steps = r.run.metrics.steps;
@@ -474,6 +480,17 @@ TrialSessionResult runTrialSession(const RunSetup& given, const LearningSettings
     rec.stepP99Us = r.run.metrics.stepP99Us;
     rec.stepMaxUs = r.run.metrics.stepMaxUs;
     rec.wallTimeS = r.run.wallTimeS;
+    rec.deadlineMisses = r.loop.deadlineMisses;
+    rec.overruns = r.loop.overruns;
+    rec.skippedPeriods = r.loop.skippedPeriods;
+    rec.jitterP99Us = r.loop.jitterP99Us;
+    rec.jitterMaxUs = r.loop.jitterMaxUs;
+    rec.feedbackAgeMaxUs = r.loop.feedbackAgeMaxUs;
+    rec.feedbackSamples = r.feedback.samples;
+    rec.feedbackRejected = r.feedback.rejected;
+    rec.staleEvents = r.feedback.staleEvents;
+    rec.mocapFused = r.feedback.mocapFused;
+    rec.logDropped = r.logDropped;
     // Evaluating P (eq 43) from the finished trial, as the paper timed it (under the running-best
     // normalisers; the session's scores below put every trial under the latest ones).
     const Evaluation e = trialEvaluation(rec);

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 #include "trispace/io/experiment_io.hpp"
 #include "trispace/online/trials.hpp"
@@ -61,4 +63,61 @@ TEST(ReferenceLearningTrials, ErrorFallsOverTrialsFarBelowTheRepeatSpread) {
   EXPECT_LT(last.PE, loTrue - 5.0 * (hiTrue - loTrue));
   // The check from the trials' own changes says the update contracts.
   EXPECT_LT(last.contraction, 1.0);
+}
+
+namespace {
+
+// One theta0 trial (the first 2 s of the helix) with a motion capture of noise `sigma` at the
+// control rate, no latency (not fused), its P_E scored as `trackingError` says.
+TrialRecord theta0Trial(double sigma, const std::string& trackingError) {
+  const Experiment ex = loadExperiment(
+      paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml",
+      {"duration=2", "robot.mocap={noise_std: " + std::to_string(sigma) + ", rate: 100, latency: 0}",
+       "learning.tracking_error=" + trackingError});
+  SimulatedRobot robot(*ex.model, ex.plant, ex.sensing, ex.robot);
+  robot.reset(ex.run.q0, VecX::Zero(ex.model->n), ex.seed);
+  OnlineSettings online;
+  online.realtime = false;
+  online.simulation = &robot;
+  TrialSettings ts;
+  ts.trials = 1;
+  ts.returnDuration = 1.0;
+  ts.settleDuration = 0.5;
+  const TrialSessionResult s = runTrialSession(ex, ex.learning, robot, online, ts, {});
+  EXPECT_EQ(s.trials.size(), 1u);
+  return s.trials.empty() ? TrialRecord{} : s.trials.front();
+}
+
+}  // namespace
+
+TEST(TrialSession, TrackingErrorFromTheMotionCaptureScoresTheFramesNotTheRun) {
+  // The same trial twice (the tracker is not fused, so the runs are identical): P_E from the run
+  // (the simulated robot's truth) and from the frames, which carry the tracker's noise. With N
+  // steps of r rows, E_mocap = E + W, W ~ N(0, sigma^2): E[P_mocap^2 - P^2] = N r sigma^2, with
+  // sd sigma^2 sqrt(2 N r) (W's square) plus 2 sigma P (the cross term); a frame held over two
+  // steps at most doubles the first. The frames also lag the truth by the feedback's age (2 ms,
+  // about 0.1 mm here), small beside sigma = 5 mm.
+  const double sigma = 0.005;
+  const TrialRecord run = theta0Trial(sigma, "run");
+  const TrialRecord mocap = theta0Trial(sigma, "mocap");
+  ASSERT_TRUE(run.success) << run.failureReason;
+  ASSERT_TRUE(mocap.success) << mocap.failureReason;
+  EXPECT_EQ(run.steps, mocap.steps);
+  EXPECT_EQ(run.PC, mocap.PC);  // the same run: only where P_E comes from differs
+  const double nr = static_cast<double>(run.steps) * 3.0;
+  const double expected = nr * sigma * sigma;
+  const double sd = 2.0 * sigma * sigma * std::sqrt(2.0 * nr) + 2.0 * sigma * run.PE;
+  const double excess = mocap.PE * mocap.PE - run.PE * run.PE;
+  std::cout << "P_E run " << run.PE << ", from the frames " << mocap.PE << "; excess of squares " << excess
+            << " (expected " << expected << " +- " << sd << ")" << std::endl;
+  EXPECT_NEAR(excess, expected, 4.0 * sd);
+}
+
+TEST(TrialSession, TrackingErrorFromTheMotionCaptureNeedsOne) {
+  EXPECT_THROW(loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml",
+                              {"learning.tracking_error=mocap"}),
+               ConfigError);
+  EXPECT_THROW(loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml",
+                              {"robot.mocap={noise_std: 0.001}", "learning.tracking_error=truth"}),
+               ConfigError);
 }

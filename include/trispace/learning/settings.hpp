@@ -41,6 +41,11 @@ struct LearningSettings {
   // Streams are keyed by (seed, iteration or evaluation), never by the thread.
   enum class Noise { Common, PerIteration, PerEvaluation } noise = Noise::Common;
   ReferenceLearningSettings reference;  // `learning.reference`; off unless given
+  // Where a trial session's P_E comes from (`learning.tracking_error`): the run's own error (the
+  // simulated robot's true pose; over a real robot, the estimate from its encoders), or the motion
+  // capture of the operational point (the last frame held), for a robot whose encoders do not see
+  // all of its error. Only `trispace run --trials` uses it (offline learning scores the truth).
+  enum class TrackingError { Run, Mocap } trackingError = TrackingError::Run;
 };
 
 }  // namespace trispace

@@ -53,6 +53,14 @@ struct TrialRecord {
   double contraction = kTrialNaN;   // the largest estimated |Q (1 - L P)| over rows and the band, from the trial pairs so far
   VecX contractionPerRow;           // per operational row
   double contractionBandHz = kTrialNaN;
+  // The run's own P_E (truth on the simulated robot, else the estimate) when P_E above is the
+  // motion capture's (learning.tracking_error: mocap); NaN otherwise. Not in trials.csv.
+  double runPE = kTrialNaN;
+  // Whether the machine kept up (the trial's loop and feedback statistics; not in trials.csv, so a
+  // resumed trial has zeros): periods late or lost, wake-up jitter, the feedback's age, refusals.
+  int deadlineMisses = 0, overruns = 0, skippedPeriods = 0, staleEvents = 0;
+  double jitterP99Us = 0, jitterMaxUs = 0, feedbackAgeMaxUs = 0;
+  long long feedbackSamples = 0, feedbackRejected = 0, mocapFused = 0, logDropped = 0;
 };
 
 struct TrialSessionResult {
