@@ -53,15 +53,15 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
   const std::string format = root.has("model_format") ? root["model_format"].asString() : "auto";
   if (format != "auto" && format != "yaml" && format != "caspr")
     root["model_format"].fail("unknown model format '" + format + "' (expected yaml, caspr or auto)");
+  CasprOptions caspr;
+  if (root.has("model_options")) {
+    const YamlNode o = root["model_options"];
+    o.allowKeys({"cable_set", "opspace_set", "effort_bound"});
+    if (o.has("cable_set")) caspr.cableSet = o["cable_set"].asString();
+    if (o.has("opspace_set")) caspr.opSet = o["opspace_set"].asString();
+    if (o.has("effort_bound")) caspr.defaultEffortBound = o["effort_bound"].asPositive();
+  }
   try {
-    CasprOptions caspr;
-    if (root.has("model_options")) {
-      const YamlNode o = root["model_options"];
-      o.allowKeys({"cable_set", "opspace_set", "effort_bound"});
-      if (o.has("cable_set")) caspr.cableSet = o["cable_set"].asString();
-      if (o.has("opspace_set")) caspr.opSet = o["opspace_set"].asString();
-      if (o.has("effort_bound")) caspr.defaultEffortBound = o["effort_bound"].asPositive();
-    }
     ex.model = std::make_shared<const Model>(loadModel(io::resolvePath(baseDir, modelNode.asString()), format, caspr));
   } catch (const ModelError& e) {
     // Keep the model file's own location, and say which experiment line pointed to it.
@@ -93,7 +93,9 @@ Experiment readExperiment(const YamlNode& root, const std::string& baseDir) {
     if (f.has("max_qp_failures")) ex.run.failure.maxQpFailures = readCount(f["max_qp_failures"]);
   }
   if (root.has("duration")) ex.run.duration = root["duration"].asPositive();
-  if (root.has("robot")) readRobot(root["robot"], ex);
+  if (root.has("robot"))
+    readRobot(root["robot"], ex,
+              [&](const std::string& path) { return loadModel(io::resolvePath(baseDir, path), format, caspr); });
   if (root.has("online")) readOnline(root["online"], model, ex);
   if (root.has("learning")) readLearning(root["learning"], model, ex);
   // Catch what only the assembled pieces can tell (sizes, settings the controller rejects, a

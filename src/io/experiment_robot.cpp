@@ -12,14 +12,48 @@ VecX readLinkScales(const YamlNode& node, int links) {
   if (!(v.array() > 0.0).all()) node.fail("scales must be positive");
   return v;
 }
+// Why the robot's own model cannot stand for the controller's (empty: it can): the same joints,
+// links, cables and attachments, with their names, so that commands and feedback mean the same.
+std::string structuralDifference(const Model& robot, const Model& controller) {
+  if (robot.n != controller.n || robot.m != controller.m || robot.p != controller.p || robot.r != controller.r)
+    return "it has n, m, p, r = " + std::to_string(robot.n) + ", " + std::to_string(robot.m) + ", " +
+           std::to_string(robot.p) + ", " + std::to_string(robot.r) + " against the controller's model's " +
+           std::to_string(controller.n) + ", " + std::to_string(controller.m) + ", " + std::to_string(controller.p) +
+           ", " + std::to_string(controller.r);
+  if (robot.numLinks() != controller.numLinks()) return "its links differ in number";
+  for (int k = 0; k < robot.numLinks(); ++k)
+    if (robot.links[k].name != controller.links[k].name || robot.links[k].parent != controller.links[k].parent ||
+        robot.links[k].joint.type != controller.links[k].joint.type)
+      return "link " + std::to_string(k + 1) + " ('" + robot.links[k].name + "') differs in name or joint";
+  for (int i = 0; i < robot.m; ++i) {
+    const Cable &a = robot.cables[i], &b = controller.cables[i];
+    if (a.name != b.name || a.attachments.size() != b.attachments.size())
+      return "cable " + std::to_string(i + 1) + " ('" + a.name + "') differs in name or number of attachments";
+    for (size_t j = 0; j < a.attachments.size(); ++j)
+      if (a.attachments[j].link != b.attachments[j].link)
+        return "cable '" + a.name + "' attachment " + std::to_string(j) + " is on another link";
+  }
+  return {};
+}
+
 }  // namespace
 
 // The hardware-like robot (docs/experiment-format.md, `robot:`); every effect is off by default.
-void readRobot(const YamlNode& node, Experiment& ex) {
-  node.allowKeys({"rate", "physics_rate", "settle_time", "mismatch", "cables", "friction", "winch", "encoder",
+void readRobot(const YamlNode& node, Experiment& ex, const std::function<Model(const std::string&)>& loadModel) {
+  node.allowKeys({"model", "rate", "physics_rate", "settle_time", "mismatch", "cables", "friction", "winch", "encoder",
                   "load_cells", "latency", "mocap", "joint_encoders", "imu"});
   RobotSettings& r = ex.robot;
   const Model& model = *ex.model;
+  if (node.has("model")) {
+    const YamlNode mn = node["model"];
+    try {
+      r.model = std::make_shared<const Model>(loadModel(mn.asString()));
+    } catch (const ModelError& e) {
+      mn.fail(std::string("cannot load the robot's model: ") + e.what());
+    }
+    const std::string why = structuralDifference(*r.model, model);
+    if (!why.empty()) mn.fail("the robot's model is not the controller's robot: " + why);
+  }
   if (node.has("rate")) r.rate = node["rate"].asPositive();
   if (node.has("physics_rate")) r.physicsRate = node["physics_rate"].asPositive();
   if (node.has("settle_time")) r.settleTime = node["settle_time"].asNonNegative();

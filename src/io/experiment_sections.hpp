@@ -5,6 +5,7 @@
 // (experiment_io.cpp). Private to the library.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -28,7 +29,8 @@ std::shared_ptr<const Trajectory> readTrajectory(const YamlNode& node, const std
 void readController(const YamlNode& node, const Model& model, Experiment& ex);
 void readPlant(const YamlNode& node, Experiment& ex);
 void readSensing(const YamlNode& node, Experiment& ex);
-void readRobot(const YamlNode& node, Experiment& ex);
+// loadModel reads robot.model's file (resolved and in the format the experiment's model was read).
+void readRobot(const YamlNode& node, Experiment& ex, const std::function<Model(const std::string&)>& loadModel);
 void readOnline(const YamlNode& node, const Model& model, Experiment& ex);
 void readLearning(const YamlNode& node, const Model& model, Experiment& ex);
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "trispace/dynamics/dynamics.hpp"
 #include "trispace/io/experiment_io.hpp"
@@ -323,6 +324,49 @@ TEST(HardwarePlant, ExperimentRobotSectionIsReadAndChecked) {
   EXPECT_THROW(loadExperiment(paths::sourceDir() + "/experiments/hardware/bmarm_helix.yaml",
                               {"robot.cables.stiffness=0"}),
                ConfigError);
+}
+
+// robot.model: the controller runs on another model of the robot (a calibrated one) and the robot
+// stays what it was, its mismatch applied to robot.model, not to the controller's model.
+TEST(HardwarePlant, RobotModelKeepsTheRobotWhenTheControllersModelChanges) {
+  const std::string file = paths::sourceDir() + "/experiments/hardware/bmarm_helix_drives.yaml";
+  const std::string bmarmFile = paths::sourceDir() + "/models/bmarm.yaml";
+  // The "calibrated" model: every attachment point 2 mm off the CAD model's.
+  Model moved = *bmarm();
+  for (Cable& c : moved.cables)
+    for (Attachment& a : c.attachments) a.location += Vec3(0.002, -0.002, 0.002);
+  const std::string movedFile = (std::filesystem::temp_directory_path() / "trispace_robot_model_moved.yaml").string();
+  saveModelYaml(moved, movedFile);
+  const Experiment shipped = loadExperiment(file);
+  const Experiment calibrated = loadExperiment(file, {"model=" + movedFile, "robot.model=" + bmarmFile});
+  const Experiment unkept = loadExperiment(file, {"model=" + movedFile});
+  ASSERT_TRUE(calibrated.robot.model);
+  EXPECT_FALSE(shipped.robot.model);
+  // The controller's model is the moved one; the robot is the shipped file's to the last bit.
+  EXPECT_NEAR(calibrated.model->cables[0].attachments[1].location.x(), bmarm()->cables[0].attachments[1].location.x() + 0.002,
+              1e-12);
+  const RobotPlant a(*shipped.model, shipped.plant, shipped.sensing, shipped.robot);
+  const RobotPlant b(*calibrated.model, calibrated.plant, calibrated.sensing, calibrated.robot);
+  const RobotPlant c(*unkept.model, unkept.plant, unkept.sensing, unkept.robot);
+  double same = 0.0, moves = 0.0;
+  for (int i = 0; i < bmarm()->m; ++i)
+    for (size_t j = 0; j < bmarm()->cables[i].attachments.size(); ++j) {
+      const Vec3 truth = a.truth().cables[i].attachments[j].location;
+      same = std::max(same, (b.truth().cables[i].attachments[j].location - truth).cwiseAbs().maxCoeff());
+      moves = std::max(moves, (c.truth().cables[i].attachments[j].location - truth).cwiseAbs().maxCoeff());
+    }
+  EXPECT_EQ(same, 0.0);
+  EXPECT_NEAR(moves, 0.002, 1e-12);  // without robot.model the robot is built from the controller's model
+  EXPECT_EQ(b.truth().links[0].mass, a.truth().links[0].mass);
+  // Another robot's model is refused, naming the key and what differs.
+  try {
+    loadExperiment(file, {"robot.model=" + paths::sourceDir() + "/models/spiderarm.yaml"});
+    ADD_FAILURE() << "another robot's model was accepted as robot.model";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("the robot's model is not the controller's robot"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(movedFile);
 }
 
 // The hardware files of SpiderArm and FASTKIT (HCDRs, so force mode without elastic cables): each

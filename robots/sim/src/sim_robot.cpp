@@ -29,7 +29,7 @@ RobotPlant::RobotPlant(const Model& model, const PlantSettings& plant, const Sen
       plant_(plant),
       sensing_(sensing),
       robot_(robot),
-      truth_(std::make_unique<Model>(robotTruthModel(model, plant, robot.mismatch))),
+      truth_(std::make_unique<Model>(robotTruthModel(robot.model ? *robot.model : model, plant, robot.mismatch))),
       data_(*truth_),
       integrator_(*truth_),
       fk_(std::make_unique<ForwardKinematicsSolver>(*truth_)),

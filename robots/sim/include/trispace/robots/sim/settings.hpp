@@ -3,6 +3,7 @@
 // (docs/experiment-format.md). Every effect is off by default: the robot is then the ideal one.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "trispace/model/model.hpp"
@@ -104,6 +105,10 @@ struct RobotSensors {
 };
 
 struct RobotSettings {
+  // robot.model: the model the robot was built from, that the mismatch applies to (null: the
+  // controller's own, the experiment's model). Set when the controller runs on another model of
+  // the same robot, a calibrated one (docs/calibration.md): the robot then stays what it was.
+  std::shared_ptr<const Model> model;
   double rate = 1000.0;  // Hz: the robot's own loop (plant ticks and sensor samples)
   // Hz: the elastic plant's RK4 step is 1 / physics_rate whatever effects are on (an integer
   // multiple of rate); a rate too low for the cables, friction and drives is refused at load.
