@@ -2,16 +2,13 @@
 // identification (docs/calibration.md, "Excitation trajectory"): a joint Fourier series whose
 // coefficients minimise the condition number of the inertial regressor within the joint, speed
 // and tension limits, written as the experiment with its trajectory replaced.
-#include <chrono>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
 
 #include "cli_util.hpp"
 #include "commands.hpp"
 #include "trispace/io/excitation_io.hpp"
 #include "trispace/io/experiment_io.hpp"
-#include "trispace/learning/excitation.hpp"
 
 namespace trispace::cli {
 
@@ -57,42 +54,9 @@ void registerExcite(CLI::App& app) {
   cmd->add_option("--seed", s.seed, "Seed of the random start (and of the swarm)")->capture_default_str();
   cmd->callback([o] {
     const Experiment ex = loadExperiment(o->experiment, o->overrides);
-    const Model& model = *ex.model;
-    ExcitationSettings s = o->settings;
-    s.start = ex.run.q0.size() ? ex.run.q0 : model.qInitial;
-    s.search.iterations = o->iterations;
-    if (o->method == "pso") s.search.method = LearningSettings::Method::ParticleSwarm;
-    else if (o->method != "pattern_search") throw ConfigError("--method: expected pattern_search or pso, got '" + o->method + "'");
-    const auto t0 = std::chrono::steady_clock::now();
-    const ExcitationResult r = designExcitation(model, s);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const JointFourier joint(r.coefficients, o->periods);
-    const ExcitationCheck check = checkExcitation(model, joint, s, o->checkStep, r.rank);
-    std::ostringstream msg;
-    msg << std::setprecision(4) << "excitation for " << model.name << ": " << r.rank
-        << " identifiable combinations; condition number " << r.initialCondition << " (seeded start) -> "
-        << r.condition << " on the design grid (" << s.samples << " samples per period), " << check.condition
-        << " on a " << o->checkStep * 1e3 << " ms grid over " << o->periods << " period(s); " << r.evaluations
-        << " evaluations (cost " << r.cost << "), " << r.search.iterationsRun << " iterations (" << r.search.stopReason
-        << ")\n"
-        << "limits on the " << o->checkStep * 1e3 << " ms grid: joint excess " << check.jointExcess
-        << ", speed excess " << check.speedExcess << ", samples without feasible tensions "
-        << check.infeasibleSamples << " of " << check.samples << ", smallest singular value of J "
-        << check.minJacobianSigma << "\n";
-    std::cout << msg.str() << "designed in " << std::setprecision(3) << seconds << " s\n";
-    if (!r.feasible)
-      throw ConfigError("excite: no trajectory within the limits was found (the search ended at cost " +
-                        std::to_string(r.cost) + ", a violation); the seeded start may already violate them: "
-                        "try another --seed, a shorter --period or fewer --harmonics, or wider limits");
-    std::ostringstream header;
-    header << "Excitation trajectory for " << model.name << ", written by trispace excite " << o->experiment
-           << "\n(--seed " << s.seed << " --harmonics " << s.harmonics << " --period " << s.period << " --periods "
-           << o->periods << " --max-speed " << s.maxJointSpeed << " --joint-margin " << s.jointMargin
-           << " --tension-margin " << s.tensionMargin << " --min-jacobian-sigma " << s.minJacobianSigma << " --samples "
-           << s.samples << " --method " << o->method << " --iterations " << o->iterations
-           << "; docs/calibration.md, \"Excitation trajectory\"):\n"
-           << msg.str();
-    writeExcitationExperiment(o->experiment, r.coefficients, o->periods, o->output, header.str());
+    const ExcitationDesign d = designExcitationFor(ex, o->settings, o->method, o->iterations, o->periods, o->checkStep);
+    std::cout << excitationSummary(*ex.model, d) << "designed in " << std::setprecision(3) << d.seconds << " s\n";
+    writeExcitationDesign(o->experiment, *ex.model, d, o->output);
     std::cout << "wrote " << o->output << "\n";
   });
 }

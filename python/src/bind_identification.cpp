@@ -1,11 +1,14 @@
 // Calibration from logged runs (docs/calibration.md): `calibrate` as `trispace calibrate` does
-// it, and dynamic identification, the regressor and `identify` as `trispace identify` does it.
+// it, dynamic identification, the regressor and `identify` as `trispace identify` does it, the
+// excitation design as `trispace excite` makes it, and the simulated robot's true model.
 #include "common.hpp"
 #include "trispace/calibration/calibration.hpp"
 #include "trispace/calibration/identification.hpp"
 #include "trispace/io/calibration_io.hpp"
+#include "trispace/io/excitation_io.hpp"
 #include "trispace/io/identification_io.hpp"
 #include "trispace/io/model_io.hpp"
+#include "trispace/robots/sim/physics.hpp"
 
 namespace trispace::python {
 
@@ -82,6 +85,86 @@ link frame (tensor entries).)doc");
 corrected Model under "model"; writes the corrected model's YAML to `output` when given.
 Raises ConfigError naming the file and the problem (another robot's log, no load cells, too few
 samples, no excitation).)doc");
+  m.def(
+      "excite",
+      [](const std::shared_ptr<Experiment>& ex, const std::string& output, int harmonics, double period, int periods,
+         int samples, double maxSpeed, double jointMargin, double tensionMargin, double minJacobianSigma,
+         const std::string& method, int iterations, std::uint64_t seed) {
+        if (!ex) throw py::type_error("experiment: expected a trispace.Experiment, got None");
+        ExcitationSettings s;
+        s.harmonics = harmonics;
+        s.period = period;
+        s.samples = samples;
+        s.maxJointSpeed = maxSpeed;
+        s.jointMargin = jointMargin;
+        s.tensionMargin = tensionMargin;
+        s.minJacobianSigma = minJacobianSigma;
+        s.seed = seed;
+        ExcitationDesign d;
+        {
+          py::gil_scoped_release release;
+          d = designExcitationFor(*ex, s, method, iterations, periods);
+        }
+        const Model& model = *ex->model;
+        if (output.empty()) requireFeasible(d);
+        else writeExcitationDesign(ex->sourcePath, model, d, output);
+        const ExcitationResult& r = d.result;
+        py::dict check;
+        check["condition"] = d.check.condition;
+        check["joint_excess"] = d.check.jointExcess;
+        check["speed_excess"] = d.check.speedExcess;
+        check["infeasible_samples"] = d.check.infeasibleSamples;
+        check["samples"] = d.check.samples;
+        check["min_jacobian_sigma"] = d.check.minJacobianSigma;
+        check["step"] = d.checkStep;
+        py::dict out;
+        out["rank"] = r.rank;
+        out["initial_condition"] = r.initialCondition;
+        out["condition"] = r.condition;
+        out["cost"] = r.cost;
+        out["evaluations"] = r.evaluations;
+        out["iterations"] = r.search.iterationsRun;
+        out["stop_reason"] = r.search.stopReason;
+        out["period"] = r.coefficients.period;
+        out["q0"] = r.coefficients.q0;
+        out["a"] = r.coefficients.a;
+        out["b"] = r.coefficients.b;
+        out["check"] = check;
+        out["summary"] = excitationSummary(model, d);
+        out["seconds"] = d.seconds;
+        return out;
+      },
+      py::arg("experiment"), py::arg("output") = "", py::arg("harmonics") = ExcitationSettings{}.harmonics,
+      py::arg("period") = ExcitationSettings{}.period, py::arg("periods") = 1,
+      py::arg("samples") = ExcitationSettings{}.samples, py::arg("max_speed") = ExcitationSettings{}.maxJointSpeed,
+      py::arg("joint_margin") = ExcitationSettings{}.jointMargin,
+      py::arg("tension_margin") = ExcitationSettings{}.tensionMargin,
+      py::arg("min_jacobian_sigma") = ExcitationSettings{}.minJacobianSigma, py::arg("method") = "pattern_search",
+      py::arg("iterations") = ExcitationSettings::defaultSearch().iterations,
+      py::arg("seed") = ExcitationSettings{}.seed,
+      R"doc(An excitation trajectory for `identify`, as `trispace excite EXPERIMENT` designs it
+(docs/calibration.md, "Excitation trajectory"), with its options under their Python names
+(max_speed is --max-speed, and so on): a joint Fourier series from the experiment's initial
+state whose coefficients minimise the condition number of the inertial regressor within the
+limits. Returns a dict: rank, initial_condition and condition (the design grid), cost,
+evaluations, iterations, stop_reason, the series (period, q0, a and b: n x harmonics), check
+(the limits and the condition on a 1 ms grid over `periods` periods), summary (the lines the CLI
+prints) and seconds. Writes the experiment with the series as its trajectory to `output` when
+given (the file the experiment was read from, as the CLI writes it). Raises ConfigError when
+nothing within the limits was found, or on settings that cannot work. The GIL is released while
+it searches.)doc");
+  m.def(
+      "robot_truth_model",
+      [](const std::shared_ptr<Experiment>& ex) {
+        if (!ex) throw py::type_error("experiment: expected a trispace.Experiment, got None");
+        const Model& built = ex->robot.model ? *ex->robot.model : *ex->model;
+        return std::make_shared<ModelHandle>(
+            std::make_shared<const Model>(robotTruthModel(built, ex->plant, ex->robot.mismatch)));
+      },
+      py::arg("experiment"),
+      R"doc(The true model of the experiment's simulated robot (`run --robot sim`): its robot.model
+(default: the experiment's model) with robot.mismatch applied (the attachment offsets its seed
+draws, the links' scales and centre-of-mass offsets): what a calibration is checked against.)doc");
 }
 
 }  // namespace trispace::python

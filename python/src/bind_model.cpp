@@ -136,6 +136,20 @@ the file, line and key (URDF: line and element) for anything wrong inside it.
           },
           "Cable names, in the order of l and f")
       .def_property_readonly(
+          "attachments",
+          [](const ModelHandle& h) {
+            py::list out;
+            for (const auto& cable : h.model->cables) {
+              MatX points(static_cast<Eigen::Index>(cable.attachments.size()), 3);
+              for (size_t j = 0; j < cable.attachments.size(); ++j)
+                points.row(static_cast<Eigen::Index>(j)) = cable.attachments[j].location.transpose();
+              out.append(points);
+            }
+            return out;
+          },
+          "Per cable (in the order of cable_names), its attachment points as rows (m, each in the frame of "
+          "the link it is on; the first on the base), as a calibration moves them")
+      .def_property_readonly(
           "actuator_names", [](const ModelHandle& h) { return actuatorNames(*h.model); },
           "Names of the entries of a = [f; tau]: f_<cable>, then tau<dof> (1-based dof)")
       .def_property_readonly(

@@ -33,9 +33,11 @@ from ._trispace import (  # noqa: F401
     Trajectory,
     bmarm_star,
     calibrate,
+    excite,
     identify,
     inertial_parameters,
     inertial_regressor,
+    robot_truth_model,
     urdf_reader_available,
 )
 
