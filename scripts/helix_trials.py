@@ -1,6 +1,8 @@
 """One trial session of the Section IX helix on the drives robot (`trispace run ... --robot sim
 --trials N [--learn]`), for the study scripts (mismatch_study.py, reference_learning_study.py)."""
 import csv
+import json
+import math
 import os
 import subprocess
 import sys
@@ -23,3 +25,13 @@ def run_trials(cli, out, sets, trials, learn, who):
         sys.exit(f"{who}: {' '.join(cmd)} exited {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
     with open(os.path.join(out, "trials.csv")) as f:
         return list(csv.DictReader(f)), cmd
+
+
+def learned_theta_sets(session_dir):
+    """The `--set` overrides that run theta* of a learning session (its learn.json's "after"
+    theta = [d_1..d_n, ln alpha, ln beta]), and theta* itself."""
+    with open(os.path.join(session_dir, "learn.json")) as f:
+        theta = json.load(f)["after"]["theta"]
+    n = len(theta) - 2
+    return [f"control.d=[{','.join(repr(x) for x in theta[:n])}]",
+            f"control.alpha={math.exp(theta[n])!r}", f"control.beta={math.exp(theta[n + 1])!r}"], theta

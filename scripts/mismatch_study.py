@@ -19,11 +19,10 @@ The gain 1 - mean P(theta*) / mean P(theta0) is set beside the spread of P over 
 """
 import argparse
 import csv
-import json
 import math
 import os
 
-from helix_trials import ROOT, run_trials
+from helix_trials import ROOT, learned_theta_sets, run_trials
 
 NONE = ["robot.mismatch.mass_scale=[1,1]", "robot.mismatch.inertia_scale=[1,1]",
         "robot.mismatch.com_offset=[0,0,0]", "robot.mismatch.attachment_offset=0",
@@ -65,11 +64,7 @@ def main():
         tag = f"{effect.split()[0]}_{level:g}"
         base = NONE + sets
         session = run(a.cli, os.path.join(a.out, tag + "_learn"), base, a.trials, True)
-        with open(os.path.join(a.out, tag + "_learn", "learn.json")) as f:
-            theta = json.load(f)["after"]["theta"]
-        n = len(theta) - 2
-        theta_sets = [f"control.d=[{','.join(repr(x) for x in theta[:n])}]",
-                      f"control.alpha={math.exp(theta[n])!r}", f"control.beta={math.exp(theta[n + 1])!r}"]
+        theta_sets, theta = learned_theta_sets(os.path.join(a.out, tag + "_learn"))
         r0 = run(a.cli, os.path.join(a.out, tag + "_theta0"), base, a.repeats, False)
         r1 = run(a.cli, os.path.join(a.out, tag + "_thetastar"), base + theta_sets, a.repeats, False)
         ref = {k: mean_sd([float(t[k]) for t in r0])[0] for k in ("P_E", "P_C", "P_D")}
