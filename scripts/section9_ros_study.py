@@ -16,6 +16,8 @@ ROS the run's own P_E is the estimate's (the controller has no truth).
   ff              FF trials at theta0 with winch.force_feedforward: true (against the floor's length commands)
   star_encoders, star_mocap   REPEATS trials at the theta* of the learning session of that name
   report          no run: the table from the phases' directories
+  figure          no run: docs/section9_ros.png from the phases' directories (P per trial on the floor's
+                  scale, judged by the motion capture, beside the floor's band and the theta* repeats)
 
   scripts/section9_ros_study.py build/apps/trispace/trispace [--out /tmp/ros9] [--only PHASE ...]
 
@@ -293,6 +295,49 @@ def report(a):
             print(f"  {name}: {r['wall_time_s']:.0f} s of wall time")
 
 
+def figure(a, path=os.path.join(ROOT, "docs", "section9_ros.png")):
+    """P per trial of both learning sessions, judged by the motion capture under the floor's theta0
+    means (so theta0 averages 2), beside the floor's mean +- 2 sd and each session's theta* repeats:
+    a learning gain is what stays below the band when theta* is repeated, not the session's best."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def load(name):
+        with open(os.path.join(a.out, name, "analysis.json")) as f:
+            return json.load(f)
+
+    floor = [t for t in load("floor")["trials"] if t["success"] and "PE_mocap" in t]
+    e0 = stats([t["PE_mocap"] for t in floor])["mean"]
+    c0 = stats([t["P_C"] for t in floor])["mean"]
+    score = lambda t: t["PE_mocap"] / e0 + t["P_C"] / c0
+    fs = stats([score(t) for t in floor])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, name, title in [(axes[0], "encoders", "PSO, P_E from the winch encoders"),
+                            (axes[1], "mocap", "PSO, P_E from the motion capture")]:
+        learn = [t for t in load("learn_" + name)["trials"] if "PE_mocap" in t]
+        ok = [t for t in learn if t["success"]]
+        bad = [t for t in learn if not t["success"]]
+        ax.axhspan(fs["mean"] - 2 * fs["sd"], fs["mean"] + 2 * fs["sd"], color="0.85", label="theta0 floor, mean +- 2 sd (12)")
+        ax.axhline(fs["mean"], color="0.5", lw=0.8)
+        ax.plot([t["trial"] for t in ok], [score(t) for t in ok], "o", ms=3, color="C0", label="trials (by the motion capture)")
+        if bad:
+            ax.plot([t["trial"] for t in bad], [min(score(t), 6.0) for t in bad], "x", color="C3", label="failed (0.1 m bound)")
+        star = [t for t in load("star_" + name)["trials"] if t["success"] and "PE_mocap" in t]
+        x0 = len(learn) + 4
+        ax.plot([x0 + i for i in range(len(star))], [min(score(t), 6.0) for t in star], "s", ms=4, color="C2",
+                label=f"theta* repeated ({len(star)})")
+        ax.set_title(title)
+        ax.set_xlabel("trial")
+        ax.set_ylim(1.4, 6.0)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[0].set_ylabel("P on the floor's scale (theta0 = 2; clipped at 6)")
+    fig.suptitle("Section IX over ROS, drives robot: learning judged by the motion capture against the theta0 floor")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"wrote {path}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("cli")
@@ -312,6 +357,8 @@ def main():
         for name in phases:
             if name == "report":
                 report(a)
+            elif name == "figure":
+                figure(a)
             else:
                 results[name] = run_phase(a, name, results)
     finally:

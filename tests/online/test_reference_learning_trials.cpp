@@ -34,14 +34,22 @@ TrialSessionResult session(double gain, int trials) {
   return runTrialSession(ex, ex.learning, robot, online, ts, {});
 }
 
+// Under AddressSanitizer 3 repeats and 4 learned trials (47 s with 4 and 5): the memory is checked
+// on the same paths, and the claim's margin holds at 4 (measured: the 4th learned P_E 0.0104 against the repeats' 0.0518-0.0520; Release runs 4 and 5; docs/reliability.md).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRepeats = 3, kLearned = 4;
+#else
+constexpr int kRepeats = 4, kLearned = 5;
+#endif
+
 }  // namespace
 
 TEST(ReferenceLearningTrials, ErrorFallsOverTrialsFarBelowTheRepeatSpread) {
   // Gain 0: every trial tracks x_d itself, so these are repeats at theta0 (the noise floor).
-  const TrialSessionResult repeats = session(0.0, 4);
-  const TrialSessionResult learned = session(0.5, 5);
-  ASSERT_EQ(repeats.trials.size(), 4u);
-  ASSERT_EQ(learned.trials.size(), 5u);
+  const TrialSessionResult repeats = session(0.0, kRepeats);
+  const TrialSessionResult learned = session(0.5, kLearned);
+  ASSERT_EQ(repeats.trials.size(), static_cast<size_t>(kRepeats));
+  ASSERT_EQ(learned.trials.size(), static_cast<size_t>(kLearned));
   double lo = 1e9, hi = 0, loTrue = 1e9, hiTrue = 0;
   for (const TrialRecord& t : repeats.trials) {
     ASSERT_TRUE(t.success) << t.failureReason;
