@@ -14,22 +14,30 @@ heavier / lighter, centres of mass 5 mm off, elastic cables, encoders on the dru
    the load cells' 0.2 N adding 10 um of noise). The robot's own stretch compensation
    (`robot.encoder.stretch_compensation`) cannot be used in the run: with it the controller fights
    the readings and the helix fails at 1.5 s.
+   The taut calibration run ("taut_raw", "taut_compensated"): the same helix and motion capture with
+   `robot.winch.force_feedforward=true` during the calibration run only (each drive pre-stretches
+   its cable by the commanded force over the stiffness, so no cable goes slack); its encoders read
+   the drums, short of the cable by the pre-stretch and the stretch, so the compensated log
+   (lm + tm / k) is the cable's length. `--taut-duration S` makes that run's helix slower
+   (`--set duration=S`). The trials on its calibrated models are run as shipped (plain length
+   commands): the pre-stretch is a setting of the calibration run only.
 2. `trispace calibrate` on each log, with the motion capture and without it (self-calibration
    from the redundant cables), the sensors' noise and the build tolerance given (docs/calibration.md):
    the recovered attachment coordinates against the robot's truth (trispace.robot_truth_model).
-3. Trial sessions at theta0, REPEATS trials each (`trispace run FILE --robot sim --trials N`, the
+3. Trial sessions at theta0 (the truth_attachments one: models/bmarm.yaml with the robot's true
+   attachment points as the controller's model on the same robot), REPEATS trials each (`trispace run FILE --robot sim --trials N`, the
    robot returned to its start between them, each trial its own sensor noise): the controller's
    model as shipped (the noise floor), each calibrated model as the controller's model on the same
    robot (`--set model=CAL --set robot.model=models/bmarm.yaml`), and the controller given the
    robot's attachment points exactly (`robot.mismatch.attachment_offset=0`: what a perfect
    calibration of the attachments reaches, the links' mismatch left).
 4. Unless --no-learn: theta learning (PSO 6 x 15, 90 trials, the file's) on the shipped model and
-   on the calibrated one, then REPEATS trials at each theta*.
+   on the one calibrated from the taut run with mocap, then REPEATS trials at each theta*.
 
 P_E is the session's (the robot's true operational error, ||E||_F over the 1000 steps, m).
 
   scripts/calibrated_helix_study.py build/apps/trispace/trispace [--out DIR] [--repeats 8] \\
-      [--figure docs/calibrated_helix.png] [--no-learn]
+      [--figure docs/calibrated_helix.png] [--no-learn] [--taut-duration S]
 """
 import argparse
 import csv
@@ -47,7 +55,10 @@ MOCAP = "robot.mocap={noise_std: 0.0001}"
 # encoders of 10 um with 2 um noise give sqrt(10^2/12 + 2^2) = 3.5 um; U(-1, 1) mm has sd 0.58 mm.
 # The compensated readings add the load cells' 0.2 N / 20 kN/m = 10 um: sqrt(3.5^2 + 10^2) = 10.6 um.
 CALIBRATE = ["--mocap-std", "1e-4", "--build-tolerance", "5.8e-4"]
-LENGTH_STD = {"raw": 3.5e-6, "compensated": 1.06e-5}
+LENGTH_STD = {"raw": 3.5e-6, "compensated": 1.06e-5, "taut_raw": 3.5e-6, "taut_compensated": 1.06e-5}
+# The calibration run with the cables kept taut: the drive pre-stretches each cable by the commanded
+# force over the stiffness (docs/experiment-format.md, `winch.force_feedforward`).
+TAUT = "robot.winch.force_feedforward=true"
 STIFFNESS = 20000.0  # N/m: the file's robot.cables.stiffness
 
 
@@ -66,6 +77,15 @@ def compensated_log(raw, out):
     with open(out, "w", newline="") as f:
         csv.writer(f, lineterminator="\n").writerows(rows)
     return out
+
+
+def tension_range(log):
+    """The load cells' readings over a log (N): min, max, and how many read <= 0.5 N (slack, within
+    2.5 sigma of the cells' 0.2 N noise)."""
+    with open(log) as f:
+        rows = list(csv.DictReader(f))
+    t = [float(r[k]) for r in rows for k in r if k.startswith("tm_") and r[k] and math.isfinite(float(r[k]))]
+    return {"min_N": min(t), "max_N": max(t), "at_most_0.5_N": sum(x <= 0.5 for x in t), "readings": len(t)}
 
 
 def trispace_module(cli):
@@ -154,6 +174,24 @@ def session(cli, out, sets, trials, learn=False):
             "failed_at_steps": [int(r["steps"]) for r in rows if r["success"] != "1"]}
 
 
+def truth_model_file(truth, out):
+    """models/bmarm.yaml with every attachment point the robot's true one (truth: trispace.robot_truth_model):
+    a perfect calibration of the attachments, as the controller's model on the same robot."""
+    lines, ci, ai = [], None, 0
+    with open(MODEL) as f:
+        for line in f.read().split("\n"):
+            if line.strip().startswith("- name: cable"):
+                ci, ai = truth.cable_names.index(line.split(":", 1)[1].strip()), 0
+            if ci is not None and "{link:" in line and "location: [" in line:
+                head, rest = line.split("location: [", 1)
+                xyz = ", ".join(repr(float(v)) for v in truth.attachments[ci][ai])
+                line, ai = f"{head}location: [{xyz}]{rest.split(']', 1)[1]}", ai + 1
+            lines.append(line)
+    with open(out, "w") as f:
+        f.write("\n".join(lines))
+    return out
+
+
 def controller_model(path):
     return [f"model={path}", f"robot.model={MODEL}"]
 
@@ -166,6 +204,8 @@ def main():
     ap.add_argument("--trials", type=int, default=90, help="trials of each theta learning session")
     ap.add_argument("--no-learn", action="store_true")
     ap.add_argument("--figure")
+    ap.add_argument("--taut-duration", type=float,
+                    help="duration (s) of the taut calibration run's helix (default: the file's)")
     a = ap.parse_args()
     cli = os.path.abspath(a.cli)
     os.makedirs(a.out, exist_ok=True)
@@ -174,6 +214,14 @@ def main():
     models = {}
     raw, cmd = calibration_log(cli, os.path.join(a.out, "log"), [MOCAP])
     logs = {"compensated": compensated_log(raw, os.path.join(a.out, "log_compensated", "log.csv")), "raw": raw}
+    log_commands = {"compensated": cmd, "raw": cmd}
+    taut_sets = [MOCAP, TAUT] + ([f"duration={a.taut_duration!r}"] if a.taut_duration else [])
+    taut_raw, taut_cmd = calibration_log(cli, os.path.join(a.out, "log_taut"), taut_sets)
+    logs["taut_compensated"] = compensated_log(taut_raw, os.path.join(a.out, "log_taut_compensated", "log.csv"))
+    logs["taut_raw"] = taut_raw
+    log_commands.update(taut_compensated=taut_cmd, taut_raw=taut_cmd)
+    results["tensions"] = {"helix": tension_range(raw), "taut": tension_range(taut_raw)}
+    print(f"load cells: helix {results['tensions']['helix']}, taut {results['tensions']['taut']}", flush=True)
     for name, log in logs.items():
         for mocap in (True, False):
             tag = f"{name}_{'mocap' if mocap else 'self'}"
@@ -184,12 +232,14 @@ def main():
                 continue
             models[tag] = model
             results["calibrations"][tag] = {
-                "log_command": cmd, "command": ccmd, "output": text,
+                "log_command": log_commands[name], "command": ccmd, "output": text,
                 "iterations": report["iterations"], "converged": report["converged"],
                 "identified": report["identified_dimension"], "held": len(report["held_directions"]),
                 "variance_factor": report["variance_factor"], "samples": report["samples"],
                 "slack_left_out": report["slack_lengths_left_out"], "report": report}
-            print(f"{tag}: identified {report['identified_dimension']}, held {len(report['held_directions'])}, "
+            print(f"{tag}: {report['iterations']} iterations, converged {report['converged']}, "
+                  f"slack left out {report['slack_lengths_left_out']}, "
+                  f"identified {report['identified_dimension']}, held {len(report['held_directions'])}, "
                   f"variance factor {report['variance_factor']:.3g}", flush=True)
 
     # The recovery against the robot's truth, by the Python module (BUILD/python).
@@ -203,7 +253,8 @@ def main():
               f"{r['max_before_mm']:.3f} -> {r['max_after_mm']:.3f} mm, {r['improved']} of {r['count']} improved, "
               f"{r['within_0.1_mm']} within 0.1 mm, {r['within_2_sigma']} within 2 sigma; offsets (mm) "
               + " ".join(f"{o:.3f}" for o in r["length_offsets_mm"]), flush=True)
-    variants = [("floor", []), ("exact_attachments", ["robot.mismatch.attachment_offset=0"])]
+    variants = [("floor", []), ("exact_attachments", ["robot.mismatch.attachment_offset=0"]),
+                ("truth_attachments", controller_model(truth_model_file(truth, os.path.join(a.out, "truth.yaml"))))]
     variants += [("calibrated_" + tag, controller_model(path)) for tag, path in models.items()]
     for name, sets in variants:
         s = session(cli, os.path.join(a.out, name), sets, a.repeats)
@@ -214,8 +265,9 @@ def main():
               f"failed {s['failed']} (at steps {s['failed_at_steps']})", flush=True)
 
     if not a.no_learn:
-        for name, sets in (("floor", []), ("calibrated_compensated_mocap",
-                                           controller_model(models["compensated_mocap"]))):
+        # On the model calibrated from the taut run: the one calibrated from the helix itself fails at theta0.
+        for name, sets in (("floor", []), ("calibrated_taut_compensated_mocap",
+                                           controller_model(models["taut_compensated_mocap"]))):
             learn_dir = os.path.join(a.out, name + "_learn")
             run_trials(cli, learn_dir, sets, a.trials, True, "calibrated_helix_study")
             theta_sets, theta = learned_theta_sets(learn_dir)
@@ -238,15 +290,18 @@ def main():
         for i, name in enumerate(names):
             pe = results["sessions"][name]["P_E"]
             ax.plot([i] * len(pe), pe, "o", alpha=0.6)
+            failed = results["sessions"][name]["failed"]
             if pe:
                 ax.plot([i - 0.25, i + 0.25], [stats(pe)[0]] * 2, "k-")
-            else:
-                ax.annotate("all failed", (i, 0.05), ha="center", fontsize=8, rotation=90)
+            if failed:
+                ax.annotate("all failed" if not pe else f"{failed} failed", (i, 0.05), ha="center", fontsize=8,
+                            rotation=90)
         ax.axhline(0.0454, color="gray", ls="--", label="reference learning from mocap, trials 10-14 (0.045)")
         ax.set_xticks(range(len(names)))
         ax.set_xticklabels([n.replace("calibrated_", "cal. ").replace("_", " ") for n in names], rotation=25,
                            ha="right", fontsize=8)
-        ax.set_ylabel("P_E (m), each trial")
+        ax.set_yscale("log")
+        ax.set_ylabel("P_E (m), each trial (log scale)")
         ax.set_title(f"Section IX helix on the drives robot, {a.repeats} trials per variant")
         ax.legend(fontsize=8)
         fig.tight_layout()
